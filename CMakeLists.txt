@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(bowconnect VERSION 0.1.0 LANGUAGES C CXX)
+
+# Release by default: the planner's speed targets are measured on optimised builds.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(BOWC_WERROR "Treat warnings as errors" OFF)
+add_compile_options(-Wall -Wextra)
+if(BOWC_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+# Every dependency comes from Debian 12 (deps/debian-packages.txt).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(PNG REQUIRED)
+find_package(embree 3 REQUIRED)
+find_package(fcl REQUIRED)
+find_package(ompl REQUIRED)   # OMPL 1.5: OMPL_INCLUDE_DIRS / OMPL_LIBRARIES, no imported target
+find_package(Threads REQUIRED)
+
+add_subdirectory(planner)
+add_subdirectory(cli)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()
+
+option(BOWC_BUILD_BENCH "Build the Google Benchmark micro-benchmarks" ON)
+if(BOWC_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,58 @@
+// bowconnect: the command-line face of the planner library.
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "util/input_error.hpp"
+
+namespace {
+
+const char* kUsage = R"(usage: bowconnect COMMAND [ARGS]
+
+commands:
+  check PROBLEM.json        validate a problem or a problem set; print a JSON summary
+                            [--model M] plan with model M instead of the problem's
+  render PROBLEM.json|MAP --out FILE.png
+                            draw the map, start, goal and robot size (3-D: top view)
+                            [--trajectory T.json] overlay a trajectory, coloured by speed
+                            [--model M] [--size PIXELS]
+
+  plan PROBLEM.json         plan; write the trajectory JSON (stdout, or --out T.json)
+                            [--planner bowconnect|bow] [--model M] [--seed N]
+                            [--time-limit S] [--workers K] [--deterministic]
+                            [--param NAME=VALUE]... planner parameters (see README)
+
+exit codes: 0 success, 1 ran but did not succeed, 2 bad input (message on stderr)
+)";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
+    std::fputs(kUsage, args.empty() ? stderr : stdout);
+    return args.empty() ? 2 : 0;
+  }
+  const std::string cmd = args[0];
+  args.erase(args.begin());
+  try {
+    if (cmd == "check") return bowc::cli::check_command(args);
+    if (cmd == "render") return bowc::cli::render_command(args);
+    if (cmd == "plan") return bowc::cli::plan_command(args);
+    std::cerr << "bowconnect: unknown command '" << cmd << "': expected check, render or plan\n";
+    return 2;
+  } catch (const bowc::InputError& e) {
+    std::cerr << "bowconnect " << cmd << ": " << e.what() << "\n";
+    return 2;
+  } catch (const bowc::cli::UsageError& e) {
+    std::cerr << "bowconnect " << cmd << ": " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "bowconnect " << cmd << ": internal error: " << e.what() << "\n";
+    return 3;
+  }
+}

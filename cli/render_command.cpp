@@ -1,0 +1,74 @@
+// bowconnect render PROBLEM.json|MAP --out FILE.png [--trajectory T.json]
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "io/json_text.hpp"
+#include "io/problem.hpp"
+#include "io/trajectory.hpp"
+#include "model/model_registry.hpp"
+#include "render/map_render.hpp"
+#include "util/input_error.hpp"
+#include "world/map_loader.hpp"
+
+namespace bowc::cli {
+
+namespace {
+// A file is a problem when it names a map and a start; otherwise it is a map.
+bool looks_like_problem(const std::filesystem::path& path) {
+  if (path.extension() == ".yaml" || path.extension() == ".yml") return false;
+  const auto j = read_json_file(path);
+  return j.is_object() && (j.contains("problems") || (j.contains("map") && j.contains("start")));
+}
+}  // namespace
+
+int render_command(const std::vector<std::string>& argv) {
+  const Args args(argv, {"--out", "--trajectory", "--model", "--size"});
+  if (args.positional().size() != 1 || !args.value("--out"))
+    throw UsageError("usage: bowconnect render PROBLEM.json|MAP --out FILE.png [--trajectory T.json]");
+  const std::filesystem::path input = args.positional()[0];
+  RenderOptions options;
+  options.max_pixels = static_cast<int>(args.integer("--size", 1000));
+  if (options.max_pixels < 16 || options.max_pixels > 8000) throw UsageError("--size must be between 16 and 8000 pixels");
+
+  RenderScene scene;
+  std::shared_ptr<const World> world;
+  if (looks_like_problem(input)) {
+    ProblemOptions po;
+    po.model = args.value("--model");
+    LoadedProblems loaded = load_problems(input, po);
+    if (loaded.is_set) throw UsageError("render draws one problem; give a single problem file, not a set");
+    const Problem& p = loaded.problems.front();
+    world = p.world;
+    const int d = p.world->dimension();
+    scene.start = Vec3(p.start[0], p.start[1], d == 3 ? p.start[2] : 0.0);
+    scene.start_heading = p.start[static_cast<std::size_t>(d)];
+    scene.goal = p.goal;
+    scene.goal_radius = p.goal_radius;
+    scene.robot_radius = p.robot_radius;
+    if (auto tpath = args.value("--trajectory")) {
+      const Trajectory t = trajectory_from_json(read_json_file(*tpath, "--trajectory"), *p.model);
+      const auto vel = p.model->velocity_indices();
+      for (const auto& s : t.states) {
+        scene.path.push_back(p.model->position(s));
+        // Speed: the norm of the translational velocity components.
+        double v2 = 0.0;
+        if (d == 3) v2 = s[4] * s[4] + s[5] * s[5] + s[6] * s[6];
+        else v2 = s[vel[0]] * s[vel[0]];
+        scene.speeds.push_back(std::sqrt(v2));
+      }
+      scene.max_speed = std::max(1e-9, *std::max_element(scene.speeds.begin(), scene.speeds.end()));
+    }
+  } else {
+    if (args.value("--trajectory")) throw UsageError("--trajectory needs a problem file (it holds the model and start)");
+    world = std::make_shared<const World>(load_map_file(input));
+  }
+  const Image img = render_world(*world, scene, options);
+  img.write_png(*args.value("--out"));
+  std::cerr << "wrote " << *args.value("--out") << " (" << img.width() << "x" << img.height() << ")\n";
+  return 0;
+}
+
+}  // namespace bowc::cli

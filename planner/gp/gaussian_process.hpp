@@ -1,0 +1,65 @@
+#pragma once
+// A Gaussian process regressor for BOW's small, growing sample sets, after limbo: the
+// Cholesky factor of the kernel matrix is extended by one row per sample (O(N^2)), never
+// refactorised, and queries cost O(N) for the mean and O(N^2) for the variance.
+//
+// Storage is fixed-capacity (kCapacity samples of up to kMaxControlDim inputs), inline in
+// the object: adding a sample or querying never touches the heap.
+#include <Eigen/Core>
+
+#include "util/types.hpp"
+
+namespace bowc {
+
+// Squared-exponential ARD kernel k(a, b) = s2 * exp(-0.5 * sum_i ((a_i - b_i) / l_i)^2).
+struct SeArdKernel {
+  Control inv_length_sq;  // 1 / l_i^2 per input dimension
+  double signal_variance = 1.0;
+
+  static SeArdKernel isotropic(int dim, double length_scale, double signal_variance = 1.0);
+  double operator()(const Control& a, const Control& b) const {
+    return signal_variance * std::exp(-0.5 * ((a - b).cwiseAbs2().cwiseProduct(inv_length_sq)).sum());
+  }
+};
+
+struct GpPrediction {
+  double mean;
+  double variance;
+  double sigma() const { return std::sqrt(std::max(variance, 0.0)); }
+};
+
+class GaussianProcess {
+ public:
+  static constexpr int kCapacity = 48;
+
+  GaussianProcess(SeArdKernel kernel, double noise_variance);
+
+  // Forget every sample; the kernel stays.
+  void clear();
+  // Adds (x, y). Returns false (and adds nothing) when full or when x duplicates a sample so
+  // closely that the factor would lose positive definiteness beyond the noise.
+  bool add(const Control& x, double y);
+  GpPrediction predict(const Control& x) const;
+  double predict_mean(const Control& x) const;
+
+  int size() const { return n_; }
+  double prior_mean() const { return prior_mean_; }
+  const SeArdKernel& kernel() const { return kernel_; }
+
+ private:
+  void refresh_weights();  // alpha = K^-1 (y - m), O(N^2) by two triangular solves
+
+  using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kCapacity, kCapacity>;
+  using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kCapacity, 1>;
+
+  SeArdKernel kernel_;
+  double noise_;
+  int n_ = 0;
+  double prior_mean_ = 0.0;  // the constant prior mean: the mean of the samples so far
+  Control xs_[kCapacity];
+  Vector y_;
+  Matrix chol_;  // lower-triangular L with L L^T = K + noise I
+  Vector alpha_;
+};
+
+}  // namespace bowc

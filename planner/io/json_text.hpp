@@ -1,0 +1,22 @@
+#pragma once
+// Reading JSON text from users. Standard JSON has no NaN or Infinity, but Python's json
+// module (and many hand-edited files) write them; rather than failing with "syntax error
+// at byte 312", bare NaN / Infinity / -Infinity tokens are read as marker strings, so that
+// field validation can say "start[2] must be a finite number (got NaN)".
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+namespace bowc {
+
+// Throws InputError("", "malformed JSON in <source>: <what>, at line L column C").
+nlohmann::json parse_json_text(std::string_view text, const std::string& source);
+// Reads and parses a file; a missing or unreadable file is an InputError too.
+nlohmann::json read_json_file(const std::filesystem::path& path, const std::string& field = "");
+
+// The marker string a non-finite literal becomes, or empty when j is not one.
+std::string nonfinite_literal(const nlohmann::json& j);
+
+}  // namespace bowc

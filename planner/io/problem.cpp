@@ -1,0 +1,231 @@
+#include "io/problem.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "io/json_fields.hpp"
+#include "io/json_text.hpp"
+#include "model/model_registry.hpp"
+#include "util/input_error.hpp"
+#include "world/map_loader.hpp"
+
+namespace bowc {
+
+namespace {
+
+std::string join(const std::string& prefix, const std::string& key) {
+  return prefix.empty() ? key : prefix + "." + key;
+}
+
+std::string fmt(double v, int precision = 3) {
+  std::ostringstream ss;
+  ss.setf(std::ios::fixed);
+  ss.precision(precision);
+  ss << v;
+  return ss.str();
+}
+
+std::string point_text(const Vec3& p, int dim) {
+  std::string s = "(" + fmt(p[0]) + ", " + fmt(p[1]);
+  if (dim == 3) s += ", " + fmt(p[2]);
+  return s + ")";
+}
+
+bool inside_bounds(const World& w, const Vec3& p) {
+  for (int i = 0; i < w.dimension(); ++i)
+    if (p[i] < w.bounds().min[i] || p[i] > w.bounds().max[i]) return false;
+  return true;
+}
+
+std::string bounds_text(const World& w) {
+  std::string s;
+  for (int i = 0; i < w.dimension(); ++i) {
+    if (i) s += " x ";
+    s += "[" + fmt(w.bounds().min[i]) + ", " + fmt(w.bounds().max[i]) + "]";
+  }
+  return s;
+}
+
+// Where a robot of radius r at p stands: off the map, in collision, or free.
+double check_placement(const World& w, const Vec3& p, double r, const std::string& what,
+                       const std::string& field) {
+  if (!inside_bounds(w, p))
+    throw InputError(field, what + " is off the map: " + point_text(p, w.dimension()) +
+                                " is outside the bounds " + bounds_text(w));
+  const double c = w.clearance_exact(p) - r;
+  if (c < 0.0)
+    throw InputError(field, what + " is inside an obstacle (clearance " + fmt(c, 2) +
+                                " m for a robot of radius " + fmt(r) + " m); move it or shrink robot_radius");
+  return c;
+}
+
+void reject_unknown_keys(const nlohmann::json& j, const std::string& prefix) {
+  static const char* known[] = {"name", "map", "model", "models", "robot_radius", "start", "goal",
+                                "goal_radius", "time_limit_s", "planner", "seed", "params",
+                                "limits", "baseline_time_limit_s", "note", "description"};
+  for (const auto& [key, v] : j.items()) {
+    (void)v;
+    bool ok = false;
+    for (const char* k : known) ok = ok || key == k;
+    // Unknown fields are allowed by FORMATS.md ("fields not listed here may be added"), but
+    // a misspelt required one is the classic mistake: catch the near misses only.
+    if (!ok && (key == "robot_raduis" || key == "radius" || key == "time_limit" || key == "goal_raduis"))
+      throw InputError(join(prefix, key), "unknown field '" + key + "' in " +
+                                              (prefix.empty() ? "the problem" : prefix) +
+                                              ": did you mean robot_radius, goal_radius or time_limit_s?");
+  }
+}
+
+}  // namespace
+
+std::shared_ptr<const World> WorldCache::file(const std::filesystem::path& path) {
+  const auto key = std::filesystem::weakly_canonical(path);
+  if (auto it = worlds_.find(key); it != worlds_.end()) return it->second;
+  auto w = std::make_shared<const World>(load_map_file(path));
+  worlds_[key] = w;
+  return w;
+}
+
+std::vector<std::string> candidate_models(const nlohmann::json& problem, int map_dimension) {
+  if (problem.contains("model") && problem["model"].is_string()) return {problem["model"].get<std::string>()};
+  std::vector<std::string> out;
+  if (problem.contains("models") && problem["models"].is_array()) {
+    for (const auto& m : problem["models"])
+      if (m.is_string()) out.push_back(m.get<std::string>());
+    if (!out.empty()) return out;
+  }
+  for (const auto& name : model_names())
+    if (make_model(name)->position_dim() == map_dimension) out.push_back(name);
+  return out;
+}
+
+Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base_dir,
+                      const ProblemOptions& options, WorldCache& cache, const std::string& prefix) {
+  if (!j.is_object())
+    throw InputError(prefix, (prefix.empty() ? std::string("the problem") : prefix) +
+                                 " must be a JSON object (got " + describe(j) + ")");
+  reject_unknown_keys(j, prefix);
+  Problem p;
+  p.raw = j;
+  p.base_dir = base_dir;
+  if (j.contains("name")) p.name = require_string(j["name"], join(prefix, "name"));
+
+  // Map: a path relative to the problem file, or an inline map object.
+  const std::string map_field = join(prefix, "map");
+  if (!j.contains("map")) throw InputError(map_field, map_field + " is missing: give a map file path or an inline map object");
+  if (j["map"].is_string()) {
+    p.world = cache.file(base_dir / j["map"].get<std::string>());
+  } else if (j["map"].is_object()) {
+    p.world = std::make_shared<const World>(load_map_json(j["map"], base_dir, map_field));
+  } else {
+    throw InputError(map_field, map_field + " must be a file path or a map object (got " + describe(j["map"]) + ")");
+  }
+  const int dim = p.world->dimension();
+
+  // Model and its limit overrides.
+  const std::string model_field = join(prefix, "model");
+  std::string model_name;
+  if (options.model) {
+    model_name = *options.model;
+  } else if (j.contains("model")) {
+    model_name = require_string(j["model"], model_field);
+  } else {
+    throw InputError(model_field, model_field + " is missing: name one of unicycle, bicycle or quadrotor (or pass --model)");
+  }
+  nlohmann::json limits;
+  const std::string limits_field = join(prefix, "limits");
+  if (j.contains("limits")) {
+    if (!j["limits"].is_object())
+      throw InputError(limits_field, limits_field + " must be an object keyed by model name (got " + describe(j["limits"]) + ")");
+    const auto names = model_names();
+    for (const auto& [key, v] : j["limits"].items()) {
+      (void)v;
+      if (std::find(names.begin(), names.end(), key) == names.end())
+        throw InputError(limits_field + "." + key, "unknown model '" + key + "' in " + limits_field +
+                                                       ": expected unicycle, bicycle or quadrotor");
+    }
+    if (j["limits"].contains(model_name)) limits = j["limits"][model_name];
+  }
+  p.model = make_model(model_name, limits, options.model ? "model" : model_field,
+                       limits_field + "." + model_name);
+  if (p.model->position_dim() != dim)
+    throw InputError(model_field, "model '" + model_name + "' moves in " + std::to_string(p.model->position_dim()) +
+                                      "-D but the map is " + std::to_string(dim) + "-D: use " +
+                                      (dim == 3 ? "quadrotor" : "unicycle or bicycle"));
+
+  const std::string rr = join(prefix, "robot_radius");
+  if (!j.contains("robot_radius")) throw InputError(rr, rr + " is missing: the robot's disc/sphere radius in metres");
+  p.robot_radius = require_positive(j["robot_radius"], rr);
+
+  const std::string sf = join(prefix, "start"), gf = join(prefix, "goal");
+  if (!j.contains("start")) throw InputError(sf, sf + " is missing: give the start pose");
+  if (!j.contains("goal")) throw InputError(gf, gf + " is missing: give the goal position");
+  p.start = require_finite_array(j["start"], sf, static_cast<std::size_t>(p.model->pose_dim()));
+  const auto goal = require_finite_array(j["goal"], gf, static_cast<std::size_t>(dim));
+  for (int i = 0; i < dim; ++i) p.goal[i] = goal[i];
+  const std::string grf = join(prefix, "goal_radius");
+  if (!j.contains("goal_radius")) throw InputError(grf, grf + " is missing: the goal region's radius in metres");
+  p.goal_radius = require_positive(j["goal_radius"], grf);
+
+  const std::string tf = join(prefix, "time_limit_s");
+  if (j.contains("time_limit_s")) p.time_limit_s = require_positive(j["time_limit_s"], tf);
+  if (p.time_limit_s > options.max_time_limit_s)
+    throw InputError(tf, tf + " is " + fmt(p.time_limit_s, 1) + " s, above the cap of " +
+                             fmt(options.max_time_limit_s, 0) + " s: ask for less");
+  if (j.contains("baseline_time_limit_s"))
+    p.baseline_time_limit_s = require_positive(j["baseline_time_limit_s"], join(prefix, "baseline_time_limit_s"));
+  if (j.contains("planner")) p.planner = require_string(j["planner"], join(prefix, "planner"));
+  if (j.contains("seed")) p.seed = require_seed(j["seed"], join(prefix, "seed"));
+  if (j.contains("params")) {
+    if (!j["params"].is_object())
+      throw InputError(join(prefix, "params"), join(prefix, "params") + " must be an object (got " + describe(j["params"]) + ")");
+    p.params = j["params"];
+  }
+
+  Vec3 start_pos = Vec3::Zero();
+  for (int i = 0; i < dim; ++i) start_pos[i] = p.start[i];
+  p.start_clearance = check_placement(*p.world, start_pos, p.robot_radius, sf.empty() ? "start" : sf, sf);
+  p.goal_clearance = check_placement(*p.world, p.goal, p.robot_radius, gf.empty() ? "goal" : gf, gf);
+  return p;
+}
+
+LoadedProblems load_problems(const std::filesystem::path& path, const ProblemOptions& options) {
+  const nlohmann::json j = read_json_file(path);
+  const auto base = path.parent_path();
+  WorldCache cache;
+  LoadedProblems out;
+  if (j.is_object() && j.contains("problems")) {
+    out.is_set = true;
+    if (!j["problems"].is_array() || j["problems"].empty())
+      throw InputError("problems", "problems must be a non-empty array of problems");
+    for (std::size_t i = 0; i < j["problems"].size(); ++i) {
+      const auto& pj = j["problems"][i];
+      const std::string f = "problems[" + std::to_string(i) + "]";
+      if (options.model) {
+        out.problems.push_back(parse_problem(pj, base, options, cache, f));
+        continue;
+      }
+      if (pj.is_object() && pj.contains("model")) {
+        out.problems.push_back(parse_problem(pj, base, options, cache, f));
+        continue;
+      }
+      // A problem without a model fits every model its map's dimension allows.
+      int dim = 2;
+      if (pj.is_object() && pj.contains("map") && pj["map"].is_string())
+        dim = cache.file(base / pj["map"].get<std::string>())->dimension();
+      else if (pj.is_object() && pj.contains("map") && pj["map"].is_object() && pj["map"].contains("dimension") &&
+               pj["map"]["dimension"] == 3)
+        dim = 3;
+      for (const auto& m : candidate_models(pj, dim)) {
+        ProblemOptions o = options;
+        o.model = m;
+        out.problems.push_back(parse_problem(pj, base, o, cache, f));
+      }
+    }
+  } else {
+    out.problems.push_back(parse_problem(j, base, options, cache));
+  }
+  return out;
+}
+
+}  // namespace bowc

@@ -1,0 +1,77 @@
+#include "model/bicycle.hpp"
+
+namespace bowc {
+
+const std::array<LimitSpec, 5>& Bicycle::specs() {
+  static const std::array<LimitSpec, 5> s{{
+      {"wheelbase", 0.69, "m", "distance between the axles"},
+      {"v_max", 1.0, "m/s", "largest forward speed"},
+      {"a_max", 0.5, "m/s^2", "largest acceleration command magnitude"},
+      {"delta_max", 0.6981, "rad", "largest steering angle"},
+      {"delta_rate_max", 0.6981, "rad/s", "largest steering-rate command magnitude"},
+  }};
+  return s;
+}
+
+Bicycle::Bicycle(const std::map<std::string, double>& overrides) : limits_(specs()) {
+  for (const auto& [k, v] : overrides) limits_.set(k, v);
+  wheelbase_ = limits_.get("wheelbase");
+  v_max_ = limits_.get("v_max");
+  a_max_ = limits_.get("a_max");
+  delta_max_ = limits_.get("delta_max");
+  delta_rate_max_ = limits_.get("delta_rate_max");
+}
+
+std::span<const int> Bicycle::velocity_indices() const {
+  static const int idx[] = {3, 4};  // at rest: v = 0 and the wheels straight (MODELS.md, checker)
+  return idx;
+}
+std::span<const std::string> Bicycle::state_names() const {
+  static const std::string n[] = {"x", "y", "theta", "v", "delta"};
+  return n;
+}
+std::span<const std::string> Bicycle::control_names() const {
+  static const std::string n[] = {"a", "delta_rate"};
+  return n;
+}
+
+State Bicycle::step(const State& s, const Control& u) const {
+  const double a = clamp(u[0], -s[3] / kDt, (v_max_ - s[3]) / kDt);
+  const double dr = clamp(u[1], (-delta_max_ - s[4]) / kDt, (delta_max_ - s[4]) / kDt);
+  const double inv_l = 1.0 / wheelbase_;
+  const FixedState<5> x0 = s.head<5>();
+  const FixedState<5> x1 = rk4<5>(x0, kDt, [&](const FixedState<5>& x) {
+    FixedState<5> d;
+    d << x[3] * std::cos(x[2]), x[3] * std::sin(x[2]), x[3] * std::tan(x[4]) * inv_l, a, dr;
+    return d;
+  });
+  return x1;
+}
+
+// The bicycle has no lag (v' = a, delta' = delta_rate), so a constant control integrates
+// backwards stably; it is only trimmed so that the earlier v and delta stay in their limits,
+// which also keeps the forward step's own control limiting inactive.
+std::optional<MotionModel::ReverseStep> Bicycle::reverse_step(const State& s1, const Control& command) const {
+  Control u(2);
+  u[0] = clamp(clamp(command[0], -a_max_, a_max_), (s1[3] - v_max_) / kDt, s1[3] / kDt);
+  u[1] = clamp(clamp(command[1], -delta_rate_max_, delta_rate_max_), (s1[4] - delta_max_) / kDt,
+               (s1[4] + delta_max_) / kDt);
+  State s0 = s1;
+  s0[3] = clamp(s1[3] - kDt * u[0], 0.0, v_max_);
+  s0[4] = clamp(s1[4] - kDt * u[1], -delta_max_, delta_max_);
+  s0 = recover_pose(s1, s0, 2, 2, [&](const State& x) { return step(x, u); });
+  return ReverseStep{s0, u};
+}
+
+Control Bicycle::hold_control(const State&) const { return Eigen::Vector2d(0.0, 0.0); }
+
+Control Bicycle::control_lower() const { return Eigen::Vector2d(-a_max_, -delta_rate_max_); }
+Control Bicycle::control_upper() const { return Eigen::Vector2d(a_max_, delta_rate_max_); }
+
+std::string Bicycle::state_limit_violation(const State& s, double tol) const {
+  if (s[3] < -tol || s[3] > v_max_ + tol) return "speed out of limits";
+  if (std::abs(s[4]) > delta_max_ + tol) return "steering angle out of limits";
+  return {};
+}
+
+}  // namespace bowc

@@ -1,0 +1,42 @@
+#pragma once
+// Kinematic bicycle with front steering (MODELS.md): state [x, y, theta, v, delta], control
+// [a, delta_rate]. The control is limited at the start of each step so that v and delta end
+// the step within their limits; the returned control is the one given.
+#include <map>
+
+#include "model/model_base.hpp"
+
+namespace bowc {
+
+class Bicycle final : public MotionModel {
+ public:
+  static constexpr int kStateDim = 5;
+  static constexpr int kControlDim = 2;
+  static const std::array<LimitSpec, 5>& specs();
+
+  explicit Bicycle(const std::map<std::string, double>& overrides = {});
+
+  std::string_view name() const override { return "bicycle"; }
+  int state_dim() const override { return kStateDim; }
+  int control_dim() const override { return kControlDim; }
+  int position_dim() const override { return 2; }
+  int heading_index() const override { return 2; }
+  std::span<const int> velocity_indices() const override;
+  std::span<const std::string> state_names() const override;
+  std::span<const std::string> control_names() const override;
+  std::span<const LimitSpec> limit_specs() const override { return specs(); }
+  double limit(std::string_view n) const override { return limits_.get(n); }
+
+  State step(const State& s, const Control& u) const override;
+  std::optional<ReverseStep> reverse_step(const State& s1, const Control& command) const override;
+  Control hold_control(const State& s) const override;
+  Control control_lower() const override;
+  Control control_upper() const override;
+  std::string state_limit_violation(const State& s, double tol) const override;
+
+ private:
+  LimitTable<5> limits_;
+  double wheelbase_, v_max_, a_max_, delta_max_, delta_rate_max_;
+};
+
+}  // namespace bowc

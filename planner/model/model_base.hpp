@@ -1,0 +1,75 @@
+#pragma once
+// Shared plumbing for the concrete models: the named limits with their overrides, and the
+// classical RK4 step over a fixed-size state. The concrete model supplies only its ODE.
+#include <array>
+#include <cmath>
+#include <stdexcept>
+
+#include "model/motion_model.hpp"
+
+namespace bowc {
+
+inline double clamp(double x, double lo, double hi) { return std::min(std::max(x, lo), hi); }
+
+template <int N>
+using FixedState = Eigen::Matrix<double, N, 1>;
+
+// One classical RK4 step of size h for s' = f(s); f is called four times, nothing allocates.
+template <int N, class F>
+inline FixedState<N> rk4(const FixedState<N>& s, double h, F&& f) {
+  const FixedState<N> k1 = f(s);
+  const FixedState<N> k2 = f(s + 0.5 * h * k1);
+  const FixedState<N> k3 = f(s + 0.5 * h * k2);
+  const FixedState<N> k4 = f(s + h * k3);
+  return s + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+// Limit values in the order of the model's LimitSpec table.
+template <std::size_t K>
+class LimitTable {
+ public:
+  explicit LimitTable(const std::array<LimitSpec, K>& specs) : specs_(specs) {
+    for (std::size_t i = 0; i < K; ++i) values_[i] = specs[i].default_value;
+  }
+  double get(std::string_view name) const { return values_[index(name)]; }
+  void set(std::string_view name, double v) { values_[index(name)] = v; }
+  const std::array<LimitSpec, K>& specs() const { return specs_; }
+
+ private:
+  std::size_t index(std::string_view name) const {
+    for (std::size_t i = 0; i < K; ++i)
+      if (specs_[i].name == name) return i;
+    throw std::out_of_range("unknown limit " + std::string(name));
+  }
+  std::array<LimitSpec, K> specs_;
+  std::array<double, K> values_{};
+};
+
+}  // namespace bowc
+
+namespace bowc {
+
+// The RK4 amplification of a first-order lag x' = (c - x) / tau over one step h with no
+// saturation: x1 = c + rho (x0 - c), rho = sum_{k<=4} (-h/tau)^k / k!.
+inline double rk4_lag_factor(double h_over_tau) {
+  const double r = -h_over_tau;
+  return 1.0 + r + r * r / 2.0 + r * r * r / 6.0 + r * r * r * r / 24.0;
+}
+
+// Pose recovery for models whose heading rate does not depend on the heading, and whose
+// dynamics are invariant under translation: given the earlier state's velocity part (already
+// in `s0`, pose ignored) and the control, finds the earlier pose so that step(s0, u) reaches
+// s1's pose exactly. Two steps: one to learn the heading increment, one at the true earlier
+// heading for the position increment.
+template <class StepFn>
+inline State recover_pose(const State& s1, State s0, int position_dim, int heading_index, StepFn&& step) {
+  for (int i = 0; i < position_dim; ++i) s0[i] = 0.0;
+  s0[heading_index] = 0.0;
+  const double dheading = step(s0)[heading_index];
+  s0[heading_index] = s1[heading_index] - dheading;
+  const State t = step(s0);
+  for (int i = 0; i < position_dim; ++i) s0[i] = s1[i] - t[i];
+  return s0;
+}
+
+}  // namespace bowc

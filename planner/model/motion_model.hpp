@@ -1,0 +1,108 @@
+#pragma once
+// A motion model, after OMPL's split of state space / control space / propagator, folded
+// into one small interface because our three robots share everything but their ODE:
+//
+//   step(s, u)        one classical RK4 step of dt = 0.1 s under a zero-order-hold control,
+//                     with exactly the saturation laws of spec/MODELS.md;
+//   step_back(s1, u)  the state s0 with step(s0, u) == s1 (Newton on the RK4 map), so that
+//                     backward trees, replayed forward, reproduce themselves;
+//   limits            the named, overridable limits of MODELS.md.
+//
+// A new model is one new file (a subclass plus a line in model_registry.cpp).
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "util/types.hpp"
+
+namespace bowc {
+
+inline constexpr double kDt = 0.1;  // the control period of MODELS.md; fixed by the spec
+
+// One named, overridable limit ("v_max", "wheelbase", ...).
+struct LimitSpec {
+  std::string name;
+  double default_value;
+  std::string unit;
+  std::string description;
+};
+
+// The outcome of inverting one RK4 step.
+struct StepBackResult {
+  State state;
+  double residual;  // max-norm of step(state, u) - target
+};
+
+class MotionModel {
+ public:
+  virtual ~MotionModel() = default;
+
+  virtual std::string_view name() const = 0;
+  virtual int state_dim() const = 0;
+  virtual int control_dim() const = 0;
+  virtual int position_dim() const = 0;   // 2 or 3: states[0..position_dim) is the position
+  virtual int heading_index() const = 0;  // the yaw component (compared modulo 2 pi)
+  virtual std::span<const int> velocity_indices() const = 0;  // zero at rest
+  virtual std::span<const std::string> state_names() const = 0;
+  virtual std::span<const std::string> control_names() const = 0;
+  virtual std::span<const LimitSpec> limit_specs() const = 0;
+
+  // The value of a limit after overrides.
+  virtual double limit(std::string_view name) const = 0;
+
+  virtual State step(const State& s, const Control& u) const = 0;
+
+  // Inverts step() by Newton's method from the guess s1 - dt f(s1, u). Returns nullopt when
+  // it does not converge to tol (e.g. where a saturation switches inside the step).
+  std::optional<StepBackResult> step_back(const State& s1, const Control& u,
+                                          double tol = 1e-12) const;
+
+  // One step back in time, steered: returns (s0, u) with step(s0, u) == s1 to ~1e-15, u
+  // within bounds, s0 within limits. `command` is a point of the control set. For models whose
+  // control is a velocity command tracked through a first-order lag (unicycle, quadrotor),
+  // holding the command while integrating backwards diverges (the lag is stable forwards, so
+  // unstable backwards); those models instead move the earlier state's velocity toward
+  // `command` at a rate that keeps every RK4 stage out of saturation, and solve the control
+  // that produces the later velocity in closed form. The default holds u = command and uses
+  // step_back(). Returns nullopt when no admissible step exists.
+  struct ReverseStep {
+    State state;
+    Control control;
+  };
+  virtual std::optional<ReverseStep> reverse_step(const State& s1, const Control& command) const;
+
+  // The admissible control that best holds s's velocities steady (a seed for bridge solving).
+  virtual Control hold_control(const State& s) const = 0;
+
+  // Control bounds: a box, plus any coupling the box cannot express (the quadrotor's
+  // horizontal speed disc) checked by control_within_bounds.
+  virtual Control control_lower() const = 0;
+  virtual Control control_upper() const = 0;
+  virtual bool control_within_bounds(const Control& u, double tol = 1e-9) const;
+  // Maps z in [0,1]^m onto the admissible control set (BOW samples in the unit cube).
+  virtual Control control_from_unit(const Control& z) const;
+  // Inverse of control_from_unit.
+  virtual Control unit_from_control(const Control& u) const;
+
+  // The velocity/steering components within the limits of MODELS.md, to tol. Returns the
+  // name of the first violated limit, or empty.
+  virtual std::string state_limit_violation(const State& s, double tol = 1e-9) const = 0;
+
+  // The state at rest at a pose: [x, y, theta] in 2-D, [x, y, z, yaw] for the quadrotor.
+  State rest_state(std::span<const double> pose) const;
+  int pose_dim() const { return position_dim() + 1; }
+
+  Vec3 position(const State& s) const {
+    return position_dim() == 3 ? Vec3(s[0], s[1], s[2]) : Vec3(s[0], s[1], 0.0);
+  }
+  double heading(const State& s) const { return s[heading_index()]; }
+
+  // Limits as a JSON object {name: value}.
+  nlohmann::json limits_json() const;
+};
+
+}  // namespace bowc

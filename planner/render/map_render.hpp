@@ -1,0 +1,30 @@
+#pragma once
+// Pictures of worlds and plans: the map (3-D worlds as a top view, obstacles shaded by
+// height), start with heading, goal region, the robot's size, and a trajectory coloured by
+// speed. Used by `bowconnect render` and by maps/README.md's pictures.
+#include <optional>
+#include <vector>
+
+#include "render/image.hpp"
+#include "world/world.hpp"
+
+namespace bowc {
+
+struct RenderScene {
+  std::optional<Vec3> start;
+  double start_heading = 0.0;
+  std::optional<Vec3> goal;
+  double goal_radius = 0.0;
+  double robot_radius = 0.0;
+  std::vector<Vec3> path;        // trajectory positions
+  std::vector<double> speeds;    // one per path point, for the colour
+  double max_speed = 1.0;
+};
+
+struct RenderOptions {
+  int max_pixels = 1000;  // the longer side of the picture
+};
+
+Image render_world(const World& world, const RenderScene& scene, const RenderOptions& options = {});
+
+}  // namespace bowc

@@ -1,0 +1,62 @@
+#pragma once
+// BOW, the local planner: constrained Bayesian optimisation over the control cube [0,1]^m
+// for one window.
+//
+//   1. initial_samples random controls are rolled out (rollout.hpp);
+//   2. a reward GP learns progress toward the local target at the rollout's closest point
+//      (normalised by the window's reach), and a constraint GP learns the window's minimum
+//      clearance margin (a signed distance, capped), which says far more than a 0/1 label;
+//   3. bo_samples more controls are chosen by maximising constrained EI (acquisition.hpp)
+//      over acquisition_candidates random points plus acquisition_refine local perturbations
+//      of the best (cheap: GP queries, not rollouts);
+//   4. the best collision-free rollout commits its first commit_s (or up to its closest
+//      point, if sooner) to the tree.
+// A candidate is feasible only if its whole window is collision-free, so what is committed
+// always has a free continuation of at least the horizon.
+#include <vector>
+
+#include "gp/acquisition.hpp"
+#include "gp/gaussian_process.hpp"
+#include "search/observer.hpp"
+#include "search/planner_params.hpp"
+#include "search/rollout.hpp"
+#include "util/rng.hpp"
+
+namespace bowc {
+
+struct WindowStats {
+  long windows = 0;
+  long gp_evaluations = 0;  // GP predictions (acquisition maximisation and grids)
+  RolloutCounters rollout;
+};
+
+struct WindowResult {
+  bool ok = false;
+  int chosen = -1;  // candidate index
+  int commit = 0;   // states to commit: rollout(chosen).states[1..commit]
+};
+
+class BowWindow {
+ public:
+  BowWindow(const Problem& problem, const BowParams& params, Direction direction, double radius);
+
+  WindowResult run(const State& from, const Vec3& target, Rng& rng, WindowStats& stats,
+                   PlanObserver* observer = nullptr, int worker = 0);
+  const Rollout& rollout(int i) const { return rollouts_[static_cast<std::size_t>(i)]; }
+
+ private:
+  Control maximise_acquisition(Rng& rng, const ConstrainedEi& acq, WindowStats& stats) const;
+  void fill_grid(WindowEvent& ev, const ConstrainedEi& acq, const Control& at, int size, WindowStats& stats) const;
+
+  const Problem& problem_;
+  BowParams params_;
+  Direction direction_;
+  double radius_;
+  int window_steps_, commit_steps_;
+  int m_;
+  GaussianProcess reward_gp_, constraint_gp_;
+  std::vector<Rollout> rollouts_;  // one per candidate, allocated once
+  std::vector<Control> zs_;
+};
+
+}  // namespace bowc

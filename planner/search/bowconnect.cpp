@@ -1,0 +1,334 @@
+#include "search/bowconnect.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <mutex>
+#include <numbers>
+#include <optional>
+#include <thread>
+
+#include "search/bow_window.hpp"
+#include "search/bridge_solver.hpp"
+#include "search/motion_tree.hpp"
+#include "search/planner_params.hpp"
+#include "search/solution.hpp"
+
+namespace bowc {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct PhaseTimes {
+  double sample_s = 0, window_s = 0, connect_s = 0;
+};
+
+struct Worker {
+  int id;
+  Direction dir;
+  MotionTree tree;
+  BowWindow window;
+  Rng rng;
+  WindowStats stats;
+  BridgeCounters bridges;
+  long connection_attempts = 0;
+  long gate_rejections = 0;
+  long failed_windows = 0;
+  PhaseTimes times;
+
+  Worker(int i, Direction d, const Problem& p, const BowParams& bp, double radius, double cell, Rng r)
+      : id(i), dir(d), tree(d, cell, p.world->dimension()), window(p, bp, d, radius), rng(r) {}
+};
+
+// Everything the workers share.
+struct Search {
+  Search(const Problem& p, const BowParams& bp, const PlanRequest& r)
+      : problem(p), params(bp), request(r), radius(p.robot_radius + bp.safety_margin), t0(Clock::now()) {}
+  const Problem& problem;
+  const BowParams& params;
+  const PlanRequest& request;
+  double radius;          // robot radius plus the growth safety margin
+  double connect_radius = 0.0;
+  std::vector<std::unique_ptr<Worker>> workers;
+  std::atomic<bool> stop{false};
+  std::mutex solution_mutex;
+  std::optional<Trajectory> solution;
+  std::string solution_kind;
+  Clock::time_point t0;
+  double first_solution_time = 0.0;
+  std::string last_reject;
+
+  bool should_stop() const {
+    return stop.load(std::memory_order_relaxed) ||
+           (request.cancel && request.cancel->load(std::memory_order_relaxed)) ||
+           seconds_since(t0) >= request.time_limit_s;
+  }
+
+  void offer(Trajectory t, const std::string& kind) {
+    std::lock_guard lock(solution_mutex);
+    if (solution) return;
+    first_solution_time = seconds_since(t0);
+    solution = std::move(t);
+    solution_kind = kind;
+    stop = true;
+    if (request.observer) {
+      std::vector<Vec3> pts;
+      for (const auto& s : solution->states) pts.push_back(problem.model->position(s));
+      request.observer->on_solution(pts);
+    }
+  }
+};
+
+double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
+
+// A state at rest in the goal region with a random heading, collision-free (the backward
+// trees' roots). Positions are drawn uniformly in the disc/ball.
+std::optional<State> sample_goal_state(const Problem& p, Rng& rng, double radius) {
+  const int d = p.world->dimension();
+  for (int tries = 0; tries < 200; ++tries) {
+    Vec3 q = p.goal;
+    Vec3 off;
+    do {
+      off = Vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), d == 3 ? rng.uniform(-1, 1) : 0.0);
+    } while (off.squaredNorm() > 1.0);
+    q += off * p.goal_radius * 0.9;
+    if (!p.world->motion_free(q, q, radius)) continue;
+    std::vector<double> pose(q.data(), q.data() + d);
+    pose.push_back(rng.uniform(-std::numbers::pi, std::numbers::pi));
+    return p.model->rest_state(pose);
+  }
+  return std::nullopt;
+}
+
+// The paper's kinematic gate, extended to velocities: cheap tests that reject pairs no
+// short bridge can join, before the BVP solver is tried.
+bool kinematic_gate(const MotionModel& m, const State& f, const State& b, double max_dist) {
+  const Vec3 pf = m.position(f), pb = m.position(b);
+  const double d = (pb - pf).norm();
+  if (d > max_dist) return false;
+  const int h = m.heading_index();
+  if (std::abs(wrap(b[h] - f[h])) > (m.position_dim() == 3 ? 1.2 : 0.9)) return false;
+  for (int i : m.velocity_indices())
+    if (std::abs(b[i] - f[i]) > 0.6) return false;
+  if (m.position_dim() == 2 && d > 0.05) {
+    // A car moves along its heading: the target must lie ahead of the forward state.
+    const double req = std::atan2(pb[1] - pf[1], pb[0] - pf[0]);
+    if (std::abs(wrap(req - f[h])) > 1.2) return false;
+  }
+  return true;
+}
+
+Vec3 sample_target(Search& s, Worker& w) {
+  const Problem& p = s.problem;
+  const double u = w.rng.uniform();
+  if (u < s.params.goal_bias) {
+    if (w.dir == Direction::Forward) return p.goal;
+    return p.model->position(p.start_state());
+  }
+  if (u < s.params.goal_bias + s.params.connect_bias) {
+    // Steer at a random node of a random opposite tree (reading its size is racy but only
+    // picks an index that exists: trees never shrink).
+    std::vector<Worker*> others;
+    for (auto& o : s.workers)
+      if (o->dir != w.dir) others.push_back(o.get());
+    if (!others.empty()) {
+      Worker* o = others[static_cast<std::size_t>(w.rng.below(static_cast<int>(others.size())))];
+      std::shared_lock lock(o->tree.mutex());
+      const int n = o->tree.size();
+      if (n > 0) return o->tree.position(w.rng.below(n));
+    }
+  }
+  const Aabb& b = p.world->bounds();
+  Vec3 q;
+  for (int i = 0; i < 3; ++i) q[i] = i < p.world->dimension() ? w.rng.uniform(b.min[i], b.max[i]) : 0.0;
+  return q;
+}
+
+// Tries to join the new nodes of worker w to the opposite trees.
+void try_connections(Search& s, Worker& w, int first_new, int last_new) {
+  const MotionModel& m = *s.problem.model;
+  BridgeOptions bo;
+  int attempts_left = 3;  // bridges are costly; a window's worth of states gets a few
+  for (int i = last_new; i >= first_new && attempts_left > 0 && !s.stop; --i) {
+    const State mine = w.tree.node(i).state;
+    const Vec3 pos = w.tree.position(i);
+    for (auto& optr : s.workers) {
+      Worker& o = *optr;
+      if (o.dir == w.dir) continue;
+      // Collect candidates under the other tree's read lock, then release it.
+      std::vector<std::pair<double, int>> cands;
+      {
+        std::shared_lock lock(o.tree.mutex());
+        o.tree.for_each_near(pos, 2, [&](int j) {
+          const State& theirs = o.tree.node(j).state;
+          const State& f = w.dir == Direction::Forward ? mine : theirs;
+          const State& b = w.dir == Direction::Forward ? theirs : mine;
+          if (kinematic_gate(m, f, b, s.connect_radius))
+            cands.emplace_back((o.tree.position(j) - pos).squaredNorm(), j);
+          else
+            ++w.gate_rejections;
+        });
+      }
+      std::sort(cands.begin(), cands.end());
+      for (std::size_t c = 0; c < cands.size() && c < 2 && attempts_left > 0; ++c) {
+        --attempts_left;
+        ++w.connection_attempts;
+        const int j = cands[c].second;
+        State theirs;
+        std::vector<Control> other_controls;
+        {
+          std::shared_lock lock(o.tree.mutex());
+          theirs = o.tree.node(j).state;
+          other_controls = o.tree.controls_along(j);
+        }
+        const bool fwd = w.dir == Direction::Forward;
+        const State& f = fwd ? mine : theirs;
+        const State& b = fwd ? theirs : mine;
+        auto bridge = solve_bridge_auto(m, f, b, bo, w.bridges);
+        ConnectionEvent ev{fwd ? w.id : o.id, fwd ? o.id : w.id, m.position(f), m.position(b), false, -1.0, {}};
+        if (bridge) {
+          ev.bridge_error = bridge->error;
+          for (const auto& st : bridge->states) ev.bridge.push_back(m.position(st));
+          bool free = true;
+          for (std::size_t k = 0; k + 1 < bridge->states.size() && free; ++k)
+            free = s.problem.world->motion_free(m.position(bridge->states[k]), m.position(bridge->states[k + 1]),
+                                                s.radius);
+          if (free) {
+            std::vector<Control> controls = fwd ? w.tree.controls_along(i) : other_controls;
+            controls.insert(controls.end(), bridge->controls.begin(), bridge->controls.end());
+            const std::vector<Control> back = fwd ? other_controls : w.tree.controls_along(i);
+            controls.insert(controls.end(), back.begin(), back.end());
+            std::string why;
+            if (auto t = assemble_solution(s.problem, std::move(controls), &why)) {
+              ev.accepted = true;
+              if (s.request.observer) s.request.observer->on_connection(ev);
+              s.offer(std::move(*t), "bridge");
+              return;
+            }
+            std::lock_guard lock(s.solution_mutex);
+            s.last_reject = why;
+          }
+        }
+        if (s.request.observer) s.request.observer->on_connection(ev);
+      }
+    }
+  }
+}
+
+// One iteration of worker w: sample, extend by one BOW window, look for the goal and for
+// connections.
+void iterate(Search& s, Worker& w) {
+  const MotionModel& m = *s.problem.model;
+  auto t = Clock::now();
+  const Vec3 target = sample_target(s, w);
+  const int near = w.tree.nearest(target);
+  w.times.sample_s += seconds_since(t);
+
+  t = Clock::now();
+  const WindowResult res = w.window.run(w.tree.node(near).state, target, w.rng, w.stats, s.request.observer, w.id);
+  w.times.window_s += seconds_since(t);
+  if (!res.ok || res.commit < 1) {
+    ++w.failed_windows;
+    return;
+  }
+  const Rollout& r = w.window.rollout(res.chosen);
+  int parent = near;
+  const int first_new = w.tree.size();
+  EdgeEvent edges{w.id, w.dir, near, {}};
+  for (int k = 1; k <= res.commit; ++k) {
+    const Vec3 p = m.position(r.states[static_cast<std::size_t>(k)]);
+    parent = w.tree.add(parent, r.states[static_cast<std::size_t>(k)], r.controls[static_cast<std::size_t>(k - 1)], p);
+    edges.positions.push_back(p);
+    if (w.dir == Direction::Forward && (p - s.problem.goal).norm() <= s.problem.goal_radius * (1 - 1e-9)) {
+      if (auto sol = assemble_solution(s.problem, w.tree.controls_along(parent))) {
+        if (s.request.observer) s.request.observer->on_edges(edges);
+        s.offer(std::move(*sol), "forward");
+        return;
+      }
+    }
+  }
+  if (s.request.observer) s.request.observer->on_edges(edges);
+  t = Clock::now();
+  try_connections(s, w, first_new, w.tree.size() - 1);
+  w.times.connect_s += seconds_since(t);
+}
+
+nlohmann::json worker_stats(const Worker& w) {
+  return {{"worker", w.id},
+          {"direction", to_string(w.dir)},
+          {"tree_size", w.tree.size()},
+          {"windows", w.stats.windows},
+          {"failed_windows", w.failed_windows},
+          {"rollouts", w.stats.rollout.rollouts},
+          {"rollout_steps", w.stats.rollout.steps},
+          {"gp_evaluations", w.stats.gp_evaluations},
+          {"collision_checks", w.stats.rollout.collision_checks},
+          {"connection_attempts", w.connection_attempts},
+          {"gate_rejections", w.gate_rejections},
+          {"bridges_solved", w.bridges.solved},
+          {"time_s", {{"sample", w.times.sample_s}, {"window", w.times.window_s}, {"connect", w.times.connect_s}}}};
+}
+
+}  // namespace
+
+PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
+  const Problem& p = *req.problem;
+  const BowParams params = parse_bow_params(req.params);
+  int n = params.workers > 0 ? params.workers : std::max(2, static_cast<int>(std::thread::hardware_concurrency()));
+  if (one_tree_) n = 1;
+
+  Search s(p, params, req);
+  s.connect_radius = params.connect_radius > 0 ? params.connect_radius : 2.0 * std::max(p.robot_radius, 0.15);
+  const double cell = std::max(p.robot_radius, 0.15);
+
+  const int n_forward = n == 1 ? 1 : (n + 1) / 2;
+  Rng root_rng = Rng::for_worker(req.seed, 1000);
+  const State start = p.start_state();
+  for (int i = 0; i < n; ++i) {
+    const Direction d = i < n_forward ? Direction::Forward : Direction::Backward;
+    auto w = std::make_unique<Worker>(i, d, p, params, s.radius, cell, Rng::for_worker(req.seed, i));
+    if (d == Direction::Forward) {
+      w->tree.add_root(start, p.model->position(start));
+    } else {
+      auto g = sample_goal_state(p, root_rng, s.radius);
+      if (!g) continue;  // no free rest state found near the goal: this worker sits out
+      w->tree.add_root(*g, p.model->position(*g));
+    }
+    s.workers.push_back(std::move(w));
+  }
+
+  if (params.deterministic || s.workers.size() == 1) {
+    while (!s.should_stop())
+      for (auto& w : s.workers) {
+        if (s.should_stop()) break;
+        iterate(s, *w);
+      }
+  } else {
+    std::vector<std::thread> threads;
+    for (auto& w : s.workers)
+      threads.emplace_back([&s, wp = w.get()] {
+        while (!s.should_stop()) iterate(s, *wp);
+      });
+    for (auto& t : threads) t.join();
+  }
+
+  PlanResult out;
+  out.stats["workers"] = nlohmann::json::array();
+  for (const auto& w : s.workers) out.stats["workers"].push_back(worker_stats(*w));
+  out.stats["deterministic"] = params.deterministic;
+  if (s.solution) {
+    out.solved = true;
+    out.trajectory = std::move(*s.solution);
+    out.first_solution_time_s = s.first_solution_time;
+    out.stats["solution"] = s.solution_kind;
+  } else {
+    const bool cancelled = req.cancel && req.cancel->load();
+    out.message = cancelled ? "cancelled" : "no solution within the time limit";
+    if (!s.last_reject.empty()) out.stats["last_rejected_bridge"] = s.last_reject;
+  }
+  return out;
+}
+
+}  // namespace bowc

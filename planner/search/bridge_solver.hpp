@@ -1,0 +1,44 @@
+#pragma once
+// The bridge between a forward and a backward tree: a real solution of the two-point
+// boundary value problem  x(0) = from,  x(T) = to  (every state component), found by
+// Levenberg-Marquardt shooting over a short piecewise-constant control sequence, with the
+// controls in the unit cube (projected onto it after each step) and a finite-difference
+// Jacobian. The result is the model's own integration of its controls: its end is checked,
+// not assumed.
+#include <optional>
+#include <vector>
+
+#include "model/motion_model.hpp"
+
+namespace bowc {
+
+struct BridgeOptions {
+  int blocks = 4;            // piecewise-constant control blocks
+  int max_iterations = 30;
+  double tolerance = 1e-7;   // max-norm of the end-state error (angles modulo 2 pi)
+};
+
+struct Bridge {
+  std::vector<Control> controls;  // one per 0.1 s step
+  std::vector<State> states;      // states[0] = from, states.back() ~= to
+  double error = 0.0;             // the achieved max-norm end error
+};
+
+struct BridgeCounters {
+  long attempts = 0;
+  long solved = 0;
+  long steps = 0;
+};
+
+// Solves with `steps` control steps; nullopt when it does not converge to tolerance.
+std::optional<Bridge> solve_bridge(const MotionModel& model, const State& from, const State& to, int steps,
+                                   const BridgeOptions& options, BridgeCounters& counters);
+
+// Tries a few durations around the one the states' speeds suggest.
+std::optional<Bridge> solve_bridge_auto(const MotionModel& model, const State& from, const State& to,
+                                        const BridgeOptions& options, BridgeCounters& counters);
+
+// The max-norm distance between two states, headings compared modulo 2 pi.
+double state_distance(const MotionModel& model, const State& a, const State& b);
+
+}  // namespace bowc

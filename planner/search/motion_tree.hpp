@@ -1,0 +1,84 @@
+#pragma once
+// A tree of states joined by single control steps, with a spatial hash on position.
+//
+// Forward tree:  node = step(parent, control)   (the root is the start state)
+// Backward tree: parent = step(node, control)   (the root is at rest in the goal region)
+// so in both, following parents walks toward the root and the controls read in that order
+// (backward) or reversed (forward) are a forward-time control sequence.
+//
+// The hash (one cell per robot radius, as in the paper) answers "which nodes are near this
+// position" for connection queries in O(1); nearest() for tree growth scans a compact
+// position array, which at the tree sizes BOW reaches beats a tree index (measured in
+// bench/search_bench.cpp). Other workers read a tree while its owner grows it: the owner
+// takes the lock exclusively only to append.
+#include <cstdint>
+#include <shared_mutex>
+#include <unordered_map>
+#include <vector>
+
+#include "search/direction.hpp"
+#include "util/types.hpp"
+
+namespace bowc {
+
+struct TreeNode {
+  State state;
+  Control control;  // see the header comment; empty for the root
+  int parent = -1;
+  int depth = 0;    // steps from the root
+};
+
+class MotionTree {
+ public:
+  MotionTree(Direction direction, double cell_size, int dimension);
+
+  Direction direction() const { return direction_; }
+  int add_root(const State& s, const Vec3& position);
+  int add(int parent, const State& s, const Control& u, const Vec3& position);
+
+  int size() const { return static_cast<int>(nodes_.size()); }
+  const TreeNode& node(int i) const { return nodes_[static_cast<std::size_t>(i)]; }
+  const Vec3& position(int i) const { return positions_[static_cast<std::size_t>(i)]; }
+
+  // The node whose position is nearest p (Euclidean). -1 for an empty tree.
+  int nearest(const Vec3& p) const;
+  // Calls f(index) for every node in the cells within `cells` of p's cell (3x3 or 3x3x3 for 1).
+  template <class F>
+  void for_each_near(const Vec3& p, int cells, F&& f) const;
+
+  // Forward-time controls from the root to node i (forward tree), or from node i to the
+  // root (backward tree).
+  std::vector<Control> controls_along(int i) const;
+  // The states in the same order (the root last for a backward tree).
+  std::vector<State> states_along(int i) const;
+
+  std::shared_mutex& mutex() const { return mutex_; }
+
+ private:
+  std::uint64_t key(int cx, int cy, int cz) const;
+  void cell_of(const Vec3& p, int& cx, int& cy, int& cz) const;
+
+  Direction direction_;
+  double inv_cell_;
+  int dimension_;
+  std::vector<TreeNode> nodes_;
+  std::vector<Vec3> positions_;
+  std::unordered_map<std::uint64_t, std::vector<int>> hash_;
+  mutable std::shared_mutex mutex_;
+};
+
+template <class F>
+void MotionTree::for_each_near(const Vec3& p, int cells, F&& f) const {
+  int cx, cy, cz;
+  cell_of(p, cx, cy, cz);
+  const int zr = dimension_ == 3 ? cells : 0;
+  for (int dz = -zr; dz <= zr; ++dz)
+    for (int dy = -cells; dy <= cells; ++dy)
+      for (int dx = -cells; dx <= cells; ++dx) {
+        auto it = hash_.find(key(cx + dx, cy + dy, cz + dz));
+        if (it == hash_.end()) continue;
+        for (int i : it->second) f(i);
+      }
+}
+
+}  // namespace bowc

@@ -1,0 +1,81 @@
+#include "search/planner_params.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "io/json_fields.hpp"
+#include "util/input_error.hpp"
+
+namespace bowc {
+
+const std::vector<ParamSpec>& bow_param_specs() {
+  static const std::vector<ParamSpec> specs = {
+      {"window_s", "number", 3.0, 0.3, 10.0, "BOW horizon: how long each candidate control is held (s)"},
+      {"commit_s", "number", 1.0, 0.1, 5.0, "how much of the best rollout joins the tree per window (s)"},
+      {"initial_samples", "integer", 5, 1, 32, "random controls per window before the GP steers"},
+      {"bo_samples", "integer", 3, 0, 32, "acquisition-chosen controls per window"},
+      {"acquisition_candidates", "integer", 150, 8, 5000, "random points the acquisition is maximised over"},
+      {"acquisition_refine", "integer", 24, 0, 1000, "local perturbations of the best acquisition point"},
+      {"length_scale", "number", 0.35, 0.02, 5.0, "SE kernel length-scale in the unit control cube"},
+      {"clearance_cap", "number", 0.5, 0.05, 5.0, "the constraint GP learns min(clearance margin, cap) (m)"},
+      {"safety_margin", "number", 0.002, 0.0, 0.5, "extra radius while growing trees (m)"},
+      {"goal_bias", "number", 0.15, 0.0, 1.0, "probability of steering at the goal (backward trees: the start)"},
+      {"connect_bias", "number", 0.25, 0.0, 1.0, "probability of steering at another tree's node"},
+      {"workers", "integer", 0, 0, 64, "worker trees; 0 = the hardware threads (at least 2); 1 = one forward tree"},
+      {"deterministic", "boolean", 0, 0, 1, "interleave the workers on one thread so that a seed fixes the result"},
+      {"connect_radius", "number", 0.0, 0.0, 10.0, "how near two trees' states must be to try a bridge (m); 0 = auto"},
+  };
+  return specs;
+}
+
+namespace {
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+}  // namespace
+
+BowParams parse_bow_params(const nlohmann::json& params, const std::string& field) {
+  BowParams p;
+  if (params.is_null()) return p;
+  if (!params.is_object()) throw InputError(field, field + " must be an object (got " + describe(params) + ")");
+  for (const auto& spec : bow_param_specs()) {
+    if (!params.contains(spec.name)) continue;
+    const auto& v = params[spec.name];
+    const std::string f = field + "." + spec.name;
+    double x = 0.0;
+    if (spec.type == "boolean") {
+      if (!v.is_boolean()) throw InputError(f, f + " must be true or false (got " + describe(v) + ")");
+      x = v.get<bool>() ? 1.0 : 0.0;
+    } else {
+      x = require_finite(v, f);
+      if (spec.type == "integer" && x != std::floor(x))
+        throw InputError(f, f + " must be an integer (got " + describe(v) + ")");
+      if (x < spec.min || x > spec.max)
+        throw InputError(f, f + " must be between " + num(spec.min) + " and " + num(spec.max) + " (got " + describe(v) + ")");
+    }
+    const std::string& n = spec.name;
+    if (n == "window_s") p.window_s = x;
+    else if (n == "commit_s") p.commit_s = x;
+    else if (n == "initial_samples") p.initial_samples = static_cast<int>(x);
+    else if (n == "bo_samples") p.bo_samples = static_cast<int>(x);
+    else if (n == "acquisition_candidates") p.acquisition_candidates = static_cast<int>(x);
+    else if (n == "acquisition_refine") p.acquisition_refine = static_cast<int>(x);
+    else if (n == "length_scale") p.length_scale = x;
+    else if (n == "clearance_cap") p.clearance_cap = x;
+    else if (n == "safety_margin") p.safety_margin = x;
+    else if (n == "goal_bias") p.goal_bias = x;
+    else if (n == "connect_bias") p.connect_bias = x;
+    else if (n == "workers") p.workers = static_cast<int>(x);
+    else if (n == "deterministic") p.deterministic = x != 0.0;
+    else if (n == "connect_radius") p.connect_radius = x;
+  }
+  if (p.commit_s > p.window_s)
+    throw InputError(field + ".commit_s", field + ".commit_s must not exceed " + field + ".window_s");
+  if (p.initial_samples + p.bo_samples > 48)
+    throw InputError(field + ".bo_samples", "initial_samples + bo_samples must be at most 48 (the GP's capacity)");
+  return p;
+}
+
+}  // namespace bowc

@@ -1,0 +1,43 @@
+#pragma once
+// Every tunable of BOW and BOWConnect, with its default, range and meaning, in one table
+// that also drives validation, `GET /api/planners` and the docs. Defaults were chosen by
+// measurement (bench/, see README); each is documented where it is used.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace bowc {
+
+struct ParamSpec {
+  std::string name;
+  std::string type;  // "number", "integer", "boolean"
+  double default_value;
+  double min, max;
+  std::string description;
+};
+
+struct BowParams {
+  double window_s = 3.0;          // BOW horizon T: each candidate control is held this long
+  double commit_s = 1.0;          // the first part of the best rollout that joins the tree
+  int initial_samples = 5;        // random controls per window before the GP steers
+  int bo_samples = 3;             // acquisition-chosen controls per window
+  int acquisition_candidates = 150;  // random points the acquisition is maximised over
+  int acquisition_refine = 24;    // local perturbations of the best of them
+  double length_scale = 0.35;     // SE kernel length-scale in the unit control cube
+  double clearance_cap = 0.5;     // the constraint GP learns min(margin, cap) / cap
+  double safety_margin = 0.002;   // added to the robot radius while growing trees (m)
+  double goal_bias = 0.15;        // probability of steering at the goal (start, backwards)
+  double connect_bias = 0.25;     // probability of steering at another tree's node
+  int workers = 0;                // 0: the hardware threads, at least 2
+  bool deterministic = false;     // interleave the workers on one thread: same seed, same result
+  double connect_radius = 0.0;    // 0: two hash cells (cells are one robot radius)
+};
+
+const std::vector<ParamSpec>& bow_param_specs();
+
+// Reads params (unknown keys are ignored: FORMATS.md lets a planner skip others' keys);
+// a known key of the wrong type or out of range is an InputError naming params.<key>.
+BowParams parse_bow_params(const nlohmann::json& params, const std::string& field = "params");
+
+}  // namespace bowc

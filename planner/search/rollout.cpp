@@ -1,0 +1,52 @@
+#include "search/rollout.hpp"
+
+namespace bowc {
+
+void roll_out(const Problem& problem, Direction dir, const State& from, const Control& command, int steps,
+              double radius, const Vec3& target, Rollout& out, RolloutCounters& counters) {
+  const MotionModel& m = *problem.model;
+  const World& w = *problem.world;
+  ++counters.rollouts;
+  out.steps = 0;
+  out.collided = false;
+  out.states[0] = from;
+  Vec3 prev = m.position(from);
+  double prev_margin = w.clearance(prev) - radius;
+  out.min_margin = prev_margin;
+  out.cut = 0;
+  out.cut_distance = (prev - target).norm();
+  for (int k = 0; k < steps; ++k) {
+    if (dir == Direction::Forward) {
+      out.controls[k] = command;
+      out.states[k + 1] = m.step(out.states[k], command);
+    } else {
+      auto r = m.reverse_step(out.states[k], command);
+      if (!r) break;  // no admissible earlier state: the window simply ends here
+      out.states[k + 1] = r->state;
+      out.controls[k] = r->control;
+    }
+    ++counters.steps;
+    const Vec3 p = m.position(out.states[k + 1]);
+    const double margin = w.clearance(p) - radius;
+    ++counters.collision_checks;
+    // The clearance at the previous state bounds the whole segment when it exceeds its
+    // length (1-Lipschitz); only otherwise is the swept check needed.
+    const bool free = margin >= 0.0 && (prev_margin >= (p - prev).norm() || w.motion_free(prev, p, radius));
+    out.min_margin = std::min(out.min_margin, margin);
+    if (!free) {
+      out.collided = true;
+      out.min_margin = std::min(out.min_margin, -0.01);
+      break;
+    }
+    out.steps = k + 1;
+    const double d = (p - target).norm();
+    if (d < out.cut_distance) {
+      out.cut_distance = d;
+      out.cut = k + 1;
+    }
+    prev = p;
+    prev_margin = margin;
+  }
+}
+
+}  // namespace bowc

@@ -1,0 +1,36 @@
+#pragma once
+// One BOW candidate: a control held over the window (forward), or steered backwards in time
+// (MotionModel::reverse_step), integrated step by step with the collision checks the final
+// trajectory will face. Fixed capacity: evaluating a candidate never allocates.
+#include <array>
+
+#include "io/problem.hpp"
+#include "search/direction.hpp"
+
+namespace bowc {
+
+inline constexpr int kMaxWindowSteps = 100;  // window_s <= 10 s at dt = 0.1 s
+
+struct Rollout {
+  int steps = 0;                 // states beyond the origin
+  bool collided = false;         // the window hit an obstacle (or left the map)
+  int cut = 0;                   // index of the state closest to the target (0 = origin)
+  double cut_distance = 0.0;
+  double min_margin = 0.0;       // min over states of clearance - radius (m)
+  std::array<State, kMaxWindowSteps + 1> states;
+  // Forward: states[k+1] = step(states[k], controls[k]). Backward: states[k] = step(states[k+1],
+  // controls[k]) — states run back in time.
+  std::array<Control, kMaxWindowSteps> controls;
+};
+
+struct RolloutCounters {
+  long rollouts = 0;
+  long steps = 0;
+  long collision_checks = 0;
+};
+
+// Integrates `steps` steps from `from` under `command`, stopping at the first collision.
+void roll_out(const Problem& problem, Direction dir, const State& from, const Control& command, int steps,
+              double radius, const Vec3& target, Rollout& out, RolloutCounters& counters);
+
+}  // namespace bowc

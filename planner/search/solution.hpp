@@ -1,0 +1,18 @@
+#pragma once
+// Turning tree paths into answers: forward controls, an optional bridge and the backward
+// branch's controls become one control sequence, which is replayed from the exact start
+// (the replay *is* the trajectory), cut where it first enters the goal region, and checked.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "io/problem.hpp"
+#include "io/trajectory.hpp"
+
+namespace bowc {
+
+// nullopt (with `why` set) when the replay misses the goal or fails any check.
+std::optional<Trajectory> assemble_solution(const Problem& problem, std::vector<Control> controls,
+                                            std::string* why = nullptr);
+
+}  // namespace bowc

@@ -1,0 +1,222 @@
+#include "world/vector_map.hpp"
+
+#include <cmath>
+
+#include "util/input_error.hpp"
+#include "world/map_fields.hpp"
+#include "world/map_limits.hpp"
+#include "world/mesh_obstacle.hpp"
+#include "world/occupancy_geometry.hpp"
+#include "world/occupancy_map.hpp"
+#include "world/primitives.hpp"
+#include "world/sdf_builder.hpp"
+
+namespace bowc {
+namespace {
+
+using namespace map_fields;
+namespace fs = std::filesystem;
+
+// One ring of cells beyond the bounds, so the walls are in the grid and off-grid reads are
+// already deep in obstacle.
+constexpr int kPad = 1;
+
+std::string where(const fs::path& dir) {
+  return fs::absolute(dir).lexically_normal().string();
+}
+
+int read_dimension(const nlohmann::json& map, const std::string& prefix) {
+  auto it = map.find("dimension");
+  if (it == map.end()) return 2;
+  const std::string f = child(prefix, "dimension");
+  if (!it->is_number() || (it->get<double>() != 2.0 && it->get<double>() != 3.0))
+    throw InputError(f, f + " must be 2 or 3 (got " + show(*it) + ")");
+  return static_cast<int>(it->get<double>());
+}
+
+void check_ordered(const Vec3& lo, const Vec3& hi, int dim, const std::string& min_field,
+                   const std::string& max_field, bool strict) {
+  for (int a = 0; a < dim; ++a) {
+    if (strict ? hi[a] > lo[a] : hi[a] >= lo[a]) continue;
+    const std::string f = item(max_field, a);
+    throw InputError(f, f + " must be " + (strict ? "greater than " : "at least ") + item(min_field, a) +
+                            " (got " + show(hi[a]) + " and " + show(lo[a]) + ")");
+  }
+}
+
+std::unique_ptr<ExactGeometry> read_obstacle(const nlohmann::json& o, int dim, const fs::path& base_dir,
+                                             const std::string& f) {
+  if (!o.is_object()) throw InputError(f, f + " must be an object with a \"type\" (got " + show(o) + ")");
+  const std::string type = string_value(require(o, "type", child(f, "type")), child(f, "type"));
+  const char* expected = dim == 2 ? "rect, circle or polygon" : "box, sphere or mesh";
+  const bool planar = type == "rect" || type == "circle" || type == "polygon";
+  const bool solid = type == "box" || type == "sphere" || type == "mesh";
+  if ((dim == 2 && solid) || (dim == 3 && planar))
+    throw InputError(child(f, "type"), "obstacle type '" + type + "' in " + f + " needs a " +
+                                           (dim == 2 ? "3" : "2") + "-D map (this map's dimension is " +
+                                           std::to_string(dim) + "): expected " + expected);
+  if (!planar && !solid)
+    throw InputError(child(f, "type"), "unknown obstacle type '" + type + "' in " + f + ": expected " + expected);
+
+  if (type == "rect" || type == "box") {
+    const Vec3 lo = point(require(o, "min", child(f, "min")), child(f, "min"), dim);
+    const Vec3 hi = point(require(o, "max", child(f, "max")), child(f, "max"), dim);
+    check_ordered(lo, hi, dim, child(f, "min"), child(f, "max"), false);
+    return std::make_unique<BoxObstacle>(dim, lo, hi);
+  }
+  if (type == "circle" || type == "sphere") {
+    const Vec3 c = point(require(o, "center", child(f, "center")), child(f, "center"), dim);
+    const double r = positive_number(require(o, "radius", child(f, "radius")), child(f, "radius"));
+    return std::make_unique<BallObstacle>(dim, c, r);
+  }
+  if (type == "polygon") {
+    const std::string pf = child(f, "points");
+    const nlohmann::json& pts = require(o, "points", pf);
+    if (!pts.is_array() || pts.size() < 3)
+      throw InputError(pf, pf + " must be an array of at least 3 [x, y] points (got " + show(pts) + ")");
+    std::vector<Eigen::Vector2d> v;
+    for (std::size_t i = 0; i < pts.size(); ++i) v.push_back(point(pts[i], item(pf, i), 2).head<2>());
+    return std::make_unique<PolygonObstacle>(std::move(v));
+  }
+  // mesh
+  const std::string pf = child(f, "path");
+  const std::string rel = string_value(require(o, "path", pf), pf);
+  const fs::path path = base_dir / rel;
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec))
+    throw InputError(pf, pf + ": mesh file '" + rel + "' not found (looked in " + where(path.parent_path()) + ")");
+  return std::make_unique<MeshObstacle>(read_mesh(path, pf));
+}
+
+std::size_t cells_of(const int n[3]) { return static_cast<std::size_t>(n[0]) * n[1] * n[2]; }
+
+[[noreturn]] void too_many_cells(const std::string& field, const int n[3], int dim, double res) {
+  std::string shape = std::to_string(n[0]) + "x" + std::to_string(n[1]);
+  if (dim == 3) shape += "x" + std::to_string(n[2]);
+  throw InputError(field, "the map's SDF grid at " + show(res) + " m would have " + shape + " = " +
+                              std::to_string(cells_of(n)) + " cells, more than the limit of " +
+                              std::to_string(kMaxGridCells) + "; use a coarser " + field +
+                              " or smaller bounds");
+}
+
+// Cell counts for a grid over [lo, hi] plus the padding ring, computed in double so an
+// absurd resolution cannot overflow an int.
+bool layout_cells(const Vec3& lo, const Vec3& hi, int dim, double res, int n[3]) {
+  double total = 1.0;
+  for (int a = 0; a < 3; ++a) {
+    const double c = a < dim ? std::ceil((hi[a] - lo[a]) / res - 1e-9) + 2 * kPad : 1.0;
+    total *= c;
+    n[a] = c < 2e9 ? static_cast<int>(c) : 2'000'000'000;
+  }
+  return total <= static_cast<double>(kMaxGridCells);
+}
+
+}  // namespace
+
+double auto_sdf_resolution(int dim, const Vec3& size) {
+  const double target = static_cast<double>(dim == 2 ? kAutoGridCells2d : kAutoGridCells3d);
+  double volume = 1.0;
+  for (int a = 0; a < dim; ++a) volume *= size[a];
+  // 2.5 cm in the plane resolves the paper maps' narrowest gaps; 5 cm keeps 3-D grids small.
+  double res = std::max(dim == 2 ? 0.025 : 0.05, std::pow(volume / target, 1.0 / dim));
+  for (;;) {
+    double cells = 1.0;
+    for (int a = 0; a < dim; ++a) cells *= std::ceil(size[a] / res) + 2 * kPad;
+    if (cells <= target) return res;
+    res *= 1.02;
+  }
+}
+
+World load_vector_map(const nlohmann::json& map, const fs::path& base_dir, const std::string& prefix,
+                      const std::string& default_name) {
+  const std::string mf = prefix.empty() ? "map" : prefix;
+  if (!map.is_object())
+    throw InputError(mf, mf + " must be a vector map object or the name of a map file (got " + show(map) + ")");
+  const int dim = read_dimension(map, prefix);
+
+  const std::string bf = child(prefix, "bounds");
+  const nlohmann::json& bounds = require(map, "bounds", bf);
+  if (!bounds.is_object()) throw InputError(bf, bf + " must be an object {\"min\": [...], \"max\": [...]}");
+  const Vec3 lo = point(require(bounds, "min", child(bf, "min")), child(bf, "min"), dim);
+  const Vec3 hi = point(require(bounds, "max", child(bf, "max")), child(bf, "max"), dim);
+  check_ordered(lo, hi, dim, child(bf, "min"), child(bf, "max"), true);
+  for (int a = 0; a < dim; ++a)
+    if (hi[a] - lo[a] > 1e6)
+      throw InputError(bf, bf + " spans more than 1000 km along axis " + std::to_string(a) +
+                               ": check the units (metres)");
+
+  std::string name = default_name;
+  if (auto it = map.find("name"); it != map.end()) name = string_value(*it, child(prefix, "name"));
+
+  std::vector<std::unique_ptr<ExactGeometry>> sources;
+  sources.push_back(std::make_unique<BoundsWalls>(dim, lo, hi));
+  if (auto it = map.find("obstacles"); it != map.end()) {
+    const std::string of = child(prefix, "obstacles");
+    if (!it->is_array()) throw InputError(of, of + " must be an array (got " + show(*it) + ")");
+    for (std::size_t i = 0; i < it->size(); ++i)
+      sources.push_back(read_obstacle((*it)[i], dim, base_dir, item(of, i)));
+  }
+
+  SdfLayout L;
+  L.dimension = dim;
+  std::vector<double> occupancy_layer;
+  const OccupancyGeometry* occupancy = nullptr;
+  const std::string rf = child(prefix, "sdf_resolution");
+  const auto res_it = map.find("sdf_resolution");
+  if (auto it = map.find("occupancy"); it != map.end()) {
+    const std::string of = child(prefix, "occupancy");
+    if (dim != 2) throw InputError(of, of + " is only supported in 2-D maps");
+    if (res_it != map.end())
+      throw InputError(rf, rf + " cannot be combined with " + of +
+                               ": the grid follows the occupancy image's resolution");
+    const std::string rel = string_value(*it, of);
+    auto geom = std::make_unique<OccupancyGeometry>(load_occupancy_grid(base_dir / rel, of));
+    const OccupancyGrid& g = geom->grid();
+    // The grid shares the image's lattice, so the square EDT gives exact values at its centres.
+    L.resolution = g.resolution;
+    const double i0 = std::floor((lo.x() - g.origin.x()) / g.resolution) - kPad;
+    const double j0 = std::floor((lo.y() - g.origin.y()) / g.resolution) - kPad;
+    const double i1 = std::ceil((hi.x() - g.origin.x()) / g.resolution) + kPad;
+    const double j1 = std::ceil((hi.y() - g.origin.y()) / g.resolution) + kPad;
+    if ((i1 - i0) * (j1 - j0) > static_cast<double>(kMaxGridCells) ||
+        std::abs(i0) > 1e9 || std::abs(j0) > 1e9 || std::abs(i1) > 1e9 || std::abs(j1) > 1e9) {
+      const int n[3] = {static_cast<int>(std::min(i1 - i0, 2e9)), static_cast<int>(std::min(j1 - j0, 2e9)), 1};
+      too_many_cells(bf, n, 2, g.resolution);
+    }
+    L.n[0] = static_cast<int>(i1 - i0);
+    L.n[1] = static_cast<int>(j1 - j0);
+    L.origin = Vec3(g.origin.x() + i0 * g.resolution, g.origin.y() + j0 * g.resolution, 0.0);
+    occupancy_layer = occupancy_signed_distance(g, static_cast<int>(i0), static_cast<int>(j0), L.n[0], L.n[1]);
+    bool any_free = false;
+    for (int j = 0; j < L.n[1] && !any_free; ++j)
+      for (int i = 0; i < L.n[0] && !any_free; ++i) {
+        const double x = L.origin.x() + (i + 0.5) * g.resolution, y = L.origin.y() + (j + 0.5) * g.resolution;
+        any_free = occupancy_layer[static_cast<std::size_t>(j) * L.n[0] + i] > 0 && x > lo.x() &&
+                   x < hi.x() && y > lo.y() && y < hi.y();
+      }
+    if (!any_free)
+      throw InputError(of, of + ": no free cell of '" + rel + "' lies inside " + bf);
+    occupancy = geom.get();
+    sources.push_back(std::move(geom));
+  } else {
+    if (res_it != map.end()) {
+      L.resolution = positive_number(*res_it, rf);
+      if (!layout_cells(lo, hi, dim, L.resolution, L.n)) too_many_cells(rf, L.n, dim, L.resolution);
+    } else {
+      L.resolution = auto_sdf_resolution(dim, hi - lo);
+      layout_cells(lo, hi, dim, L.resolution, L.n);
+    }
+    L.origin = lo - Vec3::Constant(kPad * L.resolution);
+    if (dim == 2) L.origin.z() = 0.0;
+  }
+
+  std::vector<const ExactGeometry*> obstacles;
+  for (std::size_t s = 1; s < sources.size(); ++s)
+    if (sources[s].get() != occupancy) obstacles.push_back(sources[s].get());
+  const double band = std::max(dim == 2 ? 2.0 : 1.0, 4.0 * L.resolution);
+  auto sdf = build_sdf(L, *sources[0], obstacles, occupancy ? &occupancy_layer : nullptr, band);
+  Aabb extent{lo, hi};
+  return World(dim, extent, std::move(sources), std::move(sdf), name);
+}
+
+}  // namespace bowc

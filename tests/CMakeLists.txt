@@ -1,0 +1,16 @@
+# One GoogleTest binary for the whole suite (one link on a 2-core machine); test files
+# mirror the planner's layout: tests/model/unicycle_test.cpp tests planner/model/unicycle.*.
+file(GLOB_RECURSE BOWC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(bowc_tests ${BOWC_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp)
+target_include_directories(bowc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(bowc_tests PRIVATE bowc_planner GTest::gtest GTest::gtest_main)
+target_compile_definitions(bowc_tests PRIVATE
+  BOWC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  BOWC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+include(GoogleTest)
+gtest_discover_tests(bowc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# End-to-end checks through the CLI and the independent Python checker.
+add_test(NAME cli_end_to_end
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_end_to_end.sh $<TARGET_FILE:bowconnect> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 900)

@@ -1,0 +1,73 @@
+#!/usr/bin/env bash
+# The bowconnect CLI as a user meets it: check accepts every shipped and paper problem,
+# rejects each kind of bad input with exit 2 and a message naming what is wrong, and
+# render writes a PNG.
+set -uo pipefail
+bin="$1"; src="$2"
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+fails=0; passes=0
+ok() { passes=$((passes + 1)); }
+bad() { echo "FAIL: $*" >&2; fails=$((fails + 1)); }
+
+# expect_reject NAME FILE NEEDLE: exit code 2 and NEEDLE on stderr.
+expect_reject() {
+  local name="$1" file="$2" needle="$3"
+  "$bin" check "$file" >"$tmp/out" 2>"$tmp/err"; local rc=$?
+  if [ $rc -ne 2 ]; then bad "$name: exit $rc, expected 2"; return; fi
+  if ! grep -qF -- "$needle" "$tmp/err"; then bad "$name: stderr lacks '$needle': $(cat "$tmp/err")"; return; fi
+  ok
+}
+
+for p in "$src"/maps/*.problem.json "$src/maps/problems.json"; do
+  if "$bin" check "$p" >"$tmp/out" 2>"$tmp/err" && grep -q '"valid": true' "$tmp/out"; then ok
+  else bad "check $(basename "$p"): $(cat "$tmp/err")"; fi
+done
+paper="$src/../shared/paper-maps"
+if [ -f "$paper/problems.json" ]; then
+  for m in unicycle bicycle; do
+    if "$bin" check "$paper/problems.json" --model $m >"$tmp/out" 2>"$tmp/err"; then ok
+    else bad "paper problems with $m: $(cat "$tmp/err")"; fi
+  done
+else
+  echo "skipping paper problems: $paper is absent"
+fi
+
+cat >"$tmp/map.json" <<'J'
+{"dimension": 2, "bounds": {"min": [0, 0], "max": [10, 10]},
+ "obstacles": [{"type": "rect", "min": [4, 4], "max": [6, 6]}]}
+J
+mk() { # mk NAME START GOAL MODEL MAP
+  printf '{"map": %s, "model": "%s", "robot_radius": 0.3, "start": %s, "goal": %s, "goal_radius": 0.3}\n' \
+    "${5:-\"map.json\"}" "${4:-unicycle}" "$2" "$3" >"$tmp/$1.json"
+}
+mk good '[1, 1, 0]' '[9, 9]'
+if "$bin" check "$tmp/good.json" >/dev/null 2>&1; then ok; else bad "a valid problem was rejected"; fi
+printf '{"map": "map.json", "start": [1, 1,\n' >"$tmp/malformed.json"
+expect_reject "malformed JSON" "$tmp/malformed.json" "malformed JSON"
+mk nan '[1, 1, NaN]' '[9, 9]'
+expect_reject "NaN" "$tmp/nan.json" "start[2] must be a finite number"
+mk collide '[5, 5, 0]' '[9, 9]'
+expect_reject "start in collision" "$tmp/collide.json" "start is inside an obstacle (clearance"
+mk offmap '[1, 1, 0]' '[19, 9]'
+expect_reject "goal off the map" "$tmp/offmap.json" "goal is off the map"
+mk tank '[1, 1, 0]' '[9, 9]' tank
+expect_reject "unknown model" "$tmp/tank.json" "unknown model 'tank': expected unicycle, bicycle or quadrotor"
+printf 'image: missing.png\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n' >"$tmp/ros.yaml"
+mk noimage '[1, 1, 0]' '[2, 2]' unicycle '"ros.yaml"'
+expect_reject "missing image" "$tmp/noimage.json" "missing.png"
+expect_reject "missing file" "$tmp/does-not-exist.json" "no such file"
+
+# render: a problem, a bare map, a problem with a trajectory overlay.
+cat >"$tmp/traj.json" <<'J'
+{"solved": true, "model": "unicycle", "dt": 0.1,
+ "states": [[1, 1, 0, 0, 0], [1.5, 1.2, 0, 0.5, 0], [2, 1.5, 0, 1.0, 0]], "controls": [[1, 0], [1, 0]]}
+J
+for args in "$tmp/good.json" "$tmp/map.json" "$tmp/good.json --trajectory $tmp/traj.json" "$src/maps/quad-1.problem.json"; do
+  rm -f "$tmp/out.png"
+  # shellcheck disable=SC2086
+  if "$bin" render $args --out "$tmp/out.png" 2>"$tmp/err" && [ "$(head -c 4 "$tmp/out.png" | tail -c 3)" = "PNG" ]; then ok
+  else bad "render $args: $(cat "$tmp/err")"; fi
+done
+
+echo "$passes passed, $fails failed"
+[ $fails -eq 0 ]

@@ -1,0 +1,137 @@
+// BOW and BOWConnect on the shipped maps: every answer feasible (our checker), seeds
+// reproducible in deterministic mode, cancellation honoured, lone failing workers harmless.
+#include <atomic>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "metrics/feasibility.hpp"
+#include "search/planner.hpp"
+#include "support/problem_builder.hpp"
+#include "support/test_paths.hpp"
+
+namespace bowc {
+namespace {
+
+Problem load(const std::string& name, const std::string& model = "") {
+  ProblemOptions o;
+  if (!model.empty()) o.model = model;
+  return load_problems(test::maps_dir() / (name + ".problem.json"), o).problems.front();
+}
+
+PlanResult run(const Problem& p, const std::string& planner, std::uint64_t seed, nlohmann::json params = {},
+               double limit = 0) {
+  PlanRequest r;
+  r.problem = &p;
+  r.seed = seed;
+  r.time_limit_s = limit > 0 ? limit : p.time_limit_s;
+  r.params = params.is_null() ? nlohmann::json::object() : params;
+  return plan(planner, r);
+}
+
+TEST(BowConnect, SolvesOpenProblemsWithFeasibleTrajectories) {
+  const Problem p = test::make_problem({{"goal", {8, 3}}, {"time_limit_s", 10.0}});
+  for (const std::string planner : {"bowconnect", "bow"}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const PlanResult r = run(p, planner, seed);
+      ASSERT_TRUE(r.solved) << planner << " seed " << seed << ": " << r.message;
+      const auto rep = check_feasibility(p, r.trajectory);
+      EXPECT_TRUE(rep.ok) << (rep.reasons.empty() ? "" : rep.reasons.front());
+    }
+  }
+}
+
+TEST(BowConnect, EveryShippedMapOverSeveralSeeds) {
+  for (const auto& e : std::filesystem::directory_iterator(test::maps_dir())) {
+    const auto fname = e.path().filename().string();
+    if (fname.size() < 13 || fname.substr(fname.size() - 13) != ".problem.json") continue;
+    const auto loaded = load_problems(e.path(), {});
+    const Problem& base = loaded.problems.front();
+    const auto models = candidate_models(nlohmann::json::object(), base.world->dimension());
+    for (const auto& model : models) {
+      ProblemOptions o;
+      o.model = model;
+      const Problem p = load_problems(e.path(), o).problems.front();
+      int solved = 0;
+      for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+        const PlanResult r = run(p, "bowconnect", seed);
+        if (!r.solved) continue;
+        ++solved;
+        const auto rep = check_feasibility(p, r.trajectory);
+        EXPECT_TRUE(rep.ok) << fname << " " << model << ": " << (rep.reasons.empty() ? "" : rep.reasons.front());
+      }
+      EXPECT_EQ(solved, 3) << fname << " with " << model;
+      std::printf("[ maps ] %s %s: %d/3 solved\n", fname.c_str(), model.c_str(), solved);
+    }
+  }
+}
+
+TEST(BowConnect, DeterministicModeReproducesBitForBit) {
+  const Problem p = load("bugtrap");
+  const nlohmann::json params = {{"deterministic", true}, {"workers", 4}};
+  const PlanResult a = run(p, "bowconnect", 7, params, 30.0);
+  const PlanResult b = run(p, "bowconnect", 7, params, 30.0);
+  ASSERT_TRUE(a.solved) << a.message;
+  ASSERT_TRUE(b.solved);
+  ASSERT_EQ(a.trajectory.controls.size(), b.trajectory.controls.size());
+  for (std::size_t k = 0; k < a.trajectory.controls.size(); ++k)
+    ASSERT_EQ((a.trajectory.controls[k] - b.trajectory.controls[k]).cwiseAbs().maxCoeff(), 0.0) << k;
+  const PlanResult c = run(p, "bowconnect", 8, params, 30.0);
+  ASSERT_TRUE(c.solved);
+  bool same = c.trajectory.controls.size() == a.trajectory.controls.size();
+  for (std::size_t k = 0; same && k < a.trajectory.controls.size(); ++k)
+    same = (c.trajectory.controls[k] - a.trajectory.controls[k]).cwiseAbs().maxCoeff() == 0.0;
+  EXPECT_FALSE(same) << "a different seed should give a different plan";
+}
+
+TEST(BowConnect, CancellationStopsPromptly) {
+  // An unsolvable problem: the goal sits in a sealed box.
+  const Problem p = test::make_problem(
+      {{"map",
+        {{"obstacles",
+          {{{"type", "rect"}, {"min", {6, -2}}, {"max", {10, -1.6}}}, {{"type", "rect"}, {"min", {6, 1.6}}, {"max", {10, 2}}},
+           {{"type", "rect"}, {"min", {6, -2}}, {"max", {6.4, 2}}}, {{"type", "rect"}, {"min", {9.6, -2}}, {"max", {10, 2}}}}}}},
+       {"goal", {8, 0}},
+       {"time_limit_s", 600.0}});
+  std::atomic<bool> cancel{false};
+  PlanRequest r;
+  r.problem = &p;
+  r.time_limit_s = 600;
+  r.cancel = &cancel;
+  std::thread t([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    cancel = true;
+  });
+  const auto t0 = std::chrono::steady_clock::now();
+  const PlanResult res = plan("bowconnect", r);
+  const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  t.join();
+  EXPECT_FALSE(res.solved);
+  EXPECT_EQ(res.message, "cancelled");
+  EXPECT_LT(took, 5.0) << "cancellation is checked once per window";
+}
+
+TEST(BowConnect, AWorkerThatFindsNothingDoesNotStopTheOthers) {
+  // The goal region is a pocket where backward trees cannot move (walls a hair beyond the
+  // robot): backward workers fail every window, and the forward tree must still solve it.
+  const Problem p = test::make_problem(
+      {{"map", {{"obstacles", {{{"type", "rect"}, {"min", {4.6, -1}}, {"max", {6, -0.36}}},
+                               {{"type", "rect"}, {"min", {4.6, 0.36}}, {"max", {6, 1}}},
+                               {{"type", "rect"}, {"min", {5.36, -1}}, {"max", {6, 1}}}}}}},
+       {"goal", {5, 0}},
+       {"goal_radius", 0.3},
+       {"time_limit_s", 20.0}});
+  const PlanResult r = run(p, "bowconnect", 3, {{"workers", 4}, {"deterministic", true}}, 20.0);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(check_feasibility(p, r.trajectory).ok);
+}
+
+TEST(BowConnect, UnknownPlannerAndBadParamsAreInputErrors) {
+  const Problem p = test::make_problem({});
+  EXPECT_THROW(run(p, "rrt*", 1), InputError);
+  EXPECT_THROW(run(p, "bowconnect", 1, {{"workers", 1000}}), InputError);
+  EXPECT_THROW(run(p, "bowconnect", 1, {{"window_s", "long"}}), InputError);
+}
+
+}  // namespace
+}  // namespace bowc
