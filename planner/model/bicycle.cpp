@@ -63,6 +63,13 @@ std::optional<MotionModel::ReverseStep> Bicycle::reverse_step(const State& s1, c
   return ReverseStep{s0, u};
 }
 
+Control Bicycle::window_control(const State& s, const Control& z, bool backward) const {
+  const double v_t = v_max_ * z[0], d_t = delta_max_ * (2.0 * z[1] - 1.0);
+  const double sign = backward ? -1.0 : 1.0;  // backwards in time, approaching the target means the opposite rate
+  return Eigen::Vector2d(clamp(sign * (v_t - s[3]) / 0.5, -a_max_, a_max_),
+                         clamp(sign * (d_t - s[4]) / 0.3, -delta_rate_max_, delta_rate_max_));
+}
+
 Control Bicycle::hold_control(const State&) const { return Eigen::Vector2d(0.0, 0.0); }
 
 Control Bicycle::control_lower() const { return Eigen::Vector2d(-a_max_, -delta_rate_max_); }

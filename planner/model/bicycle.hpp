@@ -30,6 +30,10 @@ class Bicycle final : public MotionModel {
   State step(const State& s, const Control& u) const override;
   std::optional<ReverseStep> reverse_step(const State& s1, const Control& command) const override;
   Control hold_control(const State& s) const override;
+  // z = (target speed, target steering angle) in the unit square, tracked with time
+  // constants of 0.5 s and 0.3 s: a constant (a, delta_rate) held for a 3 s window only
+  // ramps into the speed and steering limits.
+  Control window_control(const State& s, const Control& z, bool backward) const override;
   Control control_lower() const override;
   Control control_upper() const override;
   std::string state_limit_violation(const State& s, double tol) const override;

@@ -75,6 +75,17 @@ class MotionModel {
   };
   virtual std::optional<ReverseStep> reverse_step(const State& s1, const Control& command) const;
 
+  // The control BOW applies at state s for the candidate z in [0,1]^m, in forward or reverse
+  // time (`backward`: the control handed to reverse_step). The default holds
+  // control_from_unit(z): for velocity-commanded models that already means "drive at this
+  // velocity". Models whose controls are rates override it with a tracking law, so that a
+  // candidate means a target rather than a ramp into the limits.
+  virtual Control window_control(const State& s, const Control& z, bool backward) const {
+    (void)s;
+    (void)backward;
+    return control_from_unit(z);
+  }
+
   // The admissible control that best holds s's velocities steady (a seed for bridge solving).
   virtual Control hold_control(const State& s) const = 0;
 

@@ -16,6 +16,7 @@ BowWindow::BowWindow(const Problem& problem, const BowParams& params, Direction 
       radius_(radius),
       window_steps_(std::clamp(static_cast<int>(std::lround(params.window_s / kDt)), 1, kMaxWindowSteps)),
       commit_steps_(std::clamp(static_cast<int>(std::lround(params.commit_s / kDt)), 1, kMaxWindowSteps)),
+      required_steps_(std::min(window_steps_, commit_steps_ + static_cast<int>(std::lround(params.lookahead_s / kDt)))),
       m_(problem.model->control_dim()),
       reward_gp_(kernel_for(problem.model->control_dim(), params.length_scale), 1e-6),
       constraint_gp_(kernel_for(problem.model->control_dim(), params.length_scale), 1e-6),
@@ -75,7 +76,7 @@ WindowResult BowWindow::run(const State& from, const Vec3& target, Rng& rng, Win
     }
     const Control u = model.control_from_unit(z);
     Rollout& r = rollouts_[static_cast<std::size_t>(i)];
-    roll_out(problem_, direction_, from, u, window_steps_, radius_, target, r, stats.rollout);
+    roll_out(problem_, direction_, from, z, window_steps_, required_steps_, radius_, target, r, stats.rollout);
     const double reward = (d0 - r.cut_distance) / reach;
     const double c = std::clamp(r.min_margin, -params_.clearance_cap, params_.clearance_cap) / params_.clearance_cap;
     const bool feasible = !r.collided && r.min_margin >= 0.0 && r.cut >= 1;

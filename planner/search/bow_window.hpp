@@ -11,8 +11,10 @@
 //      of the best (cheap: GP queries, not rollouts);
 //   4. the best collision-free rollout commits its first commit_s (or up to its closest
 //      point, if sooner) to the tree.
-// A candidate is feasible only if its whole window is collision-free, so what is committed
-// always has a free continuation of at least the horizon.
+// A candidate is feasible only if it is collision-free for commit_s + lookahead_s (capped
+// at the window), so what is committed always has a free continuation; requiring the whole
+// 3 s of a constant control to be free (the reference implementation) starves narrow
+// passages, where few constant controls survive that long.
 #include <vector>
 
 #include "gp/acquisition.hpp"
@@ -52,7 +54,7 @@ class BowWindow {
   BowParams params_;
   Direction direction_;
   double radius_;
-  int window_steps_, commit_steps_;
+  int window_steps_, commit_steps_, required_steps_;
   int m_;
   GaussianProcess reward_gp_, constraint_gp_;
   std::vector<Rollout> rollouts_;  // one per candidate, allocated once

@@ -83,8 +83,12 @@ struct Search {
 
 double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 
-// A state at rest in the goal region with a random heading, collision-free (the backward
-// trees' roots). Positions are drawn uniformly in the disc/ball.
+// A root for a backward tree: a collision-free state in the goal region with a random
+// heading. Not at rest: under the unicycle's and quadrotor's first-order velocity lag an
+// exact standstill is only approached asymptotically, so no motion ends at rest and a tree
+// rooted there could never grow. The root instead moves at a cruise velocity reached by a
+// short random manoeuvre (so it is within every limit), carried to the sampled position
+// (the dynamics are translation invariant). The goal leaves speed free.
 std::optional<State> sample_goal_state(const Problem& p, Rng& rng, double radius) {
   const int d = p.world->dimension();
   for (int tries = 0; tries < 200; ++tries) {
@@ -97,7 +101,14 @@ std::optional<State> sample_goal_state(const Problem& p, Rng& rng, double radius
     if (!p.world->motion_free(q, q, radius)) continue;
     std::vector<double> pose(q.data(), q.data() + d);
     pose.push_back(rng.uniform(-std::numbers::pi, std::numbers::pi));
-    return p.model->rest_state(pose);
+    State s = p.model->rest_state(pose);
+    Control z(p.model->control_dim());
+    z[0] = rng.uniform(0.5, 0.9);
+    for (int i = 1; i < z.size(); ++i) z[i] = rng.uniform(0.4, 0.6);
+    const Control u = p.model->control_from_unit(z);
+    for (int k = 0; k < 15; ++k) s = p.model->step(s, u);
+    for (int i = 0; i < d; ++i) s[i] = q[i];
+    return s;
   }
   return std::nullopt;
 }
@@ -223,7 +234,8 @@ void iterate(Search& s, Worker& w) {
   const MotionModel& m = *s.problem.model;
   auto t = Clock::now();
   const Vec3 target = sample_target(s, w);
-  const int near = w.tree.nearest(target);
+  int near = w.tree.nearest(target);
+  if (near < 0) near = 0;  // every node retired: keep trying from the root
   w.times.sample_s += seconds_since(t);
 
   t = Clock::now();
@@ -231,6 +243,7 @@ void iterate(Search& s, Worker& w) {
   w.times.window_s += seconds_since(t);
   if (!res.ok || res.commit < 1) {
     ++w.failed_windows;
+    w.tree.record_failure(near);
     return;
   }
   const Rollout& r = w.window.rollout(res.chosen);

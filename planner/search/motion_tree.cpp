@@ -8,7 +8,20 @@
 namespace bowc {
 
 MotionTree::MotionTree(Direction direction, double cell_size, int dimension)
-    : direction_(direction), inv_cell_(1.0 / cell_size), dimension_(dimension) {}
+    : direction_(direction),
+      inv_cell_(1.0 / cell_size),
+      dimension_(dimension),
+      coarse_cell_(std::max(1.0, 6.0 * cell_size)),
+      inv_coarse_(1.0 / coarse_cell_) {}
+
+void MotionTree::coarse_of(const Vec3& p, int c[3]) const {
+  for (int i = 0; i < 3; ++i) c[i] = i < dimension_ ? static_cast<int>(std::floor(p[i] * inv_coarse_)) : 0;
+}
+
+void MotionTree::record_failure(int i) {
+  auto& f = failures_[static_cast<std::size_t>(i)];
+  if (f < 255) ++f;
+}
 
 void MotionTree::cell_of(const Vec3& p, int& cx, int& cy, int& cz) const {
   cx = static_cast<int>(std::floor(p[0] * inv_cell_));
@@ -35,23 +48,59 @@ int MotionTree::add(int parent, const State& s, const Control& u, const Vec3& po
   n.depth = parent < 0 ? 0 : node(parent).depth + 1;
   int cx, cy, cz;
   cell_of(position, cx, cy, cz);
+  int c[3];
+  coarse_of(position, c);
   std::unique_lock lock(mutex_);
   nodes_.push_back(n);
   positions_.push_back(position);
+  failures_.push_back(0);
   hash_[key(cx, cy, cz)].push_back(idx);
+  coarse_[key(c[0], c[1], c[2])].push_back(idx);
+  for (int i = 0; i < 3; ++i) {
+    if (idx == 0 || c[i] < coarse_lo_[i]) coarse_lo_[i] = c[i];
+    if (idx == 0 || c[i] > coarse_hi_[i]) coarse_hi_[i] = c[i];
+  }
   return idx;
 }
 
 int MotionTree::nearest(const Vec3& p) const {
+  if (nodes_.empty()) return -1;
+  int c[3];
+  coarse_of(p, c);
+  // Rings (Chebyshev shells of coarse cells) around p's cell. A cell in ring r is at least
+  // (r - 1) cells from p, so once that exceeds the best distance nothing nearer remains;
+  // the occupied box bounds how far rings need to go at all.
+  int rmax = 0;
+  for (int i = 0; i < dimension_; ++i)
+    rmax = std::max({rmax, std::abs(coarse_lo_[i] - c[i]), std::abs(coarse_hi_[i] - c[i])});
   int best = -1;
   double bd = std::numeric_limits<double>::infinity();
-  const std::size_t n = positions_.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    const double d = (positions_[i] - p).squaredNorm();
-    if (d < bd) {
-      bd = d;
-      best = static_cast<int>(i);
+  auto scan = [&](int x, int y, int z) {
+    auto it = coarse_.find(key(x, y, z));
+    if (it == coarse_.end()) return;
+    for (int i : it->second) {
+      if (failures_[static_cast<std::size_t>(i)] >= kMaxFailures) continue;
+      const double d = (positions_[static_cast<std::size_t>(i)] - p).squaredNorm();
+      if (d < bd) {
+        bd = d;
+        best = i;
+      }
     }
+  };
+  const bool is3 = dimension_ == 3;
+  for (int r = 0; r <= rmax; ++r) {
+    if (best >= 0 && (r - 1) * coarse_cell_ > std::sqrt(bd)) break;
+    const int zr = is3 ? r : 0;
+    for (int dz = -zr; dz <= zr; ++dz)
+      for (int dy = -r; dy <= r; ++dy) {
+        const bool shell = std::abs(dz) == r || std::abs(dy) == r;
+        if (shell) {
+          for (int dx = -r; dx <= r; ++dx) scan(c[0] + dx, c[1] + dy, c[2] + dz);
+        } else {
+          scan(c[0] - r, c[1] + dy, c[2] + dz);
+          if (r > 0) scan(c[0] + r, c[1] + dy, c[2] + dz);
+        }
+      }
   }
   return best;
 }

@@ -6,11 +6,13 @@
 // so in both, following parents walks toward the root and the controls read in that order
 // (backward) or reversed (forward) are a forward-time control sequence.
 //
-// The hash (one cell per robot radius, as in the paper) answers "which nodes are near this
-// position" for connection queries in O(1); nearest() for tree growth scans a compact
-// position array, which at the tree sizes BOW reaches beats a tree index (measured in
-// bench/search_bench.cpp). Other workers read a tree while its owner grows it: the owner
-// takes the lock exclusively only to append.
+// Two hashes on position: fine cells of one robot radius (as in the paper) answer "which
+// nodes are near this position" for connection queries in O(1); coarse cells serve
+// nearest(), a ring search that stops once no unvisited ring can hold anything nearer, so
+// tree growth does not scan 100k-node trees linearly. Nodes whose windows keep failing
+// (pressed against a wall) are retired from nearest() so that samples stop picking them.
+// Other workers read a tree while its owner grows it: the owner takes the lock exclusively
+// only to append.
 #include <cstdint>
 #include <shared_mutex>
 #include <unordered_map>
@@ -40,8 +42,11 @@ class MotionTree {
   const TreeNode& node(int i) const { return nodes_[static_cast<std::size_t>(i)]; }
   const Vec3& position(int i) const { return positions_[static_cast<std::size_t>(i)]; }
 
-  // The node whose position is nearest p (Euclidean). -1 for an empty tree.
+  // The node whose position is nearest p (Euclidean), among those not retired. -1 if none.
   int nearest(const Vec3& p) const;
+  // Records a failed window from node i; after kMaxFailures it is no longer nearest().
+  void record_failure(int i);
+  static constexpr int kMaxFailures = 3;
   // Calls f(index) for every node in the cells within `cells` of p's cell (3x3 or 3x3x3 for 1).
   template <class F>
   void for_each_near(const Vec3& p, int cells, F&& f) const;
@@ -57,6 +62,7 @@ class MotionTree {
  private:
   std::uint64_t key(int cx, int cy, int cz) const;
   void cell_of(const Vec3& p, int& cx, int& cy, int& cz) const;
+  void coarse_of(const Vec3& p, int c[3]) const;
 
   Direction direction_;
   double inv_cell_;
@@ -64,6 +70,10 @@ class MotionTree {
   std::vector<TreeNode> nodes_;
   std::vector<Vec3> positions_;
   std::unordered_map<std::uint64_t, std::vector<int>> hash_;
+  double coarse_cell_, inv_coarse_;
+  std::unordered_map<std::uint64_t, std::vector<int>> coarse_;
+  int coarse_lo_[3] = {0, 0, 0}, coarse_hi_[3] = {-1, -1, -1};  // occupied coarse-cell box
+  std::vector<std::uint8_t> failures_;
   mutable std::shared_mutex mutex_;
 };
 

@@ -12,6 +12,7 @@ const std::vector<ParamSpec>& bow_param_specs() {
   static const std::vector<ParamSpec> specs = {
       {"window_s", "number", 3.0, 0.3, 10.0, "BOW horizon: how long each candidate control is held (s)"},
       {"commit_s", "number", 1.0, 0.1, 5.0, "how much of the best rollout joins the tree per window (s)"},
+      {"lookahead_s", "number", 1.0, 0.0, 10.0, "collision-free motion a candidate needs beyond the committed part (s)"},
       {"initial_samples", "integer", 5, 1, 32, "random controls per window before the GP steers"},
       {"bo_samples", "integer", 3, 0, 32, "acquisition-chosen controls per window"},
       {"acquisition_candidates", "integer", 150, 8, 5000, "random points the acquisition is maximised over"},
@@ -58,6 +59,7 @@ BowParams parse_bow_params(const nlohmann::json& params, const std::string& fiel
     const std::string& n = spec.name;
     if (n == "window_s") p.window_s = x;
     else if (n == "commit_s") p.commit_s = x;
+    else if (n == "lookahead_s") p.lookahead_s = x;
     else if (n == "initial_samples") p.initial_samples = static_cast<int>(x);
     else if (n == "bo_samples") p.bo_samples = static_cast<int>(x);
     else if (n == "acquisition_candidates") p.acquisition_candidates = static_cast<int>(x);

@@ -20,6 +20,7 @@ struct ParamSpec {
 struct BowParams {
   double window_s = 3.0;          // BOW horizon T: each candidate control is held this long
   double commit_s = 1.0;          // the first part of the best rollout that joins the tree
+  double lookahead_s = 1.0;       // free motion required beyond the committed part
   int initial_samples = 5;        // random controls per window before the GP steers
   int bo_samples = 3;             // acquisition-chosen controls per window
   int acquisition_candidates = 150;  // random points the acquisition is maximised over

@@ -2,8 +2,8 @@
 
 namespace bowc {
 
-void roll_out(const Problem& problem, Direction dir, const State& from, const Control& command, int steps,
-              double radius, const Vec3& target, Rollout& out, RolloutCounters& counters) {
+void roll_out(const Problem& problem, Direction dir, const State& from, const Control& z, int steps,
+              int required, double radius, const Vec3& target, Rollout& out, RolloutCounters& counters) {
   const MotionModel& m = *problem.model;
   const World& w = *problem.world;
   ++counters.rollouts;
@@ -17,10 +17,10 @@ void roll_out(const Problem& problem, Direction dir, const State& from, const Co
   out.cut_distance = (prev - target).norm();
   for (int k = 0; k < steps; ++k) {
     if (dir == Direction::Forward) {
-      out.controls[k] = command;
-      out.states[k + 1] = m.step(out.states[k], command);
+      out.controls[k] = m.window_control(out.states[k], z, false);
+      out.states[k + 1] = m.step(out.states[k], out.controls[k]);
     } else {
-      auto r = m.reverse_step(out.states[k], command);
+      auto r = m.reverse_step(out.states[k], m.window_control(out.states[k], z, true));
       if (!r) break;  // no admissible earlier state: the window simply ends here
       out.states[k + 1] = r->state;
       out.controls[k] = r->control;
@@ -32,10 +32,13 @@ void roll_out(const Problem& problem, Direction dir, const State& from, const Co
     // The clearance at the previous state bounds the whole segment when it exceeds its
     // length (1-Lipschitz); only otherwise is the swept check needed.
     const bool free = margin >= 0.0 && (prev_margin >= (p - prev).norm() || w.motion_free(prev, p, radius));
-    out.min_margin = std::min(out.min_margin, margin);
+    const bool within = k < required;
+    if (within) out.min_margin = std::min(out.min_margin, margin);
     if (!free) {
-      out.collided = true;
-      out.min_margin = std::min(out.min_margin, -0.01);
+      if (within) {
+        out.collided = true;
+        out.min_margin = std::min(out.min_margin, -0.01);
+      }
       break;
     }
     out.steps = k + 1;

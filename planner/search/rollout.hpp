@@ -13,10 +13,10 @@ inline constexpr int kMaxWindowSteps = 100;  // window_s <= 10 s at dt = 0.1 s
 
 struct Rollout {
   int steps = 0;                 // states beyond the origin
-  bool collided = false;         // the window hit an obstacle (or left the map)
+  bool collided = false;         // hit an obstacle (or left the map) within the required horizon
   int cut = 0;                   // index of the state closest to the target (0 = origin)
   double cut_distance = 0.0;
-  double min_margin = 0.0;       // min over states of clearance - radius (m)
+  double min_margin = 0.0;       // min over the required horizon of clearance - radius (m)
   std::array<State, kMaxWindowSteps + 1> states;
   // Forward: states[k+1] = step(states[k], controls[k]). Backward: states[k] = step(states[k+1],
   // controls[k]) — states run back in time.
@@ -29,8 +29,11 @@ struct RolloutCounters {
   long collision_checks = 0;
 };
 
-// Integrates `steps` steps from `from` under `command`, stopping at the first collision.
-void roll_out(const Problem& problem, Direction dir, const State& from, const Control& command, int steps,
-              double radius, const Vec3& target, Rollout& out, RolloutCounters& counters);
+// Integrates up to `steps` steps from `from` under candidate z (MotionModel::window_control), stopping at the first
+// collision. Only a collision within the first `required` steps makes the rollout
+// infeasible; later ones just end it (the part that could ever be committed is safe, with
+// room to spare).
+void roll_out(const Problem& problem, Direction dir, const State& from, const Control& z, int steps,
+              int required, double radius, const Vec3& target, Rollout& out, RolloutCounters& counters);
 
 }  // namespace bowc
