@@ -8,7 +8,8 @@
 namespace bowc {
 
 namespace {
-constexpr std::string_view kMarker = "\x01nonfinite:";
+// Printable (JSON strings may not hold control characters) and unlikely in real input.
+constexpr std::string_view kMarker = "__bowc_nonfinite_literal__:";
 
 bool is_ident(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
 
@@ -75,6 +76,11 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& source)
       what = what.substr(q + 2);
     throw InputError("", "malformed JSON in " + source + ": " + what + " (" +
                              line_col(text, e.byte == 0 ? 0 : e.byte - 1) + ")");
+  } catch (const nlohmann::json::out_of_range& e) {
+    // e.g. 1e999: a number too large for a double is unusable anywhere in a problem.
+    std::string what = e.what();
+    if (auto q = what.find("] "); q != std::string::npos) what = what.substr(q + 2);
+    throw InputError("", "malformed JSON in " + source + ": " + what + " (numbers must fit a double)");
   }
 }
 

@@ -51,6 +51,7 @@ struct Search {
   const PlanRequest& request;
   double radius;          // robot radius plus the growth safety margin
   double connect_radius = 0.0;
+  double cell = 0.15;     // the spatial hash's cell: one robot radius
   std::vector<std::unique_ptr<Worker>> workers;
   std::atomic<bool> stop{false};
   std::mutex solution_mutex;
@@ -114,21 +115,29 @@ std::optional<State> sample_goal_state(const Problem& p, Rng& rng, double radius
 }
 
 // The paper's kinematic gate, extended to velocities: cheap tests that reject pairs no
-// short bridge can join, before the BVP solver is tried.
-bool kinematic_gate(const MotionModel& m, const State& f, const State& b, double max_dist) {
+// short bridge can join. Returns a score (lower is easier to bridge), or a negative value
+// when the pair is rejected. For ground vehicles the target must lie ahead, and the lateral
+// offset and heading change must be small relative to the distance ahead: a car cannot
+// step sideways, and the bridge solver wastes its time on such pairs.
+double kinematic_gate(const MotionModel& m, const State& f, const State& b, double max_dist) {
   const Vec3 pf = m.position(f), pb = m.position(b);
   const double d = (pb - pf).norm();
-  if (d > max_dist) return false;
+  if (d > max_dist) return -1.0;
   const int h = m.heading_index();
-  if (std::abs(wrap(b[h] - f[h])) > (m.position_dim() == 3 ? 1.2 : 0.9)) return false;
-  for (int i : m.velocity_indices())
-    if (std::abs(b[i] - f[i]) > 0.6) return false;
-  if (m.position_dim() == 2 && d > 0.05) {
-    // A car moves along its heading: the target must lie ahead of the forward state.
-    const double req = std::atan2(pb[1] - pf[1], pb[0] - pf[0]);
-    if (std::abs(wrap(req - f[h])) > 1.2) return false;
-  }
-  return true;
+  const double dh = std::abs(wrap(b[h] - f[h]));
+  double dvel = 0.0;
+  for (int i : m.velocity_indices()) dvel = std::max(dvel, std::abs(b[i] - f[i]));
+  // Velocities (speed, yaw rate, steering angle) must nearly match already: the rate limits
+  // leave a 1-2 s bridge little room to change them and still meet the pose.
+  if (dvel > 0.3) return -1.0;
+  if (m.position_dim() == 3) return dh > 1.2 ? -1.0 : d + 0.5 * dh + dvel;
+  const double c = std::cos(f[h]), sn = std::sin(f[h]);
+  const double ahead = c * (pb[0] - pf[0]) + sn * (pb[1] - pf[1]);
+  const double side = -sn * (pb[0] - pf[0]) + c * (pb[1] - pf[1]);
+  if (ahead < 0.05) return -1.0;
+  const double lateral = std::abs(side) / ahead, turn = dh / ahead;
+  if (lateral > 0.6 || dh > 0.9) return -1.0;
+  return lateral + 0.5 * turn + dvel;
 }
 
 Vec3 sample_target(Search& s, Worker& w) {
@@ -162,6 +171,7 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
   const MotionModel& m = *s.problem.model;
   BridgeOptions bo;
   int attempts_left = 3;  // bridges are costly; a window's worth of states gets a few
+  const int cells = std::max(1, static_cast<int>(std::ceil(s.connect_radius / s.cell)));
   for (int i = last_new; i >= first_new && attempts_left > 0 && !s.stop; --i) {
     const State mine = w.tree.node(i).state;
     const Vec3 pos = w.tree.position(i);
@@ -172,12 +182,13 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
       std::vector<std::pair<double, int>> cands;
       {
         std::shared_lock lock(o.tree.mutex());
-        o.tree.for_each_near(pos, 2, [&](int j) {
+        o.tree.for_each_near(pos, cells, [&](int j) {
           const State& theirs = o.tree.node(j).state;
           const State& f = w.dir == Direction::Forward ? mine : theirs;
           const State& b = w.dir == Direction::Forward ? theirs : mine;
-          if (kinematic_gate(m, f, b, s.connect_radius))
-            cands.emplace_back((o.tree.position(j) - pos).squaredNorm(), j);
+          const double score = kinematic_gate(m, f, b, s.connect_radius);
+          if (score >= 0.0)
+            cands.emplace_back(score, j);
           else
             ++w.gate_rejections;
         });
@@ -293,8 +304,9 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   if (one_tree_) n = 1;
 
   Search s(p, params, req);
-  s.connect_radius = params.connect_radius > 0 ? params.connect_radius : 2.0 * std::max(p.robot_radius, 0.15);
   const double cell = std::max(p.robot_radius, 0.15);
+  s.cell = cell;
+  s.connect_radius = params.connect_radius > 0 ? params.connect_radius : std::max(1.0, 3.0 * cell);
 
   const int n_forward = n == 1 ? 1 : (n + 1) / 2;
   Rng root_rng = Rng::for_worker(req.seed, 1000);

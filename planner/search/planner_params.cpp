@@ -24,7 +24,7 @@ const std::vector<ParamSpec>& bow_param_specs() {
       {"connect_bias", "number", 0.25, 0.0, 1.0, "probability of steering at another tree's node"},
       {"workers", "integer", 0, 0, 64, "worker trees; 0 = the hardware threads (at least 2); 1 = one forward tree"},
       {"deterministic", "boolean", 0, 0, 1, "interleave the workers on one thread so that a seed fixes the result"},
-      {"connect_radius", "number", 0.0, 0.0, 10.0, "how near two trees' states must be to try a bridge (m); 0 = auto"},
+      {"connect_radius", "number", 0.0, 0.0, 10.0, "how near two trees' states must be to try a bridge (m); 0 = max(1 m, three robot radii)"},
   };
   return specs;
 }

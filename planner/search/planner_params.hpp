@@ -32,7 +32,7 @@ struct BowParams {
   double connect_bias = 0.25;     // probability of steering at another tree's node
   int workers = 0;                // 0: the hardware threads, at least 2
   bool deterministic = false;     // interleave the workers on one thread: same seed, same result
-  double connect_radius = 0.0;    // 0: two hash cells (cells are one robot radius)
+  double connect_radius = 0.0;    // 0: max(1 m, three robot radii)
 };
 
 const std::vector<ParamSpec>& bow_param_specs();

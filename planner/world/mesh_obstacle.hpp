@@ -6,8 +6,10 @@
 // rtcPointQuery walks the BVH with a shrinking sphere and calls back for the candidate
 // triangles (we compute the point-triangle distance ourselves, in double), and rtcIntersect1
 // with a filter that rejects every hit enumerates all crossings of the parity ray. Building
-// the SDF makes millions of such queries, which brute force could not afford. (FCL offers
-// mesh distance too, but only between shapes, not the point queries and ray parity we need.)
+// the SDF makes millions of such queries, which brute force could not afford.
+// Why not FCL: it could give the unsigned point-mesh distance (a zero-radius sphere against a
+// BVHModel), but through its GJK-based narrow phase with tolerances, and with no inside/outside
+// test; Embree's point query is the direct, exact-in-double tool, and it also casts the rays.
 #include <memory>
 #include <vector>
 

@@ -111,6 +111,60 @@ bool layout_cells(const Vec3& lo, const Vec3& hi, int dim, double res, int n[3])
   return total <= static_cast<double>(kMaxGridCells);
 }
 
+// A grid over the bounds plus the padding ring.
+SdfLayout layout_on_bounds(int dim, const Vec3& lo, const Vec3& hi, double res, const std::string& field) {
+  SdfLayout L;
+  L.dimension = dim;
+  L.resolution = res;
+  if (!layout_cells(lo, hi, dim, res, L.n)) too_many_cells(field, L.n, dim, res);
+  L.origin = lo - Vec3::Constant(kPad * res);
+  if (dim == 2) L.origin.z() = 0.0;
+  return L;
+}
+
+// A grid over the bounds plus padding, on the occupancy image's own lattice: then the square
+// EDT gives exact distances at its centres, which an unaligned grid could not have.
+SdfLayout layout_on_image(const OccupancyGrid& g, const Vec3& lo, const Vec3& hi, const std::string& field) {
+  const double res = g.resolution;
+  const double i0 = std::floor((lo.x() - g.origin.x()) / res) - kPad;
+  const double j0 = std::floor((lo.y() - g.origin.y()) / res) - kPad;
+  const double i1 = std::ceil((hi.x() - g.origin.x()) / res) + kPad;
+  const double j1 = std::ceil((hi.y() - g.origin.y()) / res) + kPad;
+  SdfLayout L;
+  L.dimension = 2;
+  L.resolution = res;
+  L.n[0] = static_cast<int>(std::min(i1 - i0, 2e9));
+  L.n[1] = static_cast<int>(std::min(j1 - j0, 2e9));
+  const bool far = std::abs(i0) > 1e9 || std::abs(j0) > 1e9;  // and then i0, j0 cannot be ints
+  if (far || (i1 - i0) * (j1 - j0) > static_cast<double>(kMaxGridCells)) too_many_cells(field, L.n, 2, res);
+  // The EDT runs over the union of this grid and the image (occupancy_signed_distance).
+  const double uw = std::max(i1, double(g.nx)) - std::min(i0, 0.0);
+  const double uh = std::max(j1, double(g.ny)) - std::min(j0, 0.0);
+  if (uw * uh > static_cast<double>(kMaxGridCells))
+    throw InputError(field, field + " and the occupancy image lie so far apart that together they span " +
+                                std::to_string(static_cast<long long>(uw * uh)) + " cells, more than the limit of " +
+                                std::to_string(kMaxGridCells) + "; check the image's origin and the bounds");
+  L.origin = Vec3(g.origin.x() + i0 * res, g.origin.y() + j0 * res, 0.0);
+  return L;
+}
+
+// The occupancy map's exact signed distance at the layout's centres; refuses a map whose
+// bounds hold no free cell of the image.
+std::vector<double> occupancy_layer_on(const OccupancyGrid& g, const SdfLayout& L, const Vec3& lo,
+                                       const Vec3& hi, const std::string& no_free_message,
+                                       const std::string& field) {
+  const int i0 = static_cast<int>(std::lround((L.origin.x() - g.origin.x()) / g.resolution));
+  const int j0 = static_cast<int>(std::lround((L.origin.y() - g.origin.y()) / g.resolution));
+  std::vector<double> layer = occupancy_signed_distance(g, i0, j0, L.n[0], L.n[1]);
+  for (int j = 0; j < L.n[1]; ++j)
+    for (int i = 0; i < L.n[0]; ++i) {
+      const double x = L.origin.x() + (i + 0.5) * L.resolution, y = L.origin.y() + (j + 0.5) * L.resolution;
+      if (layer[static_cast<std::size_t>(j) * L.n[0] + i] > 0 && x > lo.x() && x < hi.x() && y > lo.y() && y < hi.y())
+        return layer;
+    }
+  throw InputError(field, no_free_message);
+}
+
 }  // namespace
 
 double auto_sdf_resolution(int dim, const Vec3& size) {
@@ -158,7 +212,6 @@ World load_vector_map(const nlohmann::json& map, const fs::path& base_dir, const
   }
 
   SdfLayout L;
-  L.dimension = dim;
   std::vector<double> occupancy_layer;
   const OccupancyGeometry* occupancy = nullptr;
   const std::string rf = child(prefix, "sdf_resolution");
@@ -171,43 +224,13 @@ World load_vector_map(const nlohmann::json& map, const fs::path& base_dir, const
                                ": the grid follows the occupancy image's resolution");
     const std::string rel = string_value(*it, of);
     auto geom = std::make_unique<OccupancyGeometry>(load_occupancy_grid(base_dir / rel, of));
-    const OccupancyGrid& g = geom->grid();
-    // The grid shares the image's lattice, so the square EDT gives exact values at its centres.
-    L.resolution = g.resolution;
-    const double i0 = std::floor((lo.x() - g.origin.x()) / g.resolution) - kPad;
-    const double j0 = std::floor((lo.y() - g.origin.y()) / g.resolution) - kPad;
-    const double i1 = std::ceil((hi.x() - g.origin.x()) / g.resolution) + kPad;
-    const double j1 = std::ceil((hi.y() - g.origin.y()) / g.resolution) + kPad;
-    if ((i1 - i0) * (j1 - j0) > static_cast<double>(kMaxGridCells) ||
-        std::abs(i0) > 1e9 || std::abs(j0) > 1e9 || std::abs(i1) > 1e9 || std::abs(j1) > 1e9) {
-      const int n[3] = {static_cast<int>(std::min(i1 - i0, 2e9)), static_cast<int>(std::min(j1 - j0, 2e9)), 1};
-      too_many_cells(bf, n, 2, g.resolution);
-    }
-    L.n[0] = static_cast<int>(i1 - i0);
-    L.n[1] = static_cast<int>(j1 - j0);
-    L.origin = Vec3(g.origin.x() + i0 * g.resolution, g.origin.y() + j0 * g.resolution, 0.0);
-    occupancy_layer = occupancy_signed_distance(g, static_cast<int>(i0), static_cast<int>(j0), L.n[0], L.n[1]);
-    bool any_free = false;
-    for (int j = 0; j < L.n[1] && !any_free; ++j)
-      for (int i = 0; i < L.n[0] && !any_free; ++i) {
-        const double x = L.origin.x() + (i + 0.5) * g.resolution, y = L.origin.y() + (j + 0.5) * g.resolution;
-        any_free = occupancy_layer[static_cast<std::size_t>(j) * L.n[0] + i] > 0 && x > lo.x() &&
-                   x < hi.x() && y > lo.y() && y < hi.y();
-      }
-    if (!any_free)
-      throw InputError(of, of + ": no free cell of '" + rel + "' lies inside " + bf);
+    L = layout_on_image(geom->grid(), lo, hi, bf);
+    occupancy_layer = occupancy_layer_on(geom->grid(), L, lo, hi, of + ": no free cell of '" + rel + "' lies inside " + bf, of);
     occupancy = geom.get();
     sources.push_back(std::move(geom));
   } else {
-    if (res_it != map.end()) {
-      L.resolution = positive_number(*res_it, rf);
-      if (!layout_cells(lo, hi, dim, L.resolution, L.n)) too_many_cells(rf, L.n, dim, L.resolution);
-    } else {
-      L.resolution = auto_sdf_resolution(dim, hi - lo);
-      layout_cells(lo, hi, dim, L.resolution, L.n);
-    }
-    L.origin = lo - Vec3::Constant(kPad * L.resolution);
-    if (dim == 2) L.origin.z() = 0.0;
+    const double res = res_it != map.end() ? positive_number(*res_it, rf) : auto_sdf_resolution(dim, hi - lo);
+    L = layout_on_bounds(dim, lo, hi, res, rf);
   }
 
   std::vector<const ExactGeometry*> obstacles;

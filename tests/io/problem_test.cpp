@@ -36,9 +36,8 @@ TEST(ProblemValidation, NonFiniteNumbersNameTheirField) {
   expect_error([&] { test::make_problem(j); }, "start[2]", "start[2] must be a finite number (got NaN)");
   const auto k = parse_json_text(R"({"goal": [Infinity, 0]})", "test");
   expect_error([&] { test::make_problem(k); }, "goal[0]", "must be a finite number");
-  // 1e999 overflows to infinity when parsed.
-  const auto h = parse_json_text(R"({"robot_radius": 1e999})", "test");
-  expect_error([&] { test::make_problem(h); }, "robot_radius", "must be a finite number");
+  // 1e999 does not fit a double: refused at parse time, with the number quoted.
+  expect_error([&] { parse_json_text(R"({"robot_radius": 1e999})", "test"); }, "", "number overflow parsing '1e999'");
 }
 
 TEST(ProblemValidation, MalformedJsonSaysWhere) {

@@ -100,13 +100,9 @@ TEST(Feasibility, TamperedTrajectoriesFailBothCheckers) {
       bad.emplace_back("control bound", c);
     }
     {
-      Case c = base;  // ends outside the goal region
-      c.traj.states.pop_back();
-      c.traj.controls.pop_back();
-      c.traj.states.pop_back();
-      c.traj.controls.pop_back();
-      c.traj.states.pop_back();
-      c.traj.controls.pop_back();
+      Case c = base;  // ends outside the goal region: cut to its first 20 steps
+      c.traj.states.resize(21);
+      c.traj.controls.resize(20);
       bad.emplace_back("goal", c);
     }
     {
@@ -117,7 +113,7 @@ TEST(Feasibility, TamperedTrajectoriesFailBothCheckers) {
     for (const auto& [what, c] : bad) {
       const auto rep = check_feasibility(c.problem, c.traj);
       EXPECT_FALSE(rep.ok) << model << " " << what;
-      if (have_verifier && what != "goal") {  // the 3-state truncation may still end in the goal disc
+      if (have_verifier) {
         EXPECT_NE(run_verifier(c, "feas-bad"), 0) << model << " " << what;
       }
     }
@@ -141,7 +137,9 @@ TEST(Feasibility, CollisionIsRejected) {
 }
 
 TEST(TrajectoryMetrics, StraightLineAtConstantSpeed) {
-  Problem p = test::make_problem({{"goal", {1, 0}}});
+  // A post whose edge is 0.8 m from the path's end at (1, 0).
+  Problem p = test::make_problem(
+      {{"goal", {1, 0}}, {"map", {{"obstacles", {{{"type", "circle"}, {"center", {1.0, 1.3}}, {"radius", 0.5}}}}}}});
   // Positions 0, 0.1, 0.2, ... along x: length 1, duration 1, speed 1, zero jerk.
   Trajectory t;
   for (int k = 0; k <= 10; ++k) {
@@ -155,8 +153,8 @@ TEST(TrajectoryMetrics, StraightLineAtConstantSpeed) {
   EXPECT_NEAR(m.duration_s, 1.0, 1e-12);
   EXPECT_NEAR(m.avg_speed, 1.0, 1e-12);
   EXPECT_NEAR(m.avg_jerk, 0.0, 1e-6);
-  // The nearest obstacle is the map edge at y = +-20: clearance 20 - 0.3.
-  EXPECT_NEAR(m.min_clearance_m, 19.7, 1e-9);
+  // Nearest: the post, 1.3 - 0.5 = 0.8 m from (1, 0), less the robot's 0.3 m.
+  EXPECT_NEAR(m.min_clearance_m, 0.5, 1e-9);
 }
 
 TEST(TrajectoryMetrics, JerkIsTheMeanNormOfTheThirdDifference) {

@@ -18,7 +18,7 @@ inline Problem make_problem(const nlohmann::json& patch, const std::filesystem::
       {"goal", {5, 0}},
       {"goal_radius", 0.3},
       {"time_limit_s", 5.0}};
-  j.merge_patch(patch);
+  if (patch.is_object()) j.merge_patch(patch);
   WorldCache cache;
   return parse_problem(j, base, {}, cache);
 }

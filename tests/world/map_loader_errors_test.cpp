@@ -156,5 +156,18 @@ TEST(MapLoaderErrors, ObstacleProblems) {
   EXPECT_MAP_ERROR(load(o), "map.occupancy", "not found");
 }
 
+TEST(MapLoaderErrors, OccupancyLayerProblems) {
+  const fs::path dir = test::temp_dir("occlayer");
+  test::write_grey_png(dir / "o.png", 4, 4, std::vector<std::uint8_t>(16, 255));
+  test::write_ros_yaml(dir / "o.yaml", "o.png", 0.05, 0.0, 0.0);
+  json j = {{"bounds", {{"min", {1000, 1000}}, {"max", {1001, 1001}}}}, {"occupancy", "o.yaml"}};
+  EXPECT_MAP_ERROR(load_map_json(j, dir), "map.bounds", "lie so far apart");
+  j["bounds"] = {{"min", {0.5, 0.5}}, {"max", {1, 1}}};  // beyond the 0.2 m image: all occupied
+  EXPECT_MAP_ERROR(load_map_json(j, dir), "map.occupancy", "no free cell of 'o.yaml' lies inside map.bounds");
+  j["bounds"] = {{"min", {0, 0}}, {"max", {1, 1}}};
+  j["sdf_resolution"] = 0.1;
+  EXPECT_MAP_ERROR(load_map_json(j, dir), "map.sdf_resolution", "cannot be combined with map.occupancy");
+}
+
 }  // namespace
 }  // namespace bowc
