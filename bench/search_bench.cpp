@@ -1,0 +1,91 @@
+// The planner's inner pieces: one BOW window (rollouts + GP + acquisition) per model, and
+// one connection query (hash lookup around a position) on a 10k-node tree, and nearest()
+// on the same tree.
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <map>
+#include <memory>
+
+#include "io/problem.hpp"
+#include "search/bow_window.hpp"
+#include "search/motion_tree.hpp"
+#include "util/rng.hpp"
+
+namespace bowc {
+namespace {
+
+const Problem& problem(const std::string& name, const std::string& model) {
+  static std::map<std::string, Problem> cache;
+  const std::string key = name + "/" + model;
+  if (auto it = cache.find(key); it != cache.end()) return it->second;
+  ProblemOptions o;
+  o.model = model;
+  auto p = load_problems(std::filesystem::path(BOWC_SOURCE_DIR) / "maps" / (name + ".problem.json"), o);
+  return cache.emplace(key, std::move(p.problems.front())).first->second;
+}
+
+void BM_BowWindow(benchmark::State& st, const char* map, const char* model) {
+  const Problem& p = problem(map, model);
+  BowParams params;
+  BowWindow window(p, params, Direction::Forward, p.robot_radius);
+  Rng rng(1);
+  WindowStats stats;
+  const State from = p.start_state();
+  for (auto _ : st) {
+    auto r = window.run(from, p.goal, rng, stats);
+    benchmark::DoNotOptimize(r);
+  }
+  st.SetItemsProcessed(st.iterations());
+  st.counters["rollouts/window"] = static_cast<double>(stats.rollout.rollouts) / static_cast<double>(stats.windows);
+}
+BENCHMARK_CAPTURE(BM_BowWindow, bugtrap_unicycle, "bugtrap", "unicycle");
+BENCHMARK_CAPTURE(BM_BowWindow, bugtrap_bicycle, "bugtrap", "bicycle");
+BENCHMARK_CAPTURE(BM_BowWindow, quad1_quadrotor, "quad-1", "quadrotor");
+
+// A tree of 10k nodes scattered over a 20 m square (cells of 0.3 m, one robot radius).
+MotionTree& tree_10k() {
+  static std::unique_ptr<MotionTree> t = [] {
+    auto tree = std::make_unique<MotionTree>(Direction::Backward, 0.3, 2);
+    Rng rng(5);
+    State s = State::Zero(5);
+    tree->add_root(s, Vec3::Zero());
+    for (int i = 1; i < 10000; ++i) {
+      const Vec3 p(rng.uniform(0, 20), rng.uniform(0, 20), 0);
+      s[0] = p[0];
+      s[1] = p[1];
+      tree->add(rng.below(i), s, Control::Zero(2), p);
+    }
+    return tree;
+  }();
+  return *t;
+}
+
+void BM_ConnectionQuery(benchmark::State& st) {
+  MotionTree& t = tree_10k();
+  Rng rng(9);
+  std::vector<Vec3> qs;
+  for (int i = 0; i < 1024; ++i) qs.emplace_back(rng.uniform(0, 20), rng.uniform(0, 20), 0);
+  std::size_t i = 0;
+  long found = 0;
+  for (auto _ : st) {
+    t.for_each_near(qs[i++ & 1023], 3, [&](int j) { found += j; });
+  }
+  benchmark::DoNotOptimize(found);
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(BM_ConnectionQuery);
+
+void BM_Nearest(benchmark::State& st) {
+  MotionTree& t = tree_10k();
+  Rng rng(10);
+  std::vector<Vec3> qs;
+  for (int i = 0; i < 1024; ++i) qs.emplace_back(rng.uniform(-5, 25), rng.uniform(-5, 25), 0);
+  std::size_t i = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(t.nearest(qs[i++ & 1023]));
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(BM_Nearest);
+
+}  // namespace
+}  // namespace bowc
