@@ -6,5 +6,5 @@ target_include_directories(bowc_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_include_directories(bowc_planner SYSTEM PUBLIC ${OMPL_INCLUDE_DIRS})
 target_link_libraries(bowc_planner
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-  PRIVATE yaml-cpp PNG::PNG embree fcl ${OMPL_LIBRARIES})
+  PRIVATE yaml-cpp PNG::PNG embree ${OMPL_LIBRARIES})
 set_target_properties(bowc_planner PROPERTIES POSITION_INDEPENDENT_CODE ON)

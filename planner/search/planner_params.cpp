@@ -9,22 +9,23 @@
 namespace bowc {
 
 const std::vector<ParamSpec>& bow_param_specs() {
+  const BowParams d;  // the defaults live in one place: BowParams' initialisers
   static const std::vector<ParamSpec> specs = {
-      {"window_s", "number", 3.0, 0.3, 10.0, "BOW horizon: how long each candidate control is held (s)"},
-      {"commit_s", "number", 1.0, 0.1, 5.0, "how much of the best rollout joins the tree per window (s)"},
-      {"lookahead_s", "number", 1.0, 0.0, 10.0, "collision-free motion a candidate needs beyond the committed part (s)"},
-      {"initial_samples", "integer", 5, 1, 32, "random controls per window before the GP steers"},
-      {"bo_samples", "integer", 3, 0, 32, "acquisition-chosen controls per window"},
-      {"acquisition_candidates", "integer", 150, 8, 5000, "random points the acquisition is maximised over"},
-      {"acquisition_refine", "integer", 24, 0, 1000, "local perturbations of the best acquisition point"},
-      {"length_scale", "number", 0.35, 0.02, 5.0, "SE kernel length-scale in the unit control cube"},
-      {"clearance_cap", "number", 0.5, 0.05, 5.0, "the constraint GP learns min(clearance margin, cap) (m)"},
-      {"safety_margin", "number", 0.002, 0.0, 0.5, "extra radius while growing trees (m)"},
-      {"goal_bias", "number", 0.15, 0.0, 1.0, "probability of steering at the goal (backward trees: the start)"},
-      {"connect_bias", "number", 0.25, 0.0, 1.0, "probability of steering at another tree's node"},
-      {"workers", "integer", 0, 0, 64, "worker trees; 0 = the hardware threads (at least 2); 1 = one forward tree"},
-      {"deterministic", "boolean", 0, 0, 1, "interleave the workers on one thread so that a seed fixes the result"},
-      {"connect_radius", "number", 0.0, 0.0, 10.0, "how near two trees' states must be to try a bridge (m); 0 = max(1 m, three robot radii)"},
+      {"window_s", "number", d.window_s, 0.3, 10.0, "BOW horizon: how long each candidate control is held (s)"},
+      {"commit_s", "number", d.commit_s, 0.1, 5.0, "how much of the best rollout joins the tree per window (s)"},
+      {"lookahead_s", "number", d.lookahead_s, 0.0, 10.0, "collision-free motion a candidate needs beyond the committed part (s)"},
+      {"initial_samples", "integer", static_cast<double>(d.initial_samples), 1, 32, "random controls per window before the GP steers"},
+      {"bo_samples", "integer", static_cast<double>(d.bo_samples), 0, 32, "acquisition-chosen controls per window"},
+      {"acquisition_candidates", "integer", static_cast<double>(d.acquisition_candidates), 8, 5000, "random points the acquisition is maximised over"},
+      {"acquisition_refine", "integer", static_cast<double>(d.acquisition_refine), 0, 1000, "local perturbations of the best acquisition point"},
+      {"length_scale", "number", d.length_scale, 0.02, 5.0, "SE kernel length-scale in the unit control cube"},
+      {"clearance_cap", "number", d.clearance_cap, 0.05, 5.0, "the constraint GP learns min(clearance margin, cap) (m)"},
+      {"safety_margin", "number", d.safety_margin, 0.0, 0.5, "extra radius while growing trees (m)"},
+      {"goal_bias", "number", d.goal_bias, 0.0, 1.0, "probability of steering at the goal (backward trees: the start)"},
+      {"connect_bias", "number", d.connect_bias, 0.0, 1.0, "probability of steering at another tree's node"},
+      {"workers", "integer", static_cast<double>(d.workers), 0, 64, "worker trees; 0 = the hardware threads (at least 2); 1 = one forward tree"},
+      {"deterministic", "boolean", d.deterministic ? 1.0 : 0.0, 0, 1, "interleave the workers on one thread so that a seed fixes the result"},
+      {"connect_radius", "number", d.connect_radius, 0.0, 10.0, "how near two trees' states must be to try a bridge (m); 0 = max(1 m, three robot radii)"},
   };
   return specs;
 }

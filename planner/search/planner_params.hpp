@@ -23,8 +23,8 @@ struct BowParams {
   double lookahead_s = 1.0;       // free motion required beyond the committed part
   int initial_samples = 5;        // random controls per window before the GP steers
   int bo_samples = 3;             // acquisition-chosen controls per window
-  int acquisition_candidates = 150;  // random points the acquisition is maximised over
-  int acquisition_refine = 24;    // local perturbations of the best of them
+  int acquisition_candidates = 48;   // random points the acquisition is maximised over
+  int acquisition_refine = 12;    // local perturbations of the best of them
   double length_scale = 0.35;     // SE kernel length-scale in the unit control cube
   double clearance_cap = 0.5;     // the constraint GP learns min(margin, cap) / cap
   double safety_margin = 0.002;   // added to the robot radius while growing trees (m)

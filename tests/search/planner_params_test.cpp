@@ -1,0 +1,44 @@
+// The parameter table: defaults agree with BowParams, ranges and types are enforced with
+// messages naming params.<key>, and other planners' keys are ignored.
+#include <gtest/gtest.h>
+
+#include "search/planner_params.hpp"
+#include "util/input_error.hpp"
+
+namespace bowc {
+namespace {
+
+TEST(PlannerParams, DefaultsComeFromBowParams) {
+  const BowParams d;
+  const BowParams parsed = parse_bow_params(nlohmann::json::object());
+  EXPECT_EQ(parsed.window_s, d.window_s);
+  EXPECT_EQ(parsed.acquisition_candidates, d.acquisition_candidates);
+  for (const auto& spec : bow_param_specs()) {
+    EXPECT_GE(spec.default_value, spec.min) << spec.name;
+    EXPECT_LE(spec.default_value, spec.max) << spec.name;
+  }
+}
+
+TEST(PlannerParams, RangesTypesAndUnknownKeys) {
+  const auto p = parse_bow_params({{"window_s", 5.0}, {"workers", 4}, {"deterministic", true}, {"sst_selection_radius", 2}});
+  EXPECT_EQ(p.window_s, 5.0);
+  EXPECT_EQ(p.workers, 4);
+  EXPECT_TRUE(p.deterministic);
+  auto message = [](const nlohmann::json& j) {
+    try {
+      parse_bow_params(j);
+    } catch (const InputError& e) {
+      return e.field() + ": " + e.what();
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message({{"workers", 1000}}), "params.workers: params.workers must be between 0 and 64 (got 1000)");
+  EXPECT_EQ(message({{"workers", 2.5}}), "params.workers: params.workers must be an integer (got 2.5)");
+  EXPECT_EQ(message({{"deterministic", 1}}), "params.deterministic: params.deterministic must be true or false (got 1)");
+  EXPECT_EQ(message({{"window_s", "long"}}), "params.window_s: params.window_s must be a finite number (got \"long\")");
+  EXPECT_EQ(message({{"window_s", 1.0}, {"commit_s", 2.0}}), "params.commit_s: params.commit_s must not exceed params.window_s");
+  EXPECT_EQ(message(nlohmann::json::array()), "params: params must be an object (got an array of 0)");
+}
+
+}  // namespace
+}  // namespace bowc
