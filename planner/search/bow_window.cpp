@@ -50,7 +50,7 @@ Control BowWindow::maximise_acquisition(Rng& rng, const ConstrainedEi& acq, Wind
 }
 
 WindowResult BowWindow::run(const State& from, const Vec3& target, Rng& rng, WindowStats& stats,
-                            PlanObserver* observer, int worker) {
+                            PlanObserver* observer, int worker, double arrival_radius) {
   const MotionModel& model = *problem_.model;
   ++stats.windows;
   reward_gp_.clear();
@@ -102,7 +102,11 @@ WindowResult BowWindow::run(const State& from, const Vec3& target, Rng& rng, Win
   }
   if (res.chosen >= 0) {
     res.ok = true;
-    res.commit = std::min(commit_steps_, rollouts_[static_cast<std::size_t>(res.chosen)].cut);
+    const Rollout& best = rollouts_[static_cast<std::size_t>(res.chosen)];
+    // A fixed-duration extension, as in kinodynamic RRT; cutting it at the state closest to
+    // the target (the reference implementation) leaves one-step stubs wherever the tree
+    // passes a target abeam, and those stubs then stay nearest to it.
+    res.commit = best.cut_distance <= arrival_radius ? best.cut : std::min(commit_steps_, best.steps);
   }
   if (watch) {
     ev.worker = worker;

@@ -9,8 +9,8 @@
 //   3. bo_samples more controls are chosen by maximising constrained EI (acquisition.hpp)
 //      over acquisition_candidates random points plus acquisition_refine local perturbations
 //      of the best (cheap: GP queries, not rollouts);
-//   4. the best collision-free rollout commits its first commit_s (or up to its closest
-//      point, if sooner) to the tree.
+//   4. the best collision-free rollout commits its first commit_s to the tree (or, when it
+//      arrives at the target, everything up to its closest state).
 // A candidate is feasible only if it is collision-free for commit_s + lookahead_s (capped
 // at the window), so what is committed always has a free continuation; requiring the whole
 // 3 s of a constant control to be free (the reference implementation) starves narrow
@@ -42,8 +42,12 @@ class BowWindow {
  public:
   BowWindow(const Problem& problem, const BowParams& params, Direction direction, double radius);
 
+  // arrival_radius: when the chosen rollout's closest state is this near the target (the
+  // goal region, for a forward tree steering at the goal), everything up to it is committed,
+  // not just commit_s: stopping a second short of the goal would only make the next window
+  // find it again.
   WindowResult run(const State& from, const Vec3& target, Rng& rng, WindowStats& stats,
-                   PlanObserver* observer = nullptr, int worker = 0);
+                   PlanObserver* observer = nullptr, int worker = 0, double arrival_radius = 0.0);
   const Rollout& rollout(int i) const { return rollouts_[static_cast<std::size_t>(i)]; }
 
  private:

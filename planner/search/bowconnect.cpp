@@ -36,6 +36,7 @@ struct Worker {
   long connection_attempts = 0;
   long gate_rejections = 0;
   long failed_windows = 0;
+  long rejected_solutions = 0;  // goal arrivals whose replay failed a check (should stay 0)
   PhaseTimes times;
 
   Worker(int i, Direction d, const Problem& p, const BowParams& bp, double radius, double cell, Rng r)
@@ -140,11 +141,16 @@ double kinematic_gate(const MotionModel& m, const State& f, const State& b, doub
   return lateral + 0.5 * turn + dvel;
 }
 
-Vec3 sample_target(Search& s, Worker& w) {
+// A target for the next window, and the radius within which reaching it counts as arrival.
+Vec3 sample_target(Search& s, Worker& w, double& arrival) {
   const Problem& p = s.problem;
+  arrival = 0.0;
   const double u = w.rng.uniform();
   if (u < s.params.goal_bias) {
-    if (w.dir == Direction::Forward) return p.goal;
+    if (w.dir == Direction::Forward) {
+      arrival = p.goal_radius * (1.0 - 1e-6);
+      return p.goal;
+    }
     return p.model->position(p.start_state());
   }
   if (u < s.params.goal_bias + s.params.connect_bias) {
@@ -244,13 +250,21 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
 void iterate(Search& s, Worker& w) {
   const MotionModel& m = *s.problem.model;
   auto t = Clock::now();
-  const Vec3 target = sample_target(s, w);
-  int near = w.tree.nearest(target);
+  double arrival = 0.0;
+  const Vec3 target = sample_target(s, w, arrival);
+  // Steering at the goal, the node is the one nearest a point scattered around it (up to
+  // 2 m off), not nearest the goal itself: approaches from several sides get their turn.
+  Vec3 from_here = target;
+  if (arrival > 0.0) {
+    for (int i = 0; i < s.problem.world->dimension(); ++i) from_here[i] += w.rng.uniform(-1.0, 1.0) * 2.0;
+  }
+  int near = w.tree.nearest(from_here);
   if (near < 0) near = 0;  // every node retired: keep trying from the root
   w.times.sample_s += seconds_since(t);
 
   t = Clock::now();
-  const WindowResult res = w.window.run(w.tree.node(near).state, target, w.rng, w.stats, s.request.observer, w.id);
+  const WindowResult res =
+      w.window.run(w.tree.node(near).state, target, w.rng, w.stats, s.request.observer, w.id, arrival);
   w.times.window_s += seconds_since(t);
   if (!res.ok || res.commit < 1) {
     ++w.failed_windows;
@@ -266,7 +280,14 @@ void iterate(Search& s, Worker& w) {
     parent = w.tree.add(parent, r.states[static_cast<std::size_t>(k)], r.controls[static_cast<std::size_t>(k - 1)], p);
     edges.positions.push_back(p);
     if (w.dir == Direction::Forward && (p - s.problem.goal).norm() <= s.problem.goal_radius * (1 - 1e-9)) {
-      if (auto sol = assemble_solution(s.problem, w.tree.controls_along(parent))) {
+      std::string why;
+      auto sol = assemble_solution(s.problem, w.tree.controls_along(parent), &why);
+      if (!sol) {
+        ++w.rejected_solutions;
+        std::lock_guard lock(s.solution_mutex);
+        s.last_reject = why;
+      }
+      if (sol) {
         if (s.request.observer) s.request.observer->on_edges(edges);
         s.offer(std::move(*sol), "forward");
         return;
@@ -274,6 +295,10 @@ void iterate(Search& s, Worker& w) {
     }
   }
   if (s.request.observer) s.request.observer->on_edges(edges);
+  // A goal-directed window that did not arrive counts against its node: the node nearest
+  // the goal is often one that passes it too fast or at the wrong heading, and choosing it
+  // again and again (it stays nearest) starves every other approach.
+  if (arrival > 0.0) w.tree.record_failure(near);
   t = Clock::now();
   try_connections(s, w, first_new, w.tree.size() - 1);
   w.times.connect_s += seconds_since(t);
@@ -292,6 +317,7 @@ nlohmann::json worker_stats(const Worker& w) {
           {"connection_attempts", w.connection_attempts},
           {"gate_rejections", w.gate_rejections},
           {"bridges_solved", w.bridges.solved},
+          {"rejected_solutions", w.rejected_solutions},
           {"time_s", {{"sample", w.times.sample_s}, {"window", w.times.window_s}, {"connect", w.times.connect_s}}}};
 }
 
@@ -351,7 +377,7 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   } else {
     const bool cancelled = req.cancel && req.cancel->load();
     out.message = cancelled ? "cancelled" : "no solution within the time limit";
-    if (!s.last_reject.empty()) out.stats["last_rejected_bridge"] = s.last_reject;
+    if (!s.last_reject.empty()) out.stats["last_rejected_solution"] = s.last_reject;
   }
   return out;
 }

@@ -100,6 +100,10 @@ std::optional<Bridge> solve_bridge(const MotionModel& model, const State& from, 
       }
     }
     if (!improved) break;
+    // Converging solves reach 1e-7 within a few iterations of getting close; one still far
+    // off after a dozen is a pair no short bridge joins, and giving up early is what keeps
+    // failed attempts cheap.
+    if (it >= 12 && r.cwiseAbs().maxCoeff() > 1e-2) break;
   }
   const double err = r.cwiseAbs().maxCoeff();
   if (!(err <= opt.tolerance)) return std::nullopt;

@@ -1,5 +1,7 @@
 #include "search/rollout.hpp"
 
+#include <limits>
+
 namespace bowc {
 
 void roll_out(const Problem& problem, Direction dir, const State& from, const Control& z, int steps,
@@ -13,8 +15,10 @@ void roll_out(const Problem& problem, Direction dir, const State& from, const Co
   Vec3 prev = m.position(from);
   double prev_margin = w.clearance(prev) - radius;
   out.min_margin = prev_margin;
+  // The cut is the closest state *after* the origin: a window whose every state recedes
+  // still has a best state (the one that turns back soonest), rather than none.
   out.cut = 0;
-  out.cut_distance = (prev - target).norm();
+  out.cut_distance = std::numeric_limits<double>::infinity();
   for (int k = 0; k < steps; ++k) {
     if (dir == Direction::Forward) {
       out.controls[k] = m.window_control(out.states[k], z, false);

@@ -14,7 +14,7 @@ inline constexpr int kMaxWindowSteps = 100;  // window_s <= 10 s at dt = 0.1 s
 struct Rollout {
   int steps = 0;                 // states beyond the origin
   bool collided = false;         // hit an obstacle (or left the map) within the required horizon
-  int cut = 0;                   // index of the state closest to the target (0 = origin)
+  int cut = 0;                   // index (>= 1) of the state closest to the target; 0: no step
   double cut_distance = 0.0;
   double min_margin = 0.0;       // min over the required horizon of clearance - radius (m)
   std::array<State, kMaxWindowSteps + 1> states;
