@@ -6,6 +6,8 @@
 namespace bowc {
 
 namespace {
+// Extensions stop at the state closest to the target, but never before this many steps.
+constexpr int kMinCommitSteps = 5;
 SeArdKernel kernel_for(int m, double length_scale) { return SeArdKernel::isotropic(m, length_scale, 1.0); }
 }  // namespace
 
@@ -106,7 +108,7 @@ WindowResult BowWindow::run(const State& from, const Vec3& target, Rng& rng, Win
     // A fixed-duration extension, as in kinodynamic RRT; cutting it at the state closest to
     // the target (the reference implementation) leaves one-step stubs wherever the tree
     // passes a target abeam, and those stubs then stay nearest to it.
-    res.commit = best.cut_distance <= arrival_radius ? best.cut : std::min(commit_steps_, best.steps);
+    res.commit = best.cut_distance <= arrival_radius ? best.cut : std::min({commit_steps_, best.steps, std::max(best.cut, kMinCommitSteps)});
   }
   if (watch) {
     ev.worker = worker;
