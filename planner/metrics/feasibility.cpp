@@ -60,8 +60,9 @@ FeasibilityReport check_feasibility(const Problem& problem, const Trajectory& t,
       fail("a control has the wrong size");
       return r;
     }
-    State e = (m.step(t.states[k], t.controls[k]) - t.states[k + 1]).cwiseAbs();
-    e[h] = std::abs(wrap_angle(m.step(t.states[k], t.controls[k])[h] - t.states[k + 1][h]));
+    const State next = m.step(t.states[k], t.controls[k]);
+    State e = (next - t.states[k + 1]).cwiseAbs();
+    e[h] = std::abs(wrap_angle(next[h] - t.states[k + 1][h]));
     if (e.maxCoeff() > r.max_replay_error) {
       r.max_replay_error = e.maxCoeff();
       worst_at = k + 1;
