@@ -69,5 +69,28 @@ for args in "$tmp/good.json" "$tmp/map.json" "$tmp/good.json --trajectory $tmp/t
   else bad "render $args: $(cat "$tmp/err")"; fi
 done
 
+# plan: exit 0 and a checked trajectory when solved, 1 when not, 2 for bad input.
+expect_plan_rc() { # expect_plan_rc NAME RC ARGS...
+  local name="$1" want="$2"; shift 2
+  "$bin" plan "$@" >"$tmp/plan.out" 2>"$tmp/plan.err"; local rc=$?
+  if [ $rc -eq "$want" ]; then ok; else bad "plan $name: exit $rc, expected $want: $(cat "$tmp/plan.err")"; fi
+}
+expect_plan_rc "solvable" 0 "$tmp/good.json" --seed 3 --out "$tmp/good.traj.json"
+verify="$src/../shared/tools/verify_traj.py"
+if [ -x "$verify" ] && /usr/bin/python3 -c 'import numpy, yaml, PIL' 2>/dev/null; then
+  if "$verify" "$tmp/good.json" "$tmp/good.traj.json" >/dev/null; then ok; else bad "verify_traj.py rejected the CLI's plan"; fi
+fi
+cat >"$tmp/sealed.json" <<'J'
+{"map": {"dimension": 2, "bounds": {"min": [0, 0], "max": [10, 10]},
+  "obstacles": [{"type": "rect", "min": [6, 6], "max": [9, 6.4]}, {"type": "rect", "min": [6, 8.6], "max": [9, 9]},
+                {"type": "rect", "min": [6, 6], "max": [6.4, 9]}, {"type": "rect", "min": [8.6, 6], "max": [9, 9]}]},
+ "model": "unicycle", "robot_radius": 0.3, "start": [1, 1, 0], "goal": [7.5, 7.5], "goal_radius": 0.3}
+J
+expect_plan_rc "unsolvable" 1 "$tmp/sealed.json" --time-limit 0.5
+expect_plan_rc "unknown planner" 2 "$tmp/good.json" --planner nope
+expect_plan_rc "zero workers" 2 "$tmp/good.json" --workers 0
+expect_plan_rc "a year" 2 "$tmp/good.json" --time-limit 31536000
+expect_plan_rc "bad param" 2 "$tmp/good.json" --param window_s=100
+
 echo "$passes passed, $fails failed"
 [ $fails -eq 0 ]
