@@ -76,7 +76,6 @@ WindowResult BowWindow::run(const State& from, const Vec3& target, Rng& rng, Win
     } else {
       z = maximise_acquisition(rng, acq, stats);
     }
-    const Control u = model.control_from_unit(z);
     Rollout& r = rollouts_[static_cast<std::size_t>(i)];
     roll_out(problem_, direction_, from, z, window_steps_, required_steps_, radius_, target, r, stats.rollout);
     const double reward = (d0 - r.cut_distance) / reach;
@@ -93,7 +92,7 @@ WindowResult BowWindow::run(const State& from, const Vec3& target, Rng& rng, Win
     if (watch) {
       WindowCandidateEvent ce;
       ce.z = z;
-      ce.control = u;
+      ce.control = r.steps > 0 ? r.controls[0] : model.window_control(from, z, direction_ == Direction::Backward);
       ce.reward = reward;
       ce.margin = r.min_margin;
       ce.feasible = feasible;
@@ -105,9 +104,9 @@ WindowResult BowWindow::run(const State& from, const Vec3& target, Rng& rng, Win
   if (res.chosen >= 0) {
     res.ok = true;
     const Rollout& best = rollouts_[static_cast<std::size_t>(res.chosen)];
-    // A fixed-duration extension, as in kinodynamic RRT; cutting it at the state closest to
-    // the target (the reference implementation) leaves one-step stubs wherever the tree
-    // passes a target abeam, and those stubs then stay nearest to it.
+    // Up to the state closest to the target, as in the reference implementation, but never
+    // fewer than kMinCommitSteps: one-step stubs wherever the tree passes a target abeam
+    // would otherwise stay nearest to it and win every later window.
     res.commit = best.cut_distance <= arrival_radius ? best.cut : std::min({commit_steps_, best.steps, std::max(best.cut, kMinCommitSteps)});
   }
   if (watch) {

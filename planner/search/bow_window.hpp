@@ -9,8 +9,9 @@
 //   3. bo_samples more controls are chosen by maximising constrained EI (acquisition.hpp)
 //      over acquisition_candidates random points plus acquisition_refine local perturbations
 //      of the best (cheap: GP queries, not rollouts);
-//   4. the best collision-free rollout commits its first commit_s to the tree (or, when it
-//      arrives at the target, everything up to its closest state).
+//   4. the best collision-free rollout commits up to its state closest to the target, at
+//      least 0.5 s and at most commit_s (or, when it arrives at the target, everything up
+//      to that state).
 // A candidate is feasible only if it is collision-free for commit_s + lookahead_s (capped
 // at the window), so what is committed always has a free continuation; requiring the whole
 // 3 s of a constant control to be free (the reference implementation) starves narrow

@@ -68,6 +68,12 @@ struct Search {
            seconds_since(t0) >= request.time_limit_s;
   }
 
+  // Keeps the reason a candidate solution failed its checks, for the stats.
+  void reject(const std::string& why) {
+    std::lock_guard lock(solution_mutex);
+    last_reject = why;
+  }
+
   void offer(Trajectory t, const std::string& kind) {
     std::lock_guard lock(solution_mutex);
     if (solution) return;
@@ -235,8 +241,7 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
               s.offer(std::move(*t), "bridge");
               return;
             }
-            std::lock_guard lock(s.solution_mutex);
-            s.last_reject = why;
+            s.reject(why);
           }
         }
         if (s.request.observer) s.request.observer->on_connection(ev);
@@ -281,17 +286,13 @@ void iterate(Search& s, Worker& w) {
     edges.positions.push_back(p);
     if (w.dir == Direction::Forward && (p - s.problem.goal).norm() <= s.problem.goal_radius * (1 - 1e-9)) {
       std::string why;
-      auto sol = assemble_solution(s.problem, w.tree.controls_along(parent), &why);
-      if (!sol) {
-        ++w.rejected_solutions;
-        std::lock_guard lock(s.solution_mutex);
-        s.last_reject = why;
-      }
-      if (sol) {
+      if (auto sol = assemble_solution(s.problem, w.tree.controls_along(parent), &why)) {
         if (s.request.observer) s.request.observer->on_edges(edges);
         s.offer(std::move(*sol), "forward");
         return;
       }
+      ++w.rejected_solutions;
+      s.reject(why);
     }
   }
   if (s.request.observer) s.request.observer->on_edges(edges);

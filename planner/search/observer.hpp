@@ -18,7 +18,7 @@ struct EdgeEvent {
 
 struct WindowCandidateEvent {
   Control z;                      // the point in [0,1]^m the GP saw
-  Control control;                // the control it maps to
+  Control control;                // the control it applies first (window_control at the origin)
   double reward;                  // progress (normalised) toward the local target
   double margin;                  // the window's minimum clearance margin (m)
   bool feasible;
