@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "args.hpp"
+#include "baselines/ompl_planner.hpp"
 #include "commands.hpp"
 #include "io/problem.hpp"
 #include "metrics/trajectory_metrics.hpp"
@@ -31,9 +32,10 @@ int plan_command(const std::vector<std::string>& argv) {
     if (seed < 0) throw UsageError("--seed must be a non-negative integer");
     req.seed = static_cast<std::uint64_t>(seed);
   }
-  req.time_limit_s = p.time_limit_s;
+  // The paper gave its baselines their own, longer budgets (problems.json carries them).
+  req.time_limit_s = is_ompl_planner(planner) && p.baseline_time_limit_s ? *p.baseline_time_limit_s : p.time_limit_s;
   if (args.has("--time-limit")) {
-    req.time_limit_s = args.number("--time-limit", p.time_limit_s);
+    req.time_limit_s = args.number("--time-limit", req.time_limit_s);
     if (!(req.time_limit_s > 0 && req.time_limit_s <= 3600))
       throw UsageError("--time-limit must be between 0 and 3600 seconds");
   }

@@ -75,6 +75,14 @@ Control Bicycle::hold_control(const State&) const { return Eigen::Vector2d(0.0, 
 Control Bicycle::control_lower() const { return Eigen::Vector2d(-a_max_, -delta_rate_max_); }
 Control Bicycle::control_upper() const { return Eigen::Vector2d(a_max_, delta_rate_max_); }
 
+std::pair<State, State> Bicycle::velocity_box() const {
+  State lo = State::Zero(kStateDim), hi = State::Zero(kStateDim);
+  lo[4] = -delta_max_;
+  hi[3] = v_max_;
+  hi[4] = delta_max_;
+  return {lo, hi};
+}
+
 std::string Bicycle::state_limit_violation(const State& s, double tol) const {
   if (s[3] < -tol || s[3] > v_max_ + tol) return "speed out of limits";
   if (std::abs(s[4]) > delta_max_ + tol) return "steering angle out of limits";

@@ -36,6 +36,7 @@ class Bicycle final : public MotionModel {
   Control window_control(const State& s, const Control& z, bool backward) const override;
   Control control_lower() const override;
   Control control_upper() const override;
+  std::pair<State, State> velocity_box() const override;
   std::string state_limit_violation(const State& s, double tol) const override;
 
  private:

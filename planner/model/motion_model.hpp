@@ -13,6 +13,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json_fwd.hpp>
@@ -98,6 +99,11 @@ class MotionModel {
   virtual Control control_from_unit(const Control& z) const;
   // Inverse of control_from_unit.
   virtual Control unit_from_control(const Control& u) const;
+
+  // A box holding every admissible value of each velocity/steering component (the entries
+  // of velocity_indices(); pose entries are left 0). Samplers of other planners (OMPL) need
+  // it; state_limit_violation stays the exact test (the quadrotor's speed is a disc).
+  virtual std::pair<State, State> velocity_box() const = 0;
 
   // The velocity/steering components within the limits of MODELS.md, to tol. Returns the
   // name of the first violated limit, or empty.

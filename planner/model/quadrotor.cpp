@@ -150,6 +150,19 @@ Control Quadrotor::unit_from_control(const Control& u) const {
   return z;
 }
 
+std::pair<State, State> Quadrotor::velocity_box() const {
+  State lo = State::Zero(kStateDim), hi = State::Zero(kStateDim);
+  for (int i : {4, 5}) {
+    lo[i] = -vxy_max_;
+    hi[i] = vxy_max_;
+  }
+  lo[6] = -vz_max_;
+  hi[6] = vz_max_;
+  lo[7] = -yaw_rate_max_;
+  hi[7] = yaw_rate_max_;
+  return {lo, hi};
+}
+
 std::string Quadrotor::state_limit_violation(const State& s, double tol) const {
   if (std::hypot(s[4], s[5]) > vxy_max_ + tol) return "horizontal speed out of limits";
   if (std::abs(s[6]) > vz_max_ + tol) return "vertical speed out of limits";

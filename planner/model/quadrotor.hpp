@@ -38,6 +38,7 @@ class Quadrotor final : public MotionModel {
   // grid mapping, a smooth bijection, so that BOW's GP sees a smooth objective.
   Control control_from_unit(const Control& z) const override;
   Control unit_from_control(const Control& u) const override;
+  std::pair<State, State> velocity_box() const override;
   std::string state_limit_violation(const State& s, double tol) const override;
 
  private:

@@ -83,6 +83,14 @@ Control Unicycle::hold_control(const State& s) const {
 Control Unicycle::control_lower() const { return Eigen::Vector2d(0.0, -omega_max_); }
 Control Unicycle::control_upper() const { return Eigen::Vector2d(v_max_, omega_max_); }
 
+std::pair<State, State> Unicycle::velocity_box() const {
+  State lo = State::Zero(kStateDim), hi = State::Zero(kStateDim);
+  lo[4] = -omega_max_;
+  hi[3] = v_max_;
+  hi[4] = omega_max_;
+  return {lo, hi};
+}
+
 std::string Unicycle::state_limit_violation(const State& s, double tol) const {
   if (s[3] < -tol || s[3] > v_max_ + tol) return "speed out of limits";
   if (std::abs(s[4]) > omega_max_ + tol) return "yaw rate out of limits";

@@ -32,6 +32,7 @@ class Unicycle final : public MotionModel {
   Control hold_control(const State& s) const override;
   Control control_lower() const override;
   Control control_upper() const override;
+  std::pair<State, State> velocity_box() const override;
   std::string state_limit_violation(const State& s, double tol) const override;
 
  private:

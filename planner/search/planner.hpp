@@ -30,6 +30,7 @@ struct PlanResult {
   std::string message;       // why not, when not solved
   nlohmann::json stats = nlohmann::json::object();
   double first_solution_time_s = 0.0;
+  double solve_time_s = -1.0;  // when set, the planning time (excludes the planner's teardown)
 };
 
 class Planner {

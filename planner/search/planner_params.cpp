@@ -1,9 +1,5 @@
 #include "search/planner_params.hpp"
 
-#include <cmath>
-#include <sstream>
-
-#include "io/json_fields.hpp"
 #include "util/input_error.hpp"
 
 namespace bowc {
@@ -30,34 +26,9 @@ const std::vector<ParamSpec>& bow_param_specs() {
   return specs;
 }
 
-namespace {
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-}  // namespace
-
 BowParams parse_bow_params(const nlohmann::json& params, const std::string& field) {
   BowParams p;
-  if (params.is_null()) return p;
-  if (!params.is_object()) throw InputError(field, field + " must be an object (got " + describe(params) + ")");
-  for (const auto& spec : bow_param_specs()) {
-    if (!params.contains(spec.name)) continue;
-    const auto& v = params[spec.name];
-    const std::string f = field + "." + spec.name;
-    double x = 0.0;
-    if (spec.type == "boolean") {
-      if (!v.is_boolean()) throw InputError(f, f + " must be true or false (got " + describe(v) + ")");
-      x = v.get<bool>() ? 1.0 : 0.0;
-    } else {
-      x = require_finite(v, f);
-      if (spec.type == "integer" && x != std::floor(x))
-        throw InputError(f, f + " must be an integer (got " + describe(v) + ")");
-      if (x < spec.min || x > spec.max)
-        throw InputError(f, f + " must be between " + num(spec.min) + " and " + num(spec.max) + " (got " + describe(v) + ")");
-    }
-    const std::string& n = spec.name;
+  for (const auto& [n, x] : read_params(params, bow_param_specs(), field)) {
     if (n == "window_s") p.window_s = x;
     else if (n == "commit_s") p.commit_s = x;
     else if (n == "lookahead_s") p.lookahead_s = x;

@@ -7,15 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
-namespace bowc {
+#include "search/param_spec.hpp"
 
-struct ParamSpec {
-  std::string name;
-  std::string type;  // "number", "integer", "boolean"
-  double default_value;
-  double min, max;
-  std::string description;
-};
+namespace bowc {
 
 struct BowParams {
   double window_s = 3.0;          // BOW horizon T: each candidate control is held this long

@@ -1,5 +1,7 @@
 #include <chrono>
 
+#include "baselines/ompl_planner.hpp"
+
 #include "metrics/feasibility.hpp"
 #include "metrics/trajectory_metrics.hpp"
 #include "search/bowconnect.hpp"
@@ -8,11 +10,16 @@
 
 namespace bowc {
 
-std::vector<std::string> planner_names() { return {"bowconnect", "bow"}; }
+std::vector<std::string> planner_names() {
+  std::vector<std::string> names = {"bowconnect", "bow"};
+  for (const auto& n : ompl_planner_names()) names.push_back(n);
+  return names;
+}
 
 std::unique_ptr<Planner> make_planner(const std::string& name) {
   if (name == "bowconnect") return std::make_unique<BowConnectPlanner>(false);
   if (name == "bow") return std::make_unique<BowConnectPlanner>(true);
+  if (is_ompl_planner(name)) return std::make_unique<OmplPlanner>(name);
   std::string all;
   const auto names = planner_names();
   for (std::size_t i = 0; i < names.size(); ++i) all += (i ? (i + 1 == names.size() ? " or " : ", ") : "") + names[i];
@@ -23,7 +30,8 @@ PlanResult plan(const std::string& planner_name, const PlanRequest& request) {
   auto planner = make_planner(planner_name);
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult r = planner->solve(request);
-  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double elapsed = r.solve_time_s >= 0 ? r.solve_time_s : wall;
   const Problem& p = *request.problem;
   r.trajectory.planner = planner_name;
   r.trajectory.model = std::string(p.model->name());
