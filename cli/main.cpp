@@ -22,9 +22,21 @@ commands:
                             [--model M] [--size PIXELS]
 
   plan PROBLEM.json         plan; write the trajectory JSON (stdout, or --out T.json)
-                            [--planner bowconnect|bow] [--model M] [--seed N]
+                            [--planner bowconnect|bow|rrt|sst|est|kpiece|pdst]
+                            [--model M] [--seed N]
                             [--time-limit S] [--workers K] [--deterministic]
                             [--param NAME=VALUE]... planner parameters (see README)
+
+  bench --problem P.json... --planner NAME... --out DIR
+                            run every (problem, model, planner, seed) as an isolated
+                            process; DIR/runs.jsonl grows as runs finish, and a
+                            rerun resumes; then table.md, speedup.md, summary.json,
+                            planner-arena/*.log, time.png, length.png in DIR
+                            [--model M...] [--trials N (5)] [--time-limit S]
+                            [--jobs J (1)] [--param NAME=VALUE]... [--verifier CMD]
+        --list              print the runs as JSON job lines instead (for a cluster)
+        --run JOB|-         execute one job line alone (with --out: record it in DIR)
+        --report            only rebuild DIR's reports from DIR/runs.jsonl
 
 exit codes: 0 success, 1 ran but did not succeed, 2 bad input (message on stderr)
 )";
@@ -43,7 +55,8 @@ int main(int argc, char** argv) {
     if (cmd == "check") return bowc::cli::check_command(args);
     if (cmd == "render") return bowc::cli::render_command(args);
     if (cmd == "plan") return bowc::cli::plan_command(args);
-    std::cerr << "bowconnect: unknown command '" << cmd << "': expected check, render or plan\n";
+    if (cmd == "bench") return bowc::cli::bench_command(args);
+    std::cerr << "bowconnect: unknown command '" << cmd << "': expected check, render, plan or bench\n";
     return 2;
   } catch (const bowc::InputError& e) {
     std::cerr << "bowconnect " << cmd << ": " << e.what() << "\n";

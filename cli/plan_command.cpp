@@ -6,6 +6,7 @@
 #include "args.hpp"
 #include "baselines/ompl_planner.hpp"
 #include "commands.hpp"
+#include "param_flags.hpp"
 #include "io/problem.hpp"
 #include "metrics/trajectory_metrics.hpp"
 #include "search/planner.hpp"
@@ -46,15 +47,8 @@ int plan_command(const std::vector<std::string>& argv) {
     req.params["workers"] = k;
   }
   if (args.has("--deterministic")) req.params["deterministic"] = true;
-  for (const auto& kv : args.values("--param")) {
-    const auto eq = kv.find('=');
-    if (eq == std::string::npos) throw UsageError("--param takes NAME=VALUE (got '" + kv + "')");
-    try {
-      req.params[kv.substr(0, eq)] = nlohmann::json::parse(kv.substr(eq + 1));
-    } catch (const nlohmann::json::exception&) {
-      req.params[kv.substr(0, eq)] = kv.substr(eq + 1);
-    }
-  }
+  const nlohmann::json extra = param_flags(args);
+  for (auto& [k, v] : extra.items()) req.params[k] = v;
 
   const PlanResult r = plan(planner, req);
   nlohmann::json out = to_json(r.trajectory);

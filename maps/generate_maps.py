@@ -652,10 +652,18 @@ BUILDERS = [m_bugtrap, m_narrow_passage_1, m_narrow_passage_2, m_forest, m_nonco
 def models_for(dim): return ["unicycle", "bicycle"] if dim == 2 else ["quadrotor"]
 
 
+# The OMPL baselines' budgets on our maps, 5 to 30 s by difficulty as the paper gave its own
+# (problems.json of the paper maps carries them likewise).
+BASELINE_TIME_LIMIT_S = {"bugtrap": 10, "narrow-passage-1": 10, "narrow-passage-2": 30, "forest": 10,
+                         "nonconvex": 10, "office": 30, "quad-1": 5, "quad-2": 10, "quad-3": 10,
+                         "quad-4": 30, "lab": 10}
+
+
 def make_problem(name, spec):
     p = {"name": name, "map": f"{name}.map.json", "model": models_for(spec["map"]["dimension"])[0],
          "robot_radius": spec["robot_radius"], "start": R(spec["start"], 6), "goal": R(spec["goal"], 6),
-         "goal_radius": 0.3, "time_limit_s": spec["time_limit_s"], "params": {}}
+         "goal_radius": 0.3, "time_limit_s": spec["time_limit_s"],
+         "baseline_time_limit_s": BASELINE_TIME_LIMIT_S[name], "params": {}}
     if spec.get("limits"): p["limits"] = spec["limits"]
     return p
 

@@ -14,3 +14,6 @@ gtest_discover_tests(bowc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 add_test(NAME cli_end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/cli_end_to_end.sh $<TARGET_FILE:bowconnect> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 900)
+add_test(NAME bench_end_to_end
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_end_to_end.sh $<TARGET_FILE:bowconnect> ${PROJECT_SOURCE_DIR})
+set_tests_properties(bench_end_to_end PROPERTIES TIMEOUT 600)

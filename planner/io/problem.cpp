@@ -194,36 +194,34 @@ LoadedProblems load_problems(const std::filesystem::path& path, const ProblemOpt
   const auto base = path.parent_path();
   WorldCache cache;
   LoadedProblems out;
+  // One problem, once with its own model (or the given one), else once per model it fits.
+  auto add = [&](const nlohmann::json& pj, int index, const std::string& f, bool expand) {
+    if (options.model || !expand || (pj.is_object() && pj.contains("model"))) {
+      out.problems.push_back(parse_problem(pj, base, options, cache, f));
+      out.set_index.push_back(index);
+      return;
+    }
+    int dim = 2;
+    if (pj.is_object() && pj.contains("map") && pj["map"].is_string())
+      dim = cache.file(base / pj["map"].get<std::string>())->dimension();
+    else if (pj.is_object() && pj.contains("map") && pj["map"].is_object() && pj["map"].contains("dimension") &&
+             pj["map"]["dimension"] == 3)
+      dim = 3;
+    for (const auto& m : candidate_models(pj, dim)) {
+      ProblemOptions o = options;
+      o.model = m;
+      out.problems.push_back(parse_problem(pj, base, o, cache, f));
+      out.set_index.push_back(index);
+    }
+  };
   if (j.is_object() && j.contains("problems")) {
     out.is_set = true;
     if (!j["problems"].is_array() || j["problems"].empty())
       throw InputError("problems", "problems must be a non-empty array of problems");
-    for (std::size_t i = 0; i < j["problems"].size(); ++i) {
-      const auto& pj = j["problems"][i];
-      const std::string f = "problems[" + std::to_string(i) + "]";
-      if (options.model) {
-        out.problems.push_back(parse_problem(pj, base, options, cache, f));
-        continue;
-      }
-      if (pj.is_object() && pj.contains("model")) {
-        out.problems.push_back(parse_problem(pj, base, options, cache, f));
-        continue;
-      }
-      // A problem without a model fits every model its map's dimension allows.
-      int dim = 2;
-      if (pj.is_object() && pj.contains("map") && pj["map"].is_string())
-        dim = cache.file(base / pj["map"].get<std::string>())->dimension();
-      else if (pj.is_object() && pj.contains("map") && pj["map"].is_object() && pj["map"].contains("dimension") &&
-               pj["map"]["dimension"] == 3)
-        dim = 3;
-      for (const auto& m : candidate_models(pj, dim)) {
-        ProblemOptions o = options;
-        o.model = m;
-        out.problems.push_back(parse_problem(pj, base, o, cache, f));
-      }
-    }
+    for (std::size_t i = 0; i < j["problems"].size(); ++i)
+      add(j["problems"][i], static_cast<int>(i), "problems[" + std::to_string(i) + "]", true);
   } else {
-    out.problems.push_back(parse_problem(j, base, options, cache));
+    add(j, -1, "", options.every_fitting_model);
   }
   return out;
 }

@@ -42,6 +42,9 @@ struct Problem {
 struct ProblemOptions {
   std::optional<std::string> model;    // overrides/provides "model" (CLI --model)
   double max_time_limit_s = 3600.0;    // longer budgets are refused, not silently clipped
+  // A single problem without a model: load it once per model its map fits (as problems of
+  // a set always are) instead of refusing it.
+  bool every_fitting_model = false;
 };
 
 // Loaded worlds shared between the problems of a set (maps are expensive to build).
@@ -61,10 +64,12 @@ Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base
 // The models a problem may be planned with: its own "model", else those its map fits.
 std::vector<std::string> candidate_models(const nlohmann::json& problem, int map_dimension);
 
-// One problem, or every (problem, model) pair of a problem set, from a file.
+// One problem, or every (problem, model) pair of a problem set, from a file. A problem of a
+// set without a model fits every model its map allows.
 struct LoadedProblems {
   std::vector<Problem> problems;
   bool is_set = false;
+  std::vector<int> set_index;  // for a set: each problem's index in "problems"
 };
 LoadedProblems load_problems(const std::filesystem::path& path, const ProblemOptions& options);
 

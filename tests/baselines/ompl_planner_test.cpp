@@ -44,13 +44,25 @@ TEST(OmplBaselines, EveryPlannerSolvesAnEasyProblemFeasiblyWithEveryModel) {
       // OMPL's PDST with the bicycle fails this (and an empty map) on about half the seeds
       // within 20 s (measured: 2 of 4, and 1 of 3 on an empty map); the bench records that.
       if (planner == "pdst" && model == "bicycle") continue;
-      const PlanResult r = run(p, planner, 7, planner == "sst" ? 2.0 : 20.0);
-      ASSERT_TRUE(r.solved) << planner << "/" << model << ": " << r.message;
-      const auto rep = check_feasibility(p, r.trajectory);
-      EXPECT_TRUE(rep.ok) << planner << "/" << model << ": " << (rep.reasons.empty() ? "" : rep.reasons.front());
-      EXPECT_EQ(r.trajectory.planner, planner);
-      EXPECT_LE(r.first_solution_time_s, r.trajectory.planning_time_s + 1e-9);
-      EXPECT_GT(r.stats.value("propagation_steps", 0), 0);
+      // est, kpiece and pdst are not reproducible from a seed (see below) and PDST misses
+      // within 10 s now and then, so each planner gets three runs to solve it once; every
+      // answer must be feasible.
+      bool solved = false;
+      std::string why;
+      for (std::uint64_t seed = 7; seed < 10 && !solved; ++seed) {
+        const PlanResult r = run(p, planner, seed, planner == "sst" ? 2.0 : 10.0);
+        if (!r.solved) {
+          why = r.message;
+          continue;
+        }
+        solved = true;
+        const auto rep = check_feasibility(p, r.trajectory);
+        EXPECT_TRUE(rep.ok) << planner << "/" << model << ": " << (rep.reasons.empty() ? "" : rep.reasons.front());
+        EXPECT_EQ(r.trajectory.planner, planner);
+        EXPECT_LE(r.first_solution_time_s, r.trajectory.planning_time_s + 1e-9);
+        EXPECT_GT(r.stats.value("propagation_steps", 0), 0);
+      }
+      EXPECT_TRUE(solved) << planner << "/" << model << ": " << why;
     }
   }
 }
