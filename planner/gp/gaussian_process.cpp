@@ -11,12 +11,14 @@ SeArdKernel SeArdKernel::isotropic(int dim, double length_scale, double signal_v
   return k;
 }
 
-GaussianProcess::GaussianProcess(SeArdKernel kernel, double noise_variance)
+template <int C>
+BasicGaussianProcess<C>::BasicGaussianProcess(SeArdKernel kernel, double noise_variance)
     : kernel_(std::move(kernel)), noise_(noise_variance) {
   clear();
 }
 
-void GaussianProcess::clear() {
+template <int C>
+void BasicGaussianProcess<C>::clear() {
   n_ = 0;
   prior_mean_ = 0.0;
   // Storage stays at capacity; only the leading n x n block is ever read.
@@ -25,13 +27,14 @@ void GaussianProcess::clear() {
   chol_.resize(kCapacity, kCapacity);
 }
 
-bool GaussianProcess::add(const Control& x, double y) {
+template <int C>
+bool BasicGaussianProcess<C>::add(const Control& x, double y) {
   if (n_ >= kCapacity) return false;
   // New row of the Cholesky factor: solve L l = k(X, x); diagonal sqrt(k(x,x) + noise - l.l).
   Vector k(n_);
   for (int i = 0; i < n_; ++i) k[i] = kernel_(xs_[i], x);
   Vector l = k;
-  if (n_ > 0) chol_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>().solveInPlace(l);
+  if (n_ > 0) chol_.topLeftCorner(n_, n_).template triangularView<Eigen::Lower>().solveInPlace(l);
   const double d2 = kernel_(x, x) + noise_ - (n_ > 0 ? l.squaredNorm() : 0.0);
   if (!(d2 > 1e-12 * kernel_.signal_variance)) return false;
   chol_.row(n_).head(n_) = l.transpose();
@@ -44,27 +47,33 @@ bool GaussianProcess::add(const Control& x, double y) {
   return true;
 }
 
-void GaussianProcess::refresh_weights() {
+template <int C>
+void BasicGaussianProcess<C>::refresh_weights() {
   auto a = alpha_.head(n_);
   a = y_.head(n_).array() - prior_mean_;
-  const auto L = chol_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>();
+  const auto L = chol_.topLeftCorner(n_, n_).template triangularView<Eigen::Lower>();
   L.solveInPlace(a);
   L.transpose().solveInPlace(a);
 }
 
-double GaussianProcess::predict_mean(const Control& x) const {
+template <int C>
+double BasicGaussianProcess<C>::predict_mean(const Control& x) const {
   double m = prior_mean_;
   for (int i = 0; i < n_; ++i) m += kernel_(xs_[i], x) * alpha_[i];
   return m;
 }
 
-GpPrediction GaussianProcess::predict(const Control& x) const {
+template <int C>
+GpPrediction BasicGaussianProcess<C>::predict(const Control& x) const {
   if (n_ == 0) return {prior_mean_, kernel_(x, x)};
   Vector k(n_);
   for (int i = 0; i < n_; ++i) k[i] = kernel_(xs_[i], x);
   const double mean = prior_mean_ + k.dot(alpha_.head(n_));
-  chol_.topLeftCorner(n_, n_).triangularView<Eigen::Lower>().solveInPlace(k);
+  chol_.topLeftCorner(n_, n_).template triangularView<Eigen::Lower>().solveInPlace(k);
   return {mean, kernel_(x, x) - k.squaredNorm()};
 }
+
+template class BasicGaussianProcess<48>;
+template class BasicGaussianProcess<128>;
 
 }  // namespace bowc

@@ -3,8 +3,9 @@
 // Cholesky factor of the kernel matrix is extended by one row per sample (O(N^2)), never
 // refactorised, and queries cost O(N) for the mean and O(N^2) for the variance.
 //
-// Storage is fixed-capacity (kCapacity samples of up to kMaxControlDim inputs), inline in
-// the object: adding a sample or querying never touches the heap.
+// Storage is fixed-capacity (Capacity samples of up to kMaxControlDim inputs), inline in
+// the object: adding a sample or querying never touches the heap. BOW's windows need 48;
+// 128 exists for the benchmarks that show how the costs grow (N = 100).
 #include <Eigen/Core>
 
 #include "util/types.hpp"
@@ -28,11 +29,12 @@ struct GpPrediction {
   double sigma() const { return std::sqrt(std::max(variance, 0.0)); }
 };
 
-class GaussianProcess {
+template <int Capacity>
+class BasicGaussianProcess {
  public:
-  static constexpr int kCapacity = 48;
+  static constexpr int kCapacity = Capacity;
 
-  GaussianProcess(SeArdKernel kernel, double noise_variance);
+  BasicGaussianProcess(SeArdKernel kernel, double noise_variance);
 
   // Forget every sample; the kernel stays.
   void clear();
@@ -61,5 +63,10 @@ class GaussianProcess {
   Matrix chol_;  // lower-triangular L with L L^T = K + noise I
   Vector alpha_;
 };
+
+// Instantiated in gaussian_process.cpp for these capacities only.
+extern template class BasicGaussianProcess<48>;
+extern template class BasicGaussianProcess<128>;
+using GaussianProcess = BasicGaussianProcess<48>;
 
 }  // namespace bowc
