@@ -35,6 +35,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(planner)
 add_subdirectory(cli)
+add_subdirectory(server)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -97,6 +97,18 @@ bool is_ompl_planner(const std::string& name) {
 
 OmplPlanner::OmplPlanner(std::string kind) : kind_(std::move(kind)) {}
 
+std::string OmplPlanner::description() const {
+  if (kind_ == "rrt") return "OMPL 1.5 control::RRT (baseline)";
+  if (kind_ == "sst") return "OMPL 1.5 control::SST, runs to its time limit (baseline)";
+  if (kind_ == "est") return "OMPL 1.5 control::EST (baseline)";
+  if (kind_ == "kpiece") return "OMPL 1.5 control::KPIECE1 on the position projection (baseline)";
+  return "OMPL 1.5 control::PDST on the position projection (baseline)";
+}
+
+const std::vector<ParamSpec>& OmplPlanner::param_specs() const { return ompl_param_specs(); }
+
+void OmplPlanner::check_params(const nlohmann::json& params) const { parse_ompl_params(params); }
+
 PlanResult OmplPlanner::solve(const PlanRequest& req) {
   quiet_ompl();
   const Problem& problem = *req.problem;

@@ -12,6 +12,9 @@ class OmplPlanner final : public Planner {
  public:
   explicit OmplPlanner(std::string kind);  // one of ompl_planner_names()
   std::string name() const override { return kind_; }
+  std::string description() const override;
+  const std::vector<ParamSpec>& param_specs() const override;
+  void check_params(const nlohmann::json& params) const override;
   PlanResult solve(const PlanRequest& request) override;
 
  private:

@@ -18,7 +18,7 @@ std::string describe(const nlohmann::json& j) {
 
 double require_finite(const nlohmann::json& j, const std::string& field) {
   if (!j.is_number() || !std::isfinite(j.get<double>()))
-    throw InputError(field, field + " must be a finite number (got " + describe(j) + ")");
+    throw InputError(field, field + " must be a finite number (got " + describe(j) + ")", true);
   return j.get<double>();
 }
 
@@ -32,7 +32,7 @@ std::vector<double> require_finite_array(const nlohmann::json& j, const std::str
                                          std::size_t size) {
   if (!j.is_array() || j.size() != size)
     throw InputError(field, field + " must be an array of " + std::to_string(size) +
-                                " numbers (got " + describe(j) + ")");
+                                " numbers (got " + describe(j) + ")", true);
   std::vector<double> out;
   for (std::size_t i = 0; i < size; ++i)
     out.push_back(require_finite(j[i], field + "[" + std::to_string(i) + "]"));
@@ -41,14 +41,14 @@ std::vector<double> require_finite_array(const nlohmann::json& j, const std::str
 
 std::string require_string(const nlohmann::json& j, const std::string& field) {
   if (!j.is_string() || !nonfinite_literal(j).empty())
-    throw InputError(field, field + " must be a string (got " + describe(j) + ")");
+    throw InputError(field, field + " must be a string (got " + describe(j) + ")", true);
   return j.get<std::string>();
 }
 
 std::uint64_t require_seed(const nlohmann::json& j, const std::string& field) {
   if (j.is_number_unsigned()) return j.get<std::uint64_t>();
   if (j.is_number_integer() && j.get<std::int64_t>() >= 0) return j.get<std::uint64_t>();
-  throw InputError(field, field + " must be a non-negative integer (got " + describe(j) + ")");
+  throw InputError(field, field + " must be a non-negative integer (got " + describe(j) + ")", true);
 }
 
 }  // namespace bowc

@@ -75,12 +75,13 @@ nlohmann::json parse_json_text(std::string_view text, const std::string& source)
     else if (auto q = what.find(": "); q != std::string::npos)
       what = what.substr(q + 2);
     throw InputError("", "malformed JSON in " + source + ": " + what + " (" +
-                             line_col(text, e.byte == 0 ? 0 : e.byte - 1) + ")");
+                             line_col(text, e.byte == 0 ? 0 : e.byte - 1) + ")",
+                     true);
   } catch (const nlohmann::json::out_of_range& e) {
     // e.g. 1e999: a number too large for a double is unusable anywhere in a problem.
     std::string what = e.what();
     if (auto q = what.find("] "); q != std::string::npos) what = what.substr(q + 2);
-    throw InputError("", "malformed JSON in " + source + ": " + what + " (numbers must fit a double)");
+    throw InputError("", "malformed JSON in " + source + ": " + what + " (numbers must fit a double)", true);
   }
 }
 

@@ -80,6 +80,7 @@ void reject_unknown_keys(const nlohmann::json& j, const std::string& prefix) {
 
 std::shared_ptr<const World> WorldCache::file(const std::filesystem::path& path) {
   const auto key = std::filesystem::weakly_canonical(path);
+  std::lock_guard lock(mutex_);  // one load at a time: concurrent requests for a map share it
   if (auto it = worlds_.find(key); it != worlds_.end()) return it->second;
   auto w = std::make_shared<const World>(load_map_file(path));
   worlds_[key] = w;
@@ -103,7 +104,7 @@ Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base
                       const ProblemOptions& options, WorldCache& cache, const std::string& prefix) {
   if (!j.is_object())
     throw InputError(prefix, (prefix.empty() ? std::string("the problem") : prefix) +
-                                 " must be a JSON object (got " + describe(j) + ")");
+                                 " must be a JSON object (got " + describe(j) + ")", true);
   reject_unknown_keys(j, prefix);
   Problem p;
   p.raw = j;

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -47,12 +48,14 @@ struct ProblemOptions {
   bool every_fitting_model = false;
 };
 
-// Loaded worlds shared between the problems of a set (maps are expensive to build).
+// Loaded worlds shared between the problems of a set, or a server's requests (maps are
+// expensive to build). Thread-safe.
 class WorldCache {
  public:
   std::shared_ptr<const World> file(const std::filesystem::path& path);
 
  private:
+  std::mutex mutex_;
   std::map<std::filesystem::path, std::shared_ptr<const World>> worlds_;
 };
 

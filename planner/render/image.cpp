@@ -51,9 +51,16 @@ void Image::line(double x0, double y0, double x1, double y1, Rgb c, double width
   }
 }
 
-void Image::write_png(const std::filesystem::path& path) const {
-  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "wb"), &std::fclose);
-  if (!f) throw std::runtime_error("cannot write '" + path.string() + "'");
+namespace {
+void png_append(png_structp png, png_bytep data, png_size_t n) {
+  auto* out = static_cast<std::vector<std::uint8_t>*>(png_get_io_ptr(png));
+  out->insert(out->end(), data, data + n);
+}
+void png_no_flush(png_structp) {}
+}  // namespace
+
+std::vector<std::uint8_t> Image::encode_png() const {
+  std::vector<std::uint8_t> out;
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png ? png_create_info_struct(png) : nullptr;
   if (!png || !info) {
@@ -62,9 +69,9 @@ void Image::write_png(const std::filesystem::path& path) const {
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    throw std::runtime_error("libpng failed writing '" + path.string() + "'");
+    throw std::runtime_error("libpng failed encoding an image");
   }
-  png_init_io(png, f.get());
+  png_set_write_fn(png, &out, &png_append, &png_no_flush);
   png_set_IHDR(png, info, static_cast<png_uint_32>(w_), static_cast<png_uint_32>(h_), 8, PNG_COLOR_TYPE_RGB,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
   png_write_info(png, info);
@@ -72,6 +79,14 @@ void Image::write_png(const std::filesystem::path& path) const {
     png_write_row(png, reinterpret_cast<png_const_bytep>(&px_[static_cast<std::size_t>(y) * w_]));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
+  return out;
+}
+
+void Image::write_png(const std::filesystem::path& path) const {
+  const std::vector<std::uint8_t> bytes = encode_png();
+  std::unique_ptr<FILE, int (*)(FILE*)> f(std::fopen(path.c_str(), "wb"), &std::fclose);
+  if (!f || std::fwrite(bytes.data(), 1, bytes.size(), f.get()) != bytes.size())
+    throw std::runtime_error("cannot write '" + path.string() + "'");
 }
 
 Rgb ramp(double t) {

@@ -24,6 +24,7 @@ class Image {
   void disc(double cx, double cy, double r, Rgb c, double alpha = 1.0);
   void circle(double cx, double cy, double r, Rgb c, double width = 1.0);
   void write_png(const std::filesystem::path& path) const;  // throws std::runtime_error
+  std::vector<std::uint8_t> encode_png() const;
 
  private:
   int w_, h_;

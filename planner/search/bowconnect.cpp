@@ -65,7 +65,7 @@ struct Search {
   bool should_stop() const {
     return stop.load(std::memory_order_relaxed) ||
            (request.cancel && request.cancel->load(std::memory_order_relaxed)) ||
-           seconds_since(t0) >= request.time_limit_s;
+           seconds_since(t0) - (request.gate ? request.gate->paused_seconds() : 0.0) >= request.time_limit_s;
   }
 
   // Keeps the reason a candidate solution failed its checks, for the stats.
@@ -253,6 +253,10 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
 // One iteration of worker w: sample, extend by one BOW window, look for the goal and for
 // connections.
 void iterate(Search& s, Worker& w) {
+  if (s.request.gate) {
+    s.request.gate->before_window(w.id);
+    if (s.should_stop()) return;
+  }
   const MotionModel& m = *s.problem.model;
   auto t = Clock::now();
   double arrival = 0.0;
@@ -323,6 +327,15 @@ nlohmann::json worker_stats(const Worker& w) {
 }
 
 }  // namespace
+
+std::string BowConnectPlanner::description() const {
+  return one_tree_ ? "BOW: one forward tree steered by Bayesian optimisation over windows"
+                   : "BOWConnect: parallel forward and backward BOW trees, joined by a boundary-value bridge";
+}
+
+const std::vector<ParamSpec>& BowConnectPlanner::param_specs() const { return bow_param_specs(); }
+
+void BowConnectPlanner::check_params(const nlohmann::json& params) const { parse_bow_params(params); }
 
 PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   const Problem& p = *req.problem;

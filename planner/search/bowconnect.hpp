@@ -21,6 +21,10 @@ class BowConnectPlanner final : public Planner {
   // one_tree: the plain BOW planner (a single forward tree, whatever `workers` says).
   explicit BowConnectPlanner(bool one_tree) : one_tree_(one_tree) {}
   std::string name() const override { return one_tree_ ? "bow" : "bowconnect"; }
+  std::string description() const override;
+  const std::vector<ParamSpec>& param_specs() const override;
+  bool supports_gate() const override { return true; }
+  void check_params(const nlohmann::json& params) const override;
   PlanResult solve(const PlanRequest& request) override;
 
  private:

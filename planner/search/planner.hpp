@@ -12,6 +12,8 @@
 #include "io/problem.hpp"
 #include "io/trajectory.hpp"
 #include "search/observer.hpp"
+#include "search/param_spec.hpp"
+#include "search/run_gate.hpp"
 
 namespace bowc {
 
@@ -22,6 +24,7 @@ struct PlanRequest {
   nlohmann::json params = nlohmann::json::object();
   const std::atomic<bool>* cancel = nullptr;  // checked at least once per window
   PlanObserver* observer = nullptr;
+  RunGate* gate = nullptr;  // pause/step (BOW planners); nullptr: never paused
 };
 
 struct PlanResult {
@@ -37,6 +40,11 @@ class Planner {
  public:
   virtual ~Planner() = default;
   virtual std::string name() const = 0;
+  virtual std::string description() const = 0;
+  virtual const std::vector<ParamSpec>& param_specs() const = 0;
+  virtual bool supports_gate() const { return false; }  // honours PlanRequest::gate
+  // Throws InputError (naming params.<key>) for parameters solve() would refuse.
+  virtual void check_params(const nlohmann::json& params) const = 0;
   virtual PlanResult solve(const PlanRequest& request) = 0;
 };
 

@@ -7,14 +7,19 @@
 
 namespace bowc {
 
+// `wrong_type`: the JSON has the wrong shape (a string where a number goes, NaN, a missing
+// array); otherwise the value is well-formed but unacceptable (out of range, in collision).
+// The server answers the first with 400 and the second with 422.
 class InputError : public std::runtime_error {
  public:
-  InputError(std::string field, const std::string& message)
-      : std::runtime_error(message), field_(std::move(field)) {}
+  InputError(std::string field, const std::string& message, bool wrong_type = false)
+      : std::runtime_error(message), field_(std::move(field)), wrong_type_(wrong_type) {}
   const std::string& field() const { return field_; }
+  bool wrong_type() const { return wrong_type_; }
 
  private:
   std::string field_;
+  bool wrong_type_;
 };
 
 }  // namespace bowc

@@ -1,0 +1,27 @@
+#pragma once
+// The one error shape of the API: {"error": {"code", "message", "field"}} with an HTTP
+// status chosen by what the client can do about it (see openapi.json).
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace bowc::server {
+
+struct ApiError : std::runtime_error {
+  ApiError(int status, std::string code, std::string message, std::string field = "", int retry_after_s = 0)
+      : std::runtime_error(message), status(status), code(std::move(code)), field(std::move(field)),
+        retry_after_s(retry_after_s) {}
+  int status;
+  std::string code;
+  std::string field;
+  int retry_after_s;  // > 0: sent as Retry-After
+
+  nlohmann::json body() const {
+    nlohmann::json e = {{"code", code}, {"message", what()}};
+    e["field"] = field.empty() ? nlohmann::json(nullptr) : nlohmann::json(field);
+    return {{"error", e}};
+  }
+};
+
+}  // namespace bowc::server

@@ -1,0 +1,98 @@
+#include "map_library.hpp"
+
+#include <algorithm>
+#include <fstream>
+
+#include "io/json_text.hpp"
+#include "render/map_render.hpp"
+#include "util/input_error.hpp"
+
+namespace bowc::server {
+
+namespace fs = std::filesystem;
+
+MapLibrary::MapLibrary(fs::path dir) : dir_(fs::weakly_canonical(std::move(dir))) {}
+
+bool MapLibrary::valid_name(const std::string& name) {
+  if (name.empty() || name.size() > 100) return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_';
+  });
+}
+
+std::vector<std::string> MapLibrary::names() const {
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(dir_, ec)) {
+    const std::string f = e.path().filename().string();
+    std::string n;
+    if (f.size() > 9 && f.substr(f.size() - 9) == ".map.json") n = f.substr(0, f.size() - 9);
+    else if (f.size() > 5 && f.substr(f.size() - 5) == ".yaml") n = f.substr(0, f.size() - 5);
+    if (valid_name(n) && std::find(out.begin(), out.end(), n) == out.end()) out.push_back(n);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::optional<fs::path> MapLibrary::map_file(const std::string& name) const {
+  if (!valid_name(name)) return std::nullopt;
+  for (const char* ext : {".map.json", ".yaml"}) {
+    const fs::path p = dir_ / (name + ext);
+    if (fs::is_regular_file(p)) return p;
+  }
+  return std::nullopt;
+}
+
+std::optional<nlohmann::json> MapLibrary::default_problem(const std::string& name) const {
+  if (!map_file(name)) return std::nullopt;
+  const fs::path p = dir_ / (name + ".problem.json");
+  if (!fs::is_regular_file(p)) return std::nullopt;
+  nlohmann::json j = read_json_file(p);
+  j["map"] = name;  // clients send built-in maps by name
+  return j;
+}
+
+nlohmann::json MapLibrary::summary(const std::string& name) const {
+  nlohmann::json s = {{"name", name}, {"url", "/api/maps/" + name}, {"image_url", "/api/maps/" + name + "/image.png"}};
+  const auto f = map_file(name);
+  if (f && f->extension() == ".json") {
+    const nlohmann::json m = read_json_file(*f);
+    s["dimension"] = m.value("dimension", 2);
+    s["description"] = m.value("description", "");
+    s["bounds"] = m.contains("bounds") ? m["bounds"] : nlohmann::json(nullptr);
+  } else {
+    s["dimension"] = 2;
+  }
+  s["has_default_problem"] = default_problem(name).has_value();
+  return s;
+}
+
+nlohmann::json MapLibrary::details(const std::string& name) const {
+  nlohmann::json d = summary(name);
+  const auto f = map_file(name);
+  d["map"] = f->extension() == ".json" ? read_json_file(*f) : nlohmann::json{{"format", "ros-yaml"}};
+  d["problem"] = default_problem(name).value_or(nlohmann::json(nullptr));
+  return d;
+}
+
+std::shared_ptr<const World> MapLibrary::world(const std::string& name) {
+  const auto f = map_file(name);
+  if (!f) throw InputError("map", "unknown map '" + name + "'");
+  return cache_.file(*f);
+}
+
+std::vector<std::uint8_t> MapLibrary::image_png(const std::string& name) {
+  const auto w = world(name);
+  {
+    std::lock_guard lock(mutex_);
+    if (auto it = images_.find(name); it != images_.end()) return it->second;
+  }
+  RenderOptions o;
+  o.max_pixels = 1024;
+  auto png = render_world(*w, RenderScene{}, o).encode_png();
+  std::lock_guard lock(mutex_);
+  images_[name] = png;
+  return png;
+}
+
+}  // namespace bowc::server

@@ -1,0 +1,126 @@
+#include "plan_request.hpp"
+
+#include <cmath>
+#include <thread>
+
+#include "api_error.hpp"
+#include "io/json_fields.hpp"
+#include "io/json_text.hpp"
+#include "search/planner.hpp"
+#include "util/input_error.hpp"
+#include "world/map_limits.hpp"
+
+namespace bowc::server {
+
+namespace {
+
+// Inline maps come from the network: they may not name files (meshes would be read from the
+// server's disk), and their distance grid must fit the per-request cap.
+void check_inline_map(const nlohmann::json& map, const ServerConfig& cfg) {
+  if (!map.is_object()) return;  // parse_problem says what is wrong
+  if (map.contains("obstacles") && map["obstacles"].is_array())
+    for (std::size_t i = 0; i < map["obstacles"].size(); ++i) {
+      const auto& o = map["obstacles"][i];
+      if (o.is_object() && o.value("type", "") == "mesh")
+        throw ApiError(422, "inline_mesh", "map.obstacles[" + std::to_string(i) +
+                                               "]: inline maps cannot use mesh files; put the map in the server's maps folder",
+                       "map.obstacles[" + std::to_string(i) + "]");
+    }
+  if (map.contains("image"))
+    throw ApiError(422, "inline_image", "inline maps cannot reference image files; use a built-in map", "map.image");
+  const int dim = map.value("dimension", 2) == 3 ? 3 : 2;
+  double cells = static_cast<double>(dim == 2 ? kAutoGridCells2d : kAutoGridCells3d);
+  if (map.contains("sdf_resolution") && map["sdf_resolution"].is_number() && map["sdf_resolution"].get<double>() > 0 &&
+      map.contains("bounds") && map["bounds"].is_object()) {
+    const auto& b = map["bounds"];
+    if (b.contains("min") && b.contains("max") && b["min"].is_array() && b["max"].is_array()) {
+      const double res = map["sdf_resolution"].get<double>();
+      cells = 1.0;
+      for (std::size_t i = 0; i < b["min"].size() && i < b["max"].size(); ++i)
+        if (b["min"][i].is_number() && b["max"][i].is_number())
+          cells *= std::ceil(std::abs(b["max"][i].get<double>() - b["min"][i].get<double>()) / res);
+    }
+  }
+  if (cells > static_cast<double>(cfg.max_map_cells))
+    throw ApiError(422, "map_too_large",
+                   "the map's distance grid would have " + std::to_string(static_cast<long long>(cells)) +
+                       " cells; this server takes at most " + std::to_string(cfg.max_map_cells) +
+                       " (use a coarser sdf_resolution)",
+                   "map.sdf_resolution");
+}
+
+}  // namespace
+
+void rethrow_input_error(const std::exception& e) {
+  if (auto* ie = dynamic_cast<const InputError*>(&e))
+    throw ApiError(ie->wrong_type() ? 400 : 422, ie->wrong_type() ? "bad_request" : "invalid_value", ie->what(),
+                   ie->field());
+  throw ApiError(422, "invalid_value", e.what());
+}
+
+PlanJob parse_plan_request(const std::string& body, const ServerConfig& cfg, MapLibrary& maps, bool run) {
+  nlohmann::json j;
+  try {
+    j = parse_json_text(body, "the request body");
+  } catch (const InputError& e) {
+    throw ApiError(400, "malformed_json", e.what());
+  }
+  if (!j.is_object()) throw ApiError(400, "bad_request", "the request body must be a JSON object (a problem)");
+  PlanJob job;
+  if (run) {
+    if (j.contains("paused")) {
+      if (!j["paused"].is_boolean()) throw ApiError(400, "bad_request", "paused must be true or false", "paused");
+      job.start_paused = j["paused"].get<bool>();
+      j.erase("paused");
+    }
+    if (j.contains("stream")) {
+      const auto& s = j["stream"];
+      if (!s.is_object()) throw ApiError(400, "bad_request", "stream must be an object", "stream");
+      for (const auto& [k, v] : s.items()) {
+        if (k == "windows" && v.is_boolean()) job.stream.windows = v.get<bool>();
+        else if (k == "grid_size" && v.is_number_integer() && v.get<int>() >= 0 && v.get<int>() <= 32)
+          job.stream.grid_size = v.get<int>();
+        else
+          throw ApiError(422, "invalid_value", "stream." + k + " is not an option here (windows: true/false, grid_size: 0 to 32)",
+                         "stream." + k);
+      }
+      j.erase("stream");
+    }
+  }
+  job.problem_json = j;
+
+  // The map: a built-in name, resolved inside --maps only, or an inline object.
+  std::filesystem::path base = maps.dir();
+  if (j.contains("map") && j["map"].is_string()) {
+    const std::string name = j["map"].get<std::string>();
+    const auto file = maps.map_file(name);
+    if (!file) throw ApiError(404, "unknown_map", "there is no built-in map '" + name + "' (GET /api/maps lists them)", "map");
+    j["map"] = file->filename().string();
+  } else if (j.contains("map")) {
+    check_inline_map(j["map"], cfg);
+  }
+
+  ProblemOptions po;
+  po.max_time_limit_s = cfg.max_time_limit_s;
+  try {
+    job.problem = std::make_shared<Problem>(parse_problem(j, base, po, maps.cache()));
+    job.planner = job.problem->planner;
+    const auto planner = make_planner(job.planner);
+    job.params = job.problem->params.is_object() ? job.problem->params : nlohmann::json::object();
+    planner->check_params(job.params);  // types and ranges first, then this server's caps
+    if (job.params.contains("workers") && job.params["workers"].get<double>() > cfg.max_workers)
+      throw ApiError(422, "over_cap", "params.workers must be at most " + std::to_string(cfg.max_workers) + " on this server",
+                     "params.workers");
+    if (job.planner == "bowconnect" && (!job.params.contains("workers") || job.params["workers"].get<double>() == 0))
+      job.params["workers"] = std::min<int>(cfg.max_workers, std::max(2u, std::thread::hardware_concurrency()));
+  } catch (const ApiError&) {
+    throw;
+  } catch (const std::exception& e) {
+    rethrow_input_error(e);
+  }
+  job.seed = job.problem->seed.value_or(1);
+  job.time_limit_s = job.problem->time_limit_s;
+  return job;
+}
+
+}  // namespace bowc::server

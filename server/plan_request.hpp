@@ -1,0 +1,40 @@
+#pragma once
+// A planning request body, validated: a problem (FORMATS.md) whose map is inline or the
+// name of a built-in map, with the server's per-request caps applied. Everything wrong
+// becomes an ApiError: 400 for malformed JSON or a wrong type, 404 for an unknown built-in
+// map, 422 for well-formed values the planner cannot accept.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "io/problem.hpp"
+#include "map_library.hpp"
+#include "server_config.hpp"
+
+namespace bowc::server {
+
+struct StreamOptions {
+  bool windows = true;     // record every BOW window (candidates, rollouts, chosen control)
+  int grid_size = 12;      // GP maps per window, grid_size^2 queries each; 0: none
+};
+
+struct PlanJob {
+  std::shared_ptr<Problem> problem;
+  std::string planner;
+  std::uint64_t seed = 1;
+  double time_limit_s = 5.0;
+  nlohmann::json params = nlohmann::json::object();
+  nlohmann::json problem_json;  // the request's problem, as the run's first event shows it
+  bool start_paused = false;    // runs only
+  StreamOptions stream;         // runs only
+};
+
+// `run`: the body is for POST /api/runs (which also takes "paused" and "stream").
+PlanJob parse_plan_request(const std::string& body, const ServerConfig& config, MapLibrary& maps, bool run);
+
+// Maps an InputError to the API's error (400 for wrong types, 422 otherwise).
+[[noreturn]] void rethrow_input_error(const std::exception& e);
+
+}  // namespace bowc::server

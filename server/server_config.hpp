@@ -1,0 +1,36 @@
+#pragma once
+// The server's settings: every flag also comes from the environment (BOWC_<FLAG>, e.g.
+// BOWC_PORT=9000, BOWC_MAX_WORKERS=4); flags win over the environment.
+#include <string>
+#include <vector>
+
+namespace bowc::server {
+
+struct ServerConfig {
+  std::string host = "127.0.0.1";
+  int port = 8080;
+  int ws_port = 8081;
+  std::string public_ws_url;       // what /api/config reports; default ws://<request host>:<ws_port>
+  std::string maps_dir = "maps";
+  std::string web_dir = "web/dist";
+  // Per request (422 past them).
+  std::size_t max_body_bytes = 8 * 1024 * 1024;
+  int max_workers = 16;
+  double max_time_limit_s = 120.0;
+  std::size_t max_map_cells = 8'000'000;
+  // Capacity (429 / 503 with Retry-After past it).
+  int max_active_runs = 8;         // queued, running or paused asynchronous runs
+  int max_concurrent_plans = 8;    // synchronous POST /api/plan at once
+  int http_threads = 16;
+  // Finished runs nobody fetches, and paused runs nobody touches, are dropped after this.
+  double run_ttl_s = 600.0;
+  std::size_t max_run_history_bytes = 256 * 1024 * 1024;  // a run's stream stops recording past this
+  bool quiet = false;              // no request log
+};
+
+// Parses argv (without the program name) over the environment's BOWC_* values. Throws
+// std::invalid_argument with a message naming the flag.
+ServerConfig parse_server_config(const std::vector<std::string>& args);
+std::string server_usage();
+
+}  // namespace bowc::server
