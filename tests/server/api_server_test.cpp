@@ -1,0 +1,371 @@
+// The planning server against a real process on loopback: every endpoint, a table of bad
+// input, concurrency and capacity, asynchronous runs read over WebSocket (order of events,
+// the final trajectory's feasibility), late clients, pause/step, cancel and SIGTERM.
+#include <fstream>
+#include <future>
+#include <set>
+#include <thread>
+
+#include <gtest/gtest.h>
+
+#include "api_server.hpp"
+#include "io/problem.hpp"
+#include "io/trajectory.hpp"
+#include "metrics/feasibility.hpp"
+#include "support/server_process.hpp"
+#include "support/test_paths.hpp"
+
+namespace bowc {
+namespace {
+
+using test::http;
+using test::read_stream;
+using test::ServerProcess;
+
+// A quick problem (milliseconds): a wall with a gap, inline.
+std::string small_problem(const std::string& planner = "bowconnect", double limit = 10.0, int seed = 1) {
+  return nlohmann::json({{"map",
+                          {{"dimension", 2},
+                           {"bounds", {{"min", {-6, -6}}, {"max", {6, 6}}}},
+                           {"obstacles", {{{"type", "rect"}, {"min", {-0.5, -6}}, {"max", {0.5, -1.5}}},
+                                          {{"type", "rect"}, {"min", {-0.5, 1.5}}, {"max", {0.5, 6}}}}}}},
+                         {"model", "unicycle"}, {"robot_radius", 0.3}, {"start", {-4, 0, 0}}, {"goal", {4, 0}},
+                         {"goal_radius", 0.5}, {"time_limit_s", limit}, {"planner", planner}, {"seed", seed}})
+      .dump();
+}
+
+// The same on a built-in map (by name).
+std::string bugtrap_problem_text(const std::string& planner = "bowconnect") {
+  return nlohmann::json({{"map", "bugtrap"}, {"model", "unicycle"}, {"robot_radius", 0.3}, {"start", {10.5, 10.0, 0.0}},
+                         {"goal", {17.5, 10.0}}, {"goal_radius", 0.3}, {"time_limit_s", 20.0}, {"planner", planner}})
+      .dump();
+}
+
+// The goal walled in: no planner can solve it, so runs last their whole time limit.
+std::string unsolvable_problem(double limit, bool deterministic = false) {
+  return nlohmann::json({{"map",
+                          {{"dimension", 2},
+                           {"bounds", {{"min", {0, 0}}, {"max", {10, 10}}}},
+                           {"obstacles", {{{"type", "rect"}, {"min", {6, 3}}, {"max", {10, 3.5}}},
+                                          {{"type", "rect"}, {"min", {6, 6.5}}, {"max", {10, 7}}},
+                                          {{"type", "rect"}, {"min", {6, 3}}, {"max", {6.5, 7}}}}}}},
+                         {"model", "unicycle"}, {"robot_radius", 0.3}, {"start", {2, 5, 0}}, {"goal", {8, 5}},
+                         {"goal_radius", 0.3}, {"time_limit_s", limit}, {"params", {{"deterministic", deterministic}}}})
+      .dump();
+}
+
+// The problem a request describes, loaded here, to check answers with our own checker.
+Problem problem_of(const std::string& body) {
+  nlohmann::json j = nlohmann::json::parse(body);
+  if (j["map"].is_string()) j["map"] = j["map"].get<std::string>() + ".map.json";
+  WorldCache cache;
+  return parse_problem(j, test::maps_dir(), {}, cache);
+}
+
+void expect_feasible(const nlohmann::json& traj, const std::string& body = small_problem()) {
+  const Problem p = problem_of(body);
+  const Trajectory t = trajectory_from_json(traj, *p.model);
+  const auto rep = check_feasibility(p, t);
+  EXPECT_TRUE(rep.ok) << (rep.reasons.empty() ? "" : rep.reasons.front());
+}
+
+class Api : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { server_ = new ServerProcess({"--max-plans", "32", "--http-threads", "40"}); }
+  static void TearDownTestSuite() {
+    delete server_;
+    server_ = nullptr;
+  }
+  static int port() { return server_->http_port(); }
+  static inline ServerProcess* server_ = nullptr;
+};
+
+TEST_F(Api, InformationEndpoints) {
+  auto h = http(port(), "GET", "/api/health");
+  ASSERT_EQ(h.status, 200);
+  EXPECT_EQ(h.json()["status"], "ok");
+
+  auto c = http(port(), "GET", "/api/config");
+  ASSERT_EQ(c.status, 200);
+  EXPECT_EQ(c.json()["ws_url"], "ws://127.0.0.1:" + std::to_string(server_->ws_port()));
+
+  auto maps = http(port(), "GET", "/api/maps").json();
+  ASSERT_TRUE(maps.is_array());
+  bool has_bugtrap = false;
+  for (const auto& m : maps) has_bugtrap |= m["name"] == "bugtrap";
+  EXPECT_TRUE(has_bugtrap);
+
+  auto m = http(port(), "GET", "/api/maps/quad-1");
+  ASSERT_EQ(m.status, 200);
+  EXPECT_EQ(m.json()["dimension"], 3);
+  EXPECT_EQ(m.json()["problem"]["map"], "quad-1");
+  auto img = http(port(), "GET", "/api/maps/bugtrap/image.png");
+  ASSERT_EQ(img.status, 200);
+  EXPECT_EQ(img.content_type, "image/png");
+  EXPECT_EQ(img.body.substr(1, 3), "PNG");
+
+  auto models = http(port(), "GET", "/api/models").json();
+  ASSERT_EQ(models.size(), 3u);
+  EXPECT_EQ(models[0]["state_names"].size(), 5u);
+
+  auto planners = http(port(), "GET", "/api/planners").json();
+  std::vector<std::string> names;
+  for (const auto& p : planners) names.push_back(p["name"]);
+  EXPECT_EQ(names, (std::vector<std::string>{"bowconnect", "bow", "rrt", "sst", "est", "kpiece", "pdst"}));
+  EXPECT_TRUE(planners[0]["supports_pause"].get<bool>());
+  EXPECT_FALSE(planners[0]["params"].empty());
+}
+
+// openapi.json lists exactly the routes the server has.
+TEST_F(Api, OpenApiDescribesEveryRouteAndNoOther) {
+  auto r = http(port(), "GET", "/api/openapi.json");
+  ASSERT_EQ(r.status, 200);
+  const auto spec = r.json();
+  EXPECT_EQ(spec["openapi"].get<std::string>().substr(0, 2), "3.");
+  std::set<std::pair<std::string, std::string>> documented, served;
+  for (const auto& [path, ops] : spec["paths"].items())
+    for (const auto& [method, op] : ops.items()) documented.insert({method, path});
+  for (const auto& route : server::api_routes()) served.insert({route.method, route.path});
+  EXPECT_EQ(documented, served);
+  // And each is really routed: no generic "no such endpoint" for any of them.
+  for (const auto& [method, path] : served) {
+    std::string p = path;
+    for (auto [from, to] : {std::pair<std::string, std::string>{"{name}", "bugtrap"}, {"{id}", "0123abcd"}})
+      if (auto k = p.find(from); k != std::string::npos) p.replace(k, from.size(), to);
+    const auto reply = http(port(), method == "get" ? "GET" : method == "delete" ? "DELETE" : "POST", p, "{}");
+    ASSERT_NE(reply.status, 0) << path;
+    if (reply.status == 404) {
+      EXPECT_NE(reply.json()["error"]["code"], "not_found") << method << " " << path;
+    }
+  }
+}
+
+TEST_F(Api, SyncPlanReturnsAFeasibleTrajectory) {
+  // A built-in map by name.
+  auto r = http(port(), "POST", "/api/plan", bugtrap_problem_text());
+  ASSERT_EQ(r.status, 200) << r.body;
+  const auto j = r.json();
+  ASSERT_TRUE(j["solved"].get<bool>()) << j.value("message", "");
+  EXPECT_TRUE(j.contains("metrics"));
+  EXPECT_TRUE(j["stats"].contains("workers"));
+  expect_feasible(j, bugtrap_problem_text());
+  // The baselines too, on an inline map.
+  for (const std::string planner : {"rrt", "kpiece"}) {
+    auto b = http(port(), "POST", "/api/plan", small_problem(planner, 10.0));
+    ASSERT_EQ(b.status, 200);
+    ASSERT_TRUE(b.json()["solved"].get<bool>()) << planner;
+    expect_feasible(b.json());
+  }
+}
+
+struct BadCase {
+  std::string name, body;
+  int status;
+  std::string field;  // expected error.field ("" = any)
+};
+
+TEST_F(Api, BadInputGetsAClearErrorNeverA500) {
+  const nlohmann::json good = nlohmann::json::parse(bugtrap_problem_text());
+  auto with = [&](const std::string& key, const nlohmann::json& v) {
+    nlohmann::json j = good;
+    j[key] = v;
+    return j.dump();
+  };
+  const std::vector<BadCase> cases = {
+      {"malformed JSON", "{\"map\": ", 400, ""},
+      {"not an object", "[1, 2]", 400, ""},
+      {"wrong type", with("robot_radius", "big"), 400, "robot_radius"},
+      {"NaN", R"({"map": "bugtrap", "model": "unicycle", "robot_radius": NaN, "start": [10.5, 10, 0], "goal": [17.5, 10], "goal_radius": 0.3})", 400, "robot_radius"},
+      {"huge number", R"({"map": "bugtrap", "model": "unicycle", "robot_radius": 1e999, "start": [10.5, 10, 0], "goal": [17.5, 10], "goal_radius": 0.3})", 400, ""},
+      {"unknown planner", with("planner", "astar"), 422, "planner"},
+      {"start in collision", with("start", {5.25, 13.0, 0.0}), 422, "start"},
+      {"goal off the map", with("goal", {50.0, 10.0}), 422, "goal"},
+      {"time limit of a year", with("time_limit_s", 3.15e7), 422, "time_limit_s"},
+      {"too many workers", with("params", {{"workers", 64}}), 422, "params.workers"},
+      {"bad parameter", with("params", {{"window_s", -1}}), 422, "params.window_s"},
+      {"missing map", with("map", "atlantis"), 404, "map"},
+      {"path traversal", with("map", "../maps/bugtrap"), 404, "map"},
+      {"absolute path", with("map", "/etc/passwd"), 404, "map"},
+      {"huge inline map", with("map", {{"dimension", 2}, {"bounds", {{"min", {0, 0}}, {"max", {1000, 1000}}}}, {"sdf_resolution", 0.01}, {"obstacles", nlohmann::json::array()}}), 422, "map.sdf_resolution"},
+      {"inline mesh", with("map", {{"dimension", 3}, {"bounds", {{"min", {0, 0, 0}}, {"max", {10, 10, 4}}}}, {"obstacles", {{{"type", "mesh"}, {"path", "/etc/passwd"}}}}}), 422, "map.obstacles[0]"},
+  };
+  for (const auto& c : cases) {
+    const auto r = http(port(), "POST", "/api/plan", c.body);
+    EXPECT_EQ(r.status, c.status) << c.name << ": " << r.body;
+    ASSERT_FALSE(r.body.empty()) << c.name;
+    const auto e = r.json();
+    ASSERT_TRUE(e.contains("error")) << c.name;
+    EXPECT_FALSE(e["error"]["message"].get<std::string>().empty()) << c.name;
+    if (!c.field.empty()) {
+      EXPECT_EQ(e["error"]["field"], c.field) << c.name << ": " << r.body;
+    }
+  }
+  // A body over the cap is 413; unknown runs 404; the server is still fine afterwards.
+  EXPECT_EQ(http(port(), "POST", "/api/plan", std::string(9 * 1024 * 1024, ' ')).status, 413);
+  EXPECT_EQ(http(port(), "GET", "/api/runs/deadbeef").status, 404);
+  EXPECT_EQ(http(port(), "GET", "/api/maps/..%2F..%2Fetc").status, 404);
+  EXPECT_EQ(http(port(), "GET", "/api/health").status, 200);
+}
+
+TEST_F(Api, ThirtyTwoConcurrentPlans) {
+  std::vector<std::future<test::HttpReply>> replies;
+  for (int i = 0; i < 32; ++i)
+    replies.push_back(std::async(std::launch::async, [i] {
+      return http(port(), "POST", "/api/plan", small_problem(i % 2 ? "bow" : "bowconnect", 10.0, i + 1));
+    }));
+  int solved = 0;
+  for (auto& f : replies) {
+    const auto r = f.get();
+    ASSERT_EQ(r.status, 200) << r.body;
+    if (r.json()["solved"].get<bool>()) {
+      ++solved;
+      expect_feasible(r.json());
+    }
+  }
+  EXPECT_EQ(solved, 32);
+}
+
+TEST_F(Api, RunStreamsItsEventsInOrderAndEndsWithAFeasibleTrajectory) {
+  auto c = http(port(), "POST", "/api/runs", small_problem());
+  ASSERT_EQ(c.status, 201) << c.body;
+  const std::string id = c.json()["id"];
+  const auto s = read_stream(server_->ws_port(), "/runs/" + id);
+  ASSERT_TRUE(s.upgraded);
+  EXPECT_EQ(s.close_code, 1000);
+  ASSERT_GE(s.messages.size(), 3u);
+  EXPECT_EQ(s.messages.front()["type"], "run");
+  EXPECT_EQ(s.messages.back()["type"], "done");
+  std::set<std::string> types;
+  double last_t = -1;
+  int solution_at = -1;
+  for (std::size_t i = 0; i < s.messages.size(); ++i) {
+    const auto& m = s.messages[i];
+    types.insert(m["type"]);
+    EXPECT_GE(m["t"].get<double>(), last_t);
+    last_t = m["t"];
+    if (m["type"] == "solution") solution_at = static_cast<int>(i);
+  }
+  EXPECT_TRUE(types.count("tree") && types.count("window")) << "no tree or window events";
+  EXPECT_GT(solution_at, 0);
+  // Frames are numbered by their first message, contiguously.
+  std::size_t next = 0;
+  for (const auto& f : s.frames) {
+    EXPECT_EQ(f["first"].get<std::size_t>(), next);
+    next += f["messages"].size();
+  }
+  const auto& done = s.messages.back();
+  ASSERT_TRUE(done["solved"].get<bool>()) << done.dump().substr(0, 300);
+  expect_feasible(done["trajectory"]);
+  // A window carries the GP maps.
+  for (const auto& m : s.messages)
+    if (m["type"] == "window" && m.contains("grid")) {
+      EXPECT_EQ(m["grid"]["reward_mean"].size(), 144u);
+      break;
+    }
+  // The status endpoint has the result; the tree endpoint every edge.
+  const auto st = http(port(), "GET", "/api/runs/" + id).json();
+  EXPECT_EQ(st["status"], "done");
+  expect_feasible(st["trajectory"]);
+  const auto tree = http(port(), "GET", "/api/runs/" + id + "/tree").json();
+  EXPECT_FALSE(tree["workers"].empty());
+
+  // A late client gets the whole history, the same as the first.
+  const auto late = read_stream(server_->ws_port(), "/runs/" + id);
+  EXPECT_EQ(late.messages.size(), s.messages.size());
+  // An unknown run's stream says so and closes.
+  const auto none = read_stream(server_->ws_port(), "/runs/ffff");
+  ASSERT_EQ(none.messages.size(), 1u);
+  EXPECT_EQ(none.messages[0]["type"], "error");
+}
+
+TEST_F(Api, PausedRunStepsOneWindowPerWorkerThenResumes) {
+  nlohmann::json j = nlohmann::json::parse(small_problem("bowconnect", 5.0, 3));
+  j["params"] = {{"deterministic", true}, {"workers", 2}};
+  j["paused"] = true;
+  auto c = http(port(), "POST", "/api/runs", j.dump());
+  ASSERT_EQ(c.status, 201) << c.body;
+  const std::string id = c.json()["id"];
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  auto st = http(port(), "GET", "/api/runs/" + id).json();
+  EXPECT_EQ(st["status"], "paused");
+  const std::size_t before = st["events"];
+  EXPECT_EQ(http(port(), "POST", "/api/runs/" + id + "/step").status, 200);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  st = http(port(), "GET", "/api/runs/" + id).json();
+  EXPECT_EQ(st["status"], "paused");
+  EXPECT_GT(st["events"].get<std::size_t>(), before);  // the two windows (and their edges) happened
+  EXPECT_EQ(http(port(), "POST", "/api/runs/" + id + "/resume").status, 200);
+  for (int i = 0; i < 100 && st["status"] != "done"; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    st = http(port(), "GET", "/api/runs/" + id).json();
+  }
+  EXPECT_EQ(st["status"], "done");
+  ASSERT_TRUE(st["solved"].get<bool>());
+  expect_feasible(st["trajectory"]);
+  EXPECT_EQ(http(port(), "POST", "/api/runs/" + id + "/pause").status, 409);  // finished
+}
+
+TEST_F(Api, CancelDuringARun) {
+  auto c = http(port(), "POST", "/api/runs", unsolvable_problem(60.0));
+  ASSERT_EQ(c.status, 201) << c.body;
+  const std::string id = c.json()["id"];
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(http(port(), "DELETE", "/api/runs/" + id).status, 200);
+  nlohmann::json st;
+  for (int i = 0; i < 100; ++i) {
+    st = http(port(), "GET", "/api/runs/" + id).json();
+    if (st["status"] == "cancelled") break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_EQ(st["status"], "cancelled");
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
+  const auto s = read_stream(server_->ws_port(), "/runs/" + id);
+  ASSERT_FALSE(s.messages.empty());
+  EXPECT_EQ(s.messages.back()["status"], "cancelled");
+}
+
+TEST(ApiCapacity, BusyServerAnswers429And503WithRetryAfter) {
+  ServerProcess s({"--max-runs", "1", "--max-plans", "1"});
+  auto a = http(s.http_port(), "POST", "/api/runs", unsolvable_problem(30.0));
+  ASSERT_EQ(a.status, 201);
+  auto b = http(s.http_port(), "POST", "/api/runs", unsolvable_problem(30.0));
+  EXPECT_EQ(b.status, 429);
+  EXPECT_FALSE(b.retry_after.empty());
+  auto slow = std::async(std::launch::async, [&] { return http(s.http_port(), "POST", "/api/plan", unsolvable_problem(2.0)); });
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  auto busy = http(s.http_port(), "POST", "/api/plan", unsolvable_problem(1.0));
+  EXPECT_EQ(busy.status, 503);
+  EXPECT_FALSE(busy.retry_after.empty());
+  EXPECT_EQ(slow.get().status, 200);  // the one that got in is unaffected
+  EXPECT_EQ(http(s.http_port(), "DELETE", "/api/runs/" + a.json()["id"].get<std::string>()).status, 200);
+}
+
+TEST(ApiShutdown, SigtermDuringRunsExitsCleanly) {
+  ServerProcess s;
+  for (int i = 0; i < 2; ++i) ASSERT_EQ(http(s.http_port(), "POST", "/api/runs", unsolvable_problem(60.0)).status, 201);
+  auto stream = std::async(std::launch::async, [&] {
+    const auto id = http(s.http_port(), "POST", "/api/runs", unsolvable_problem(60.0)).json()["id"].get<std::string>();
+    return read_stream(s.ws_port(), "/runs/" + id, 20.0);
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_EQ(s.terminate(10.0), 0);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
+  const auto r = stream.get();
+  EXPECT_TRUE(r.close_code == 1000 || r.close_code == 1001) << r.close_code;
+}
+
+TEST(ApiStatic, ServesTheWebFolderAndNothingOutsideIt) {
+  const auto dir = test::temp_dir("web");
+  std::ofstream(dir / "index.html") << "<!doctype html><title>studio</title>";
+  ServerProcess s({"--web", dir.string()});
+  const auto r = http(s.http_port(), "GET", "/");
+  EXPECT_EQ(r.status, 200);
+  EXPECT_NE(r.body.find("studio"), std::string::npos);
+  EXPECT_NE(http(s.http_port(), "GET", "/../../../../etc/passwd").status, 200);
+  EXPECT_NE(http(s.http_port(), "GET", "/%2e%2e/%2e%2e/etc/passwd").status, 200);
+}
+
+}  // namespace
+}  // namespace bowc

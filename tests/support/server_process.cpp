@@ -1,0 +1,223 @@
+#include "support/server_process.hpp"
+
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <stdexcept>
+#include <thread>
+
+#include "support/test_paths.hpp"
+
+namespace bowc::test {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+}  // namespace
+
+ServerProcess::ServerProcess(std::vector<std::string> args) {
+  const std::string bin = std::string(BOWC_BINARY_DIR) + "/server/bowconnect-server";
+  std::vector<std::string> argv = {bin, "--port", "0", "--ws-port", "0", "--maps", maps_dir().string(), "--quiet"};
+  argv.insert(argv.end(), args.begin(), args.end());
+  int fds[2];
+  if (pipe(fds) != 0) throw std::runtime_error("pipe failed");
+  pid_ = fork();
+  if (pid_ == 0) {
+    dup2(fds[1], 2);
+    close(fds[0]);
+    std::vector<char*> a;
+    for (auto& s : argv) a.push_back(s.data());
+    a.push_back(nullptr);
+    execv(a[0], a.data());
+    _exit(127);
+  }
+  close(fds[1]);
+  stderr_fd_ = fds[0];
+  // The first stderr line is {"event": "listening", "http": "http://host:port", "ws": ...}.
+  std::string line;
+  const auto t0 = Clock::now();
+  while (since(t0) < 30.0) {
+    pollfd p{stderr_fd_, POLLIN, 0};
+    if (poll(&p, 1, 100) <= 0) continue;
+    char c;
+    if (read(stderr_fd_, &c, 1) != 1) break;
+    if (c != '\n') {
+      line += c;
+      continue;
+    }
+    try {
+      const auto j = nlohmann::json::parse(line);
+      if (j.value("event", "") == "listening") {
+        const std::string h = j["http"], w = j["ws"];
+        http_port_ = std::stoi(h.substr(h.rfind(':') + 1));
+        ws_port_ = std::stoi(w.substr(w.rfind(':') + 1));
+        return;
+      }
+    } catch (const std::exception&) {
+    }
+    line.clear();
+  }
+  throw std::runtime_error("the server did not start: " + line);
+}
+
+int ServerProcess::terminate(double timeout_s) {
+  if (pid_ <= 0) return -1;
+  kill(pid_, SIGTERM);
+  const auto t0 = Clock::now();
+  int status = 0;
+  while (since(t0) < timeout_s) {
+    if (waitpid(pid_, &status, WNOHANG) == pid_) {
+      pid_ = -1;
+      return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(pid_, SIGKILL);
+  waitpid(pid_, &status, 0);
+  pid_ = -1;
+  return -1;
+}
+
+ServerProcess::~ServerProcess() {
+  if (pid_ > 0) terminate(10.0);
+  if (stderr_fd_ >= 0) close(stderr_fd_);
+}
+
+namespace {
+int connect_loopback(int port) {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    close(fd);
+    return -1;
+  }
+  return fd;
+}
+}  // namespace
+
+// HTTP/1.1 with Connection: close, over a plain socket: what any client does, nothing more.
+HttpReply http(int port, const std::string& method, const std::string& path, const std::string& body) {
+  HttpReply out;
+  const int fd = connect_loopback(port);
+  if (fd < 0) {
+    out.body = "no reply: cannot connect";
+    return out;
+  }
+  std::string req = method + " " + path + " HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) +
+                    "\r\nConnection: close\r\n";
+  if (method == "POST") req += "Content-Type: application/json\r\nContent-Length: " + std::to_string(body.size()) + "\r\n";
+  req += "\r\n";
+  if (method == "POST") req += body;
+  std::size_t sent = 0;
+  while (sent < req.size()) {
+    const ssize_t n = write(fd, req.data() + sent, req.size() - sent);
+    if (n <= 0) break;  // the server may answer (413) before reading everything
+    sent += static_cast<std::size_t>(n);
+  }
+  std::string resp;
+  const auto t0 = Clock::now();
+  while (since(t0) < 180.0) {
+    pollfd p{fd, POLLIN, 0};
+    if (poll(&p, 1, 200) <= 0) continue;
+    char buf[65536];
+    const ssize_t n = read(fd, buf, sizeof buf);
+    if (n <= 0) break;
+    resp.append(buf, static_cast<std::size_t>(n));
+  }
+  close(fd);
+  const auto head_end = resp.find("\r\n\r\n");
+  if (resp.compare(0, 5, "HTTP/") != 0 || head_end == std::string::npos) {
+    out.body = "no reply: " + resp.substr(0, 200);
+    return out;
+  }
+  out.status = std::stoi(resp.substr(9, 3));
+  const std::string head = resp.substr(0, head_end);
+  auto header = [&](const std::string& name) {
+    std::string lower = head;
+    for (auto& c : lower) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const auto k = lower.find("\r\n" + name + ":");
+    if (k == std::string::npos) return std::string();
+    auto v0 = k + 3 + name.size();
+    const auto v1 = head.find("\r\n", v0);
+    while (v0 < head.size() && head[v0] == ' ') ++v0;
+    return head.substr(v0, v1 == std::string::npos ? std::string::npos : v1 - v0);
+  };
+  out.content_type = header("content-type");
+  out.retry_after = header("retry-after");
+  out.body = resp.substr(head_end + 4);
+  return out;
+}
+
+StreamRead read_stream(int port, const std::string& path, double timeout_s) {
+  StreamRead out;
+  const int fd = connect_loopback(port);
+  if (fd < 0) return out;
+  const std::string hello = "GET " + path + " HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) +
+                            "\r\nUpgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n"
+                            "Sec-WebSocket-Version: 13\r\n\r\n";
+  if (write(fd, hello.data(), hello.size()) != static_cast<ssize_t>(hello.size())) {
+    close(fd);
+    return out;
+  }
+  std::string buf;
+  const auto t0 = Clock::now();
+  auto fill = [&](std::size_t need) {
+    while (buf.size() < need && since(t0) < timeout_s) {
+      pollfd p{fd, POLLIN, 0};
+      if (poll(&p, 1, 100) <= 0) continue;
+      char tmp[65536];
+      const ssize_t n = read(fd, tmp, sizeof tmp);
+      if (n <= 0) return false;
+      buf.append(tmp, static_cast<std::size_t>(n));
+    }
+    return buf.size() >= need;
+  };
+  std::size_t header_end;
+  while ((header_end = buf.find("\r\n\r\n")) == std::string::npos)
+    if (!fill(buf.size() + 1)) {
+      close(fd);
+      return out;
+    }
+  out.upgraded = buf.compare(0, 12, "HTTP/1.1 101") == 0;
+  buf.erase(0, header_end + 4);
+  while (out.upgraded) {
+    if (!fill(2)) break;
+    const unsigned char b0 = static_cast<unsigned char>(buf[0]), b1 = static_cast<unsigned char>(buf[1]);
+    std::size_t len = b1 & 0x7f, head = 2;
+    if (len == 126) {
+      if (!fill(4)) break;
+      len = (static_cast<unsigned char>(buf[2]) << 8) | static_cast<unsigned char>(buf[3]);
+      head = 4;
+    } else if (len == 127) {
+      if (!fill(10)) break;
+      len = 0;
+      for (int i = 0; i < 8; ++i) len = (len << 8) | static_cast<unsigned char>(buf[2 + i]);
+      head = 10;
+    }
+    if (!fill(head + len)) break;
+    const std::string payload = buf.substr(head, len);
+    buf.erase(0, head + len);
+    const int opcode = b0 & 0x0f;
+    if (opcode == 1) {
+      auto frame = nlohmann::json::parse(payload);
+      for (const auto& m : frame["messages"]) out.messages.push_back(m);
+      out.frames.push_back(std::move(frame));
+    } else if (opcode == 8) {
+      out.close_code = payload.size() >= 2 ? (static_cast<unsigned char>(payload[0]) << 8) | static_cast<unsigned char>(payload[1]) : 1005;
+      break;
+    }
+  }
+  close(fd);
+  return out;
+}
+
+}  // namespace bowc::test

@@ -1,0 +1,50 @@
+#pragma once
+// The real server as a child process on loopback ports chosen by the OS, for API tests; and
+// a minimal WebSocket client (RFC 6455 client side: handshake, unmasked server frames) so the
+// tests need nothing beyond the sockets API.
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace bowc::test {
+
+class ServerProcess {
+ public:
+  // Starts build/server/bowconnect-server with --port 0 --ws-port 0 --maps <maps> plus
+  // `args`, and waits for its "listening" line.
+  explicit ServerProcess(std::vector<std::string> args = {});
+  ~ServerProcess();
+  int http_port() const { return http_port_; }
+  int ws_port() const { return ws_port_; }
+  int pid() const { return pid_; }
+  // Sends SIGTERM and waits up to timeout_s; returns the exit status (-1: had to be killed).
+  int terminate(double timeout_s = 10.0);
+
+ private:
+  int pid_ = -1;
+  int http_port_ = 0, ws_port_ = 0;
+  int stderr_fd_ = -1;
+};
+
+struct HttpReply {
+  int status = 0;
+  std::string body;
+  std::string content_type;
+  std::string retry_after;
+  nlohmann::json json() const { return nlohmann::json::parse(body); }
+};
+
+HttpReply http(int port, const std::string& method, const std::string& path, const std::string& body = "");
+
+// Reads a stream until the server closes it (or timeout_s passes); returns the messages of
+// every batch frame, in order, and the close code.
+struct StreamRead {
+  std::vector<nlohmann::json> frames;    // each {"type": "batch", "first", "messages"}
+  std::vector<nlohmann::json> messages;  // all messages, flattened
+  int close_code = 0;
+  bool upgraded = false;
+};
+StreamRead read_stream(int port, const std::string& path, double timeout_s = 30.0);
+
+}  // namespace bowc::test
