@@ -7,5 +7,8 @@ COPY scripts/install-deps scripts/install-deps
 RUN ./scripts/install-deps && rm -rf /var/lib/apt/lists/*
 COPY . .
 RUN ./scripts/build
-# Until the server lands, the image validates and renders the default problem.
+# The server with the studio, reachable from outside the container:
+#   docker run -p 8080:8080 -p 8081:8081 IMAGE   and open http://localhost:8080
+ENV BOWC_HOST=0.0.0.0
+EXPOSE 8080 8081
 CMD ["./scripts/run"]

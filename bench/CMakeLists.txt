@@ -2,3 +2,11 @@ file(GLOB BOWC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_ben
 add_executable(bowc_bench ${BOWC_BENCH_SOURCES})
 target_link_libraries(bowc_bench PRIVATE bowc_planner benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(bowc_bench PRIVATE BOWC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+
+# The server under load, against a real server process (shares the API tests' client).
+add_executable(bowc_server_load server_load.cpp ${PROJECT_SOURCE_DIR}/tests/support/server_process.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/test_paths.cpp)
+target_include_directories(bowc_server_load PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bowc_server_load PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(bowc_server_load PRIVATE BOWC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BOWC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(bowc_server_load bowconnect-server)

@@ -40,7 +40,7 @@ void RunRecorder::flush() {
 void RunRecorder::on_edges(const EdgeEvent& e) {
   nlohmann::json pts = nlohmann::json::array();
   for (const auto& p : e.positions) pts.push_back(point(p));
-  nlohmann::json edge = {{"parent", e.parent_node}, {"points", std::move(pts)}};
+  nlohmann::json edge = {{"parent", e.parent_node}, {"from", point(e.parent_position)}, {"points", std::move(pts)}};
   std::lock_guard lock(mutex_);
   auto& w = edges_[e.worker];
   w.direction = to_string(e.direction);

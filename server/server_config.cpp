@@ -50,7 +50,7 @@ const std::map<std::string, Flag>& flags() {
       {"--ws-port", {"WebSocket port (8081)", [](ServerConfig& c, const std::string& v) { c.ws_port = static_cast<int>(to_long("--ws-port", v, 0, 65535)); }}},
       {"--public-ws-url", {"stream base URL reported to browsers, behind a proxy or port mapping", [](ServerConfig& c, const std::string& v) { c.public_ws_url = v; }}},
       {"--maps", {"folder of built-in maps (maps)", [](ServerConfig& c, const std::string& v) { c.maps_dir = v; }}},
-      {"--web", {"folder of the static front-end (web/dist)", [](ServerConfig& c, const std::string& v) { c.web_dir = v; }}},
+      {"--web", {"folder of the static front-end (web)", [](ServerConfig& c, const std::string& v) { c.web_dir = v; }}},
       {"--max-body-bytes", {"largest request body (8 MiB); 413 past it", [](ServerConfig& c, const std::string& v) { c.max_body_bytes = static_cast<std::size_t>(to_long("--max-body-bytes", v, 1024, 1L << 30)); }}},
       {"--max-workers", {"most workers per request (16); 422 past it", [](ServerConfig& c, const std::string& v) { c.max_workers = static_cast<int>(to_long("--max-workers", v, 1, 64)); }}},
       {"--max-time-limit", {"longest time limit per request in s (120); 422 past it", [](ServerConfig& c, const std::string& v) { c.max_time_limit_s = to_double("--max-time-limit", v, 0.01, 3600); }}},

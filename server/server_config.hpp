@@ -12,7 +12,7 @@ struct ServerConfig {
   int ws_port = 8081;
   std::string public_ws_url;       // what /api/config reports; default ws://<request host>:<ws_port>
   std::string maps_dir = "maps";
-  std::string web_dir = "web/dist";
+  std::string web_dir = "web";
   // Per request (422 past them).
   std::size_t max_body_bytes = 8 * 1024 * 1024;
   int max_workers = 16;

@@ -283,7 +283,7 @@ void iterate(Search& s, Worker& w) {
   const Rollout& r = w.window.rollout(res.chosen);
   int parent = near;
   const int first_new = w.tree.size();
-  EdgeEvent edges{w.id, w.dir, near, {}};
+  EdgeEvent edges{w.id, w.dir, near, w.tree.position(near), {}};
   for (int k = 1; k <= res.commit; ++k) {
     const Vec3 p = m.position(r.states[static_cast<std::size_t>(k)]);
     parent = w.tree.add(parent, r.states[static_cast<std::size_t>(k)], r.controls[static_cast<std::size_t>(k - 1)], p);

@@ -13,6 +13,7 @@ struct EdgeEvent {
   int worker;
   Direction direction;
   int parent_node;                // the node the new chain hangs from
+  Vec3 parent_position;           // where that node is
   std::vector<Vec3> positions;    // the new chain's positions, from the parent outward
 };
 

@@ -1,0 +1,115 @@
+// Wires the panels, the API client, the state and the renderer together.
+import { api, openStream } from './api.js';
+import { state, loadScenarioFromUrl, saveScenarioToUrl, newRun, applyEvent, currentProblem } from './state.js';
+import { makeView, setMap, draw, toWorld } from './render.js';
+
+const $ = (id) => document.getElementById(id);
+const view = makeView($('canvas'));
+let config = null, models = [], stream = null, redraw = 0;
+
+function status(text) { $('status').textContent = text; }
+function scheduleDraw() {
+  if (redraw) return;
+  redraw = requestAnimationFrame(() => { redraw = 0; draw(view, { ...state.scenario, robotRadius: state.mapInfo?.problem?.robot_radius }, state.run); });
+}
+
+function fill(select, items, value) {
+  select.replaceChildren(...items.map((v) => Object.assign(document.createElement('option'), { value: v, textContent: v })));
+  if (items.includes(value)) select.value = value;
+}
+
+async function loadMap(name) {
+  state.mapInfo = await api.map(name);
+  const dim = state.mapInfo.dimension;
+  const fitting = models.filter((m) => m.position_dim === dim).map((m) => m.name);
+  fill($('model'), fitting, state.scenario.model);
+  state.scenario.model = $('model').value;
+  const p = state.mapInfo.problem;
+  if (p && !state.scenario.start) state.scenario.start = p.start;
+  if (p && !state.scenario.goal) state.scenario.goal = p.goal;
+  const img = new Image();
+  img.src = state.mapInfo.image_url;
+  await img.decode();
+  setMap(view, img, state.mapInfo.bounds);
+  saveScenarioToUrl();
+  scheduleDraw();
+}
+
+function setRunButtons(active, pausable) {
+  for (const id of ['pause', 'step', 'resume', 'cancel']) $(id).disabled = !active;
+  if (!pausable) for (const id of ['pause', 'step', 'resume']) $(id).disabled = true;
+}
+
+async function plan() {
+  stream?.close();
+  $('result').textContent = '';
+  try {
+    const run = await api.startRun(currentProblem());
+    newRun(run.id);
+    const pausable = state.scenario.planner === 'bow' || state.scenario.planner === 'bowconnect';
+    setRunButtons(true, pausable);
+    status(`run ${run.id}: ${run.status}`);
+    stream = openStream(config.ws_url, run.id, (m) => {
+      applyEvent(m);
+      if (m.type === 'done') {
+        setRunButtons(false, false);
+        const d = m;
+        status(`run ${run.id}: ${d.status}${d.solved ? `, solved in ${d.planning_time_s.toFixed(3)} s` : ''}`);
+        $('result').textContent = d.solved
+          ? JSON.stringify(d.trajectory.metrics, null, 1)
+          : d.message;
+      }
+      scheduleDraw();
+    });
+  } catch (e) {
+    status(`error: ${e.message}`);
+  }
+}
+
+async function control(action) {
+  if (!state.run) return;
+  try {
+    const s = action === 'cancel' ? await api.cancel(state.run.id) : await api.control(state.run.id, action);
+    status(`run ${s.id}: ${s.status}, ${s.events} events`);
+  } catch (e) {
+    status(`error: ${e.message}`);
+  }
+}
+
+async function init() {
+  loadScenarioFromUrl();
+  [config, models] = await Promise.all([api.config(), api.models()]);
+  const [maps, planners] = await Promise.all([api.maps(), api.planners()]);
+  fill($('map'), maps.map((m) => m.name), state.scenario.map);
+  fill($('planner'), planners.map((p) => p.name), state.scenario.planner);
+  $('seed').value = state.scenario.seed;
+  $('deterministic').checked = state.scenario.deterministic;
+  $('paused').checked = state.scenario.paused;
+  state.scenario.map = $('map').value;
+  await loadMap(state.scenario.map);
+  status('ready');
+
+  $('map').onchange = async () => {
+    Object.assign(state.scenario, { map: $('map').value, start: null, goal: null, model: '' });
+    state.run = null;
+    await loadMap(state.scenario.map);
+  };
+  for (const id of ['model', 'planner']) $(id).onchange = () => { state.scenario[id] = $(id).value; saveScenarioToUrl(); };
+  $('seed').onchange = () => { state.scenario.seed = Number($('seed').value) || 0; saveScenarioToUrl(); };
+  for (const id of ['deterministic', 'paused']) $(id).onchange = () => { state.scenario[id] = $(id).checked; saveScenarioToUrl(); };
+  $('plan').onclick = plan;
+  for (const a of ['pause', 'step', 'resume', 'cancel']) $(a).onclick = () => control(a);
+  $('canvas').onclick = (ev) => {
+    const r = $('canvas').getBoundingClientRect();
+    const sx = $('canvas').width / r.width, sy = $('canvas').height / r.height;
+    const [x, y] = toWorld(view, (ev.clientX - r.left) * sx, (ev.clientY - r.top) * sy);
+    const key = ev.shiftKey ? 'goal' : 'start';
+    const old = state.scenario[key] ?? [];
+    state.scenario[key] = key === 'start' ? [x, y, ...old.slice(2)] : [x, y, ...old.slice(2)];
+    if (state.scenario[key].length < (key === 'start' ? 3 : 2)) state.scenario[key].push(0);
+    saveScenarioToUrl();
+    scheduleDraw();
+  };
+}
+
+init().catch((e) => status(`error: ${e.message}`));

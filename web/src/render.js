@@ -1,0 +1,63 @@
+// Drawing: the map picture (from the server, north up over the map's bounds), the trees
+// (forward blue, backward orange), the solution, start and goal.
+const COLORS = { forward: 'rgba(31,119,180,0.55)', backward: 'rgba(255,127,14,0.55)' };
+
+export function makeView(canvas) {
+  return { canvas, ctx: canvas.getContext('2d'), image: null, bounds: null };
+}
+
+export function setMap(view, image, bounds) {
+  view.image = image;
+  view.bounds = bounds;
+  const w = bounds.max[0] - bounds.min[0], h = bounds.max[1] - bounds.min[1];
+  const scale = 800 / Math.max(w, h);
+  view.canvas.width = Math.round(w * scale);
+  view.canvas.height = Math.round(h * scale);
+}
+
+export function toPixel(view, p) {
+  const b = view.bounds, c = view.canvas;
+  return [((p[0] - b.min[0]) / (b.max[0] - b.min[0])) * c.width, ((b.max[1] - p[1]) / (b.max[1] - b.min[1])) * c.height];
+}
+
+export function toWorld(view, x, y) {
+  const b = view.bounds, c = view.canvas;
+  return [b.min[0] + (x / c.width) * (b.max[0] - b.min[0]), b.max[1] - (y / c.height) * (b.max[1] - b.min[1])];
+}
+
+function polyline(ctx, view, pts, from) {
+  ctx.beginPath();
+  const [x0, y0] = toPixel(view, from ?? pts[0]);
+  ctx.moveTo(x0, y0);
+  for (const p of pts) ctx.lineTo(...toPixel(view, p));
+  ctx.stroke();
+}
+
+export function draw(view, scenario, run) {
+  const { ctx, canvas } = view;
+  ctx.clearRect(0, 0, canvas.width, canvas.height);
+  if (view.image) ctx.drawImage(view.image, 0, 0, canvas.width, canvas.height);
+  if (!view.bounds) return;
+  if (run) {
+    ctx.lineWidth = 1;
+    for (const tree of run.trees.values()) {
+      ctx.strokeStyle = COLORS[tree.direction];
+      // Each edge is a chain of states hanging from the node at `from`.
+      for (const e of tree.edges) polyline(ctx, view, e.points, e.from);
+    }
+    if (run.solution) {
+      ctx.strokeStyle = '#111';
+      ctx.lineWidth = 3;
+      polyline(ctx, view, run.solution);
+    }
+  }
+  const r = Math.max(4, (scenario.robotRadius ?? 0.3) * canvas.width / (view.bounds.max[0] - view.bounds.min[0]));
+  for (const [p, color] of [[scenario.start, '#2ca02c'], [scenario.goal, '#d62728']]) {
+    if (!p) continue;
+    const [x, y] = toPixel(view, p);
+    ctx.fillStyle = color;
+    ctx.beginPath();
+    ctx.arc(x, y, r, 0, 2 * Math.PI);
+    ctx.fill();
+  }
+}

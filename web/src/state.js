@@ -1,0 +1,62 @@
+// The scenario (what the URL shares) and the events of the current run.
+const KEYS = ['map', 'model', 'planner', 'seed', 'deterministic', 'paused', 'start', 'goal'];
+
+export const state = {
+  scenario: { map: 'bugtrap', model: '', planner: 'bowconnect', seed: 1, deterministic: false, paused: false,
+              start: null, goal: null },
+  mapInfo: null,        // GET /api/maps/{name}
+  run: null,            // { id, events: [], trees: Map(worker -> {direction, edges}), solution, done }
+};
+
+// The scenario is mirrored in the URL's query, so a view can be shared as a link.
+export function loadScenarioFromUrl() {
+  const q = new URLSearchParams(location.search);
+  for (const k of KEYS) {
+    if (!q.has(k)) continue;
+    const v = q.get(k);
+    if (k === 'seed') state.scenario.seed = Number(v) || 0;
+    else if (k === 'deterministic' || k === 'paused') state.scenario[k] = v === 'true';
+    else if (k === 'start' || k === 'goal') state.scenario[k] = v.split(',').map(Number);
+    else state.scenario[k] = v;
+  }
+}
+
+export function saveScenarioToUrl() {
+  const q = new URLSearchParams();
+  for (const k of KEYS) {
+    const v = state.scenario[k];
+    if (v === null || v === '' || v === undefined) continue;
+    q.set(k, Array.isArray(v) ? v.map((x) => +x.toFixed(3)).join(',') : String(v));
+  }
+  history.replaceState(null, '', `${location.pathname}?${q}`);
+}
+
+export function newRun(id) {
+  state.run = { id, events: [], trees: new Map(), windows: 0, solution: null, done: null };
+}
+
+// Folds one stream message into the run.
+export function applyEvent(m) {
+  const run = state.run;
+  if (!run) return;
+  run.events.push(m);
+  if (m.type === 'tree') {
+    if (!run.trees.has(m.worker)) run.trees.set(m.worker, { direction: m.direction, edges: [] });
+    run.trees.get(m.worker).edges.push(...m.edges);
+  } else if (m.type === 'window') run.windows += 1;
+  else if (m.type === 'solution') run.solution = m.positions;
+  else if (m.type === 'done') run.done = m;
+}
+
+// The problem the current scenario describes, for the API.
+export function currentProblem() {
+  const s = state.scenario;
+  const base = state.mapInfo?.problem ?? {};
+  const p = { ...base, map: s.map, planner: s.planner, seed: s.seed };
+  if (s.model) p.model = s.model;
+  if (s.start) p.start = s.start;
+  if (s.goal) p.goal = s.goal;
+  p.params = { ...(base.params ?? {}), deterministic: s.deterministic };
+  if (s.paused) p.paused = true;
+  return p;
+}
