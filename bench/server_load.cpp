@@ -22,17 +22,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-std::string problem() {
-  return nlohmann::json({{"map",
-                          {{"dimension", 2},
-                           {"bounds", {{"min", {-6, -6}}, {"max", {6, 6}}}},
-                           {"obstacles", {{{"type", "rect"}, {"min", {-0.5, -6}}, {"max", {0.5, -1.5}}},
-                                          {{"type", "rect"}, {"min", {-0.5, 1.5}}, {"max", {0.5, 6}}}}}}},
-                         {"model", "unicycle"}, {"robot_radius", 0.3}, {"start", {-4, 0, 0}}, {"goal", {4, 0}},
-                         {"goal_radius", 0.5}, {"time_limit_s", 10}, {"planner", "bowconnect"}, {"seed", 1},
-                         {"params", {{"deterministic", true}}}})
-      .dump();
-}
+std::string problem() { return bowc::test::wall_problem("bowconnect", 10.0, 1, true); }
 
 double pct(std::vector<double> v, double p) {
   if (v.empty()) return 0;

@@ -22,16 +22,8 @@ using test::http;
 using test::read_stream;
 using test::ServerProcess;
 
-// A quick problem (milliseconds): a wall with a gap, inline.
 std::string small_problem(const std::string& planner = "bowconnect", double limit = 10.0, int seed = 1) {
-  return nlohmann::json({{"map",
-                          {{"dimension", 2},
-                           {"bounds", {{"min", {-6, -6}}, {"max", {6, 6}}}},
-                           {"obstacles", {{{"type", "rect"}, {"min", {-0.5, -6}}, {"max", {0.5, -1.5}}},
-                                          {{"type", "rect"}, {"min", {-0.5, 1.5}}, {"max", {0.5, 6}}}}}}},
-                         {"model", "unicycle"}, {"robot_radius", 0.3}, {"start", {-4, 0, 0}}, {"goal", {4, 0}},
-                         {"goal_radius", 0.5}, {"time_limit_s", limit}, {"planner", planner}, {"seed", seed}})
-      .dump();
+  return test::wall_problem(planner, limit, seed);
 }
 
 // The same on a built-in map (by name).

@@ -89,6 +89,18 @@ ServerProcess::~ServerProcess() {
   if (stderr_fd_ >= 0) close(stderr_fd_);
 }
 
+std::string wall_problem(const std::string& planner, double limit, int seed, bool deterministic) {
+  return nlohmann::json({{"map",
+                          {{"dimension", 2},
+                           {"bounds", {{"min", {-6, -6}}, {"max", {6, 6}}}},
+                           {"obstacles", {{{"type", "rect"}, {"min", {-0.5, -6}}, {"max", {0.5, -1.5}}},
+                                          {{"type", "rect"}, {"min", {-0.5, 1.5}}, {"max", {0.5, 6}}}}}}},
+                         {"model", "unicycle"}, {"robot_radius", 0.3}, {"start", {-4, 0, 0}}, {"goal", {4, 0}},
+                         {"goal_radius", 0.5}, {"time_limit_s", limit}, {"planner", planner}, {"seed", seed},
+                         {"params", {{"deterministic", deterministic}}}})
+      .dump();
+}
+
 namespace {
 int connect_loopback(int port) {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);

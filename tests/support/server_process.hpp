@@ -27,6 +27,10 @@ class ServerProcess {
   int stderr_fd_ = -1;
 };
 
+// A problem that plans in milliseconds (a wall with a gap, inline map), as a request body.
+std::string wall_problem(const std::string& planner = "bowconnect", double limit = 10.0, int seed = 1,
+                         bool deterministic = false);
+
 struct HttpReply {
   int status = 0;
   std::string body;
