@@ -35,18 +35,26 @@ nlohmann::json wall_2d() {
           {"goal_radius", 0.5}};
 }
 
+// An empty map with the goal 4 m ahead.
+nlohmann::json open_2d() {
+  return {{"map", {{"dimension", 2}, {"bounds", {{"min", {-6, -6}}, {"max", {6, 6}}}}, {"obstacles", nlohmann::json::array()}}},
+          {"start", {-2, 0, 0}},
+          {"goal", {2, 0}},
+          {"goal_radius", 0.5}};
+}
+
 TEST(OmplBaselines, EveryPlannerSolvesAnEasyProblemFeasiblyWithEveryModel) {
   for (const std::string model : {"unicycle", "bicycle"}) {
-    nlohmann::json j = wall_2d();
-    j["model"] = model;
-    const Problem p = test::make_problem(j);
     for (const auto& planner : ompl_planner_names()) {
-      // OMPL's PDST with the bicycle fails this (and an empty map) on about half the seeds
-      // within 20 s (measured: 2 of 4, and 1 of 3 on an empty map); the bench records that.
-      if (planner == "pdst" && model == "bicycle") continue;
-      // est, kpiece and pdst are not reproducible from a seed (see below) and PDST misses
-      // within 10 s now and then, so each planner gets three runs to solve it once; every
-      // answer must be feasible.
+      // OMPL's PDST is the weakest of them here: through the wall's gap it needed 0.002 to
+      // over 20 s (unicycle, three seeds) and solved 1 of 3 bicycle runs on a wider empty
+      // map; on this empty map it solved 8 of 8 per model in under 0.8 s. The bench shows the
+      // rest.
+      nlohmann::json j = planner == "pdst" ? open_2d() : wall_2d();
+      j["model"] = model;
+      const Problem p = test::make_problem(j);
+      // est, kpiece and pdst are not reproducible from a seed (see below), so each planner
+      // gets three runs to solve it once; every answer must be feasible.
       bool solved = false;
       std::string why;
       for (std::uint64_t seed = 7; seed < 10 && !solved; ++seed) {
