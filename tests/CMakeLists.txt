@@ -20,3 +20,9 @@ set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 900)
 add_test(NAME bench_end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_end_to_end.sh $<TARGET_FILE:bowconnect> ${PROJECT_SOURCE_DIR})
 set_tests_properties(bench_end_to_end PROPERTIES TIMEOUT 600)
+
+# The studio in Debian's chromium through playwright-core (installed by scripts/build).
+find_program(BOWC_NODE node REQUIRED)
+add_test(NAME studio_browser
+  COMMAND ${BOWC_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/studio_test.mjs $<TARGET_FILE:bowconnect-server> ${PROJECT_SOURCE_DIR})
+set_tests_properties(studio_browser PROPERTIES TIMEOUT 300)

@@ -1,0 +1,132 @@
+// The studio in a real browser (Debian's chromium driven by playwright-core) against a real
+// server: it loads with the default map, plans a run and draws its trees and solution, keeps
+// the scenario in the URL, offers only the models a map fits, pauses / steps / resumes a
+// run, and shows the server's message for bad input.
+//
+//   node tests/web/studio_test.mjs SERVER_BINARY SOURCE_DIR
+import { spawn } from 'node:child_process';
+import assert from 'node:assert/strict';
+import { chromium } from 'playwright-core';
+
+const [serverBin, src] = process.argv.slice(2);
+const server = spawn(serverBin, ['--port', '0', '--ws-port', '0', '--maps', `${src}/maps`, '--web', `${src}/web`, '--quiet'],
+                     { stdio: ['ignore', 'ignore', 'pipe'] });
+const base = await new Promise((resolve, reject) => {
+  let buf = '';
+  server.stderr.on('data', (d) => {
+    buf += d;
+    for (const line of buf.split('\n')) {
+      try {
+        const j = JSON.parse(line);
+        if (j.event === 'listening') resolve(j.http);
+      } catch { /* not a JSON line yet */ }
+    }
+  });
+  server.on('exit', (code) => reject(new Error(`server exited with ${code}: ${buf}`)));
+  setTimeout(() => reject(new Error(`server did not start: ${buf}`)), 30000);
+});
+
+const browser = await chromium.launch({
+  executablePath: '/usr/bin/chromium',
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking'],
+});
+let failures = 0;
+async function check(name, fn) {
+  const page = await browser.newPage();
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  try {
+    await fn(page);
+    assert.deepEqual(errors, [], 'uncaught page errors');
+    console.log(`ok: ${name}`);
+  } catch (e) {
+    failures++;
+    console.error(`FAIL: ${name}: ${e.message} (status: ${await status(page).catch(() => '?')}; url ${page.url()})`);
+  } finally {
+    await page.close();
+  }
+}
+async function status(page) { return page.locator('#status').textContent(); }
+const waitStatus = (page, re, timeout = 30000) =>
+  page.waitForFunction((s) => new RegExp(s).test(document.getElementById('status').textContent), re.source, { timeout });
+
+// Pixels of the canvas: bluish ones (the forward tree; the map itself is grey, start green,
+// goal red) and near-black ones (the solution, drawn over everything).
+const countPixels = (page, kind) =>
+  page.evaluate((kind) => {
+    const c = document.getElementById('canvas');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    let n = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      const [r, g, b] = [d[i], d[i + 1], d[i + 2]];
+      if (kind === 'blue' ? b > r + 40 && b > g + 10 : r < 40 && g < 40 && b < 40) n++;
+    }
+    return n;
+  }, kind);
+
+await check('loads with the default map and every planner', async (page) => {
+  await page.goto(base);
+  await waitStatus(page, /^ready$/);
+  assert.equal(await page.locator('#map').inputValue(), 'bugtrap');
+  assert.ok((await page.locator('#map option').count()) >= 11);
+  assert.equal(await page.locator('#planner option').count(), 7);
+  assert.deepEqual(await page.locator('#model option').allTextContents(), ['unicycle', 'bicycle']);
+});
+
+await check('plans a run, draws its trees and solution, shares the scenario in the URL', async (page) => {
+  await page.goto(`${base}/?map=forest&seed=3&deterministic=true`);
+  await waitStatus(page, /^ready$/);
+  assert.equal(await page.locator('#deterministic').isChecked(), true);
+  const blueBefore = await countPixels(page, 'blue');
+  const blackBefore = await countPixels(page, 'black');
+  await page.click('#plan');
+  await waitStatus(page, /solved in/);
+  assert.match(await page.locator('#result').textContent(), /length_m/);
+  assert.ok((await countPixels(page, 'blue')) > blueBefore + 50, 'no forward tree drawn');
+  assert.ok((await countPixels(page, 'black')) > blackBefore + 50, 'no solution drawn');
+  const url = new URL(page.url());
+  assert.equal(url.searchParams.get("map"), "forest");
+  assert.equal(url.searchParams.get('seed'), '3');
+  assert.ok(url.searchParams.get('start'), 'start not in the URL');
+});
+
+await check('a 3-D map offers only the quadrotor', async (page) => {
+  await page.goto(base);
+  await waitStatus(page, /^ready$/);
+  await page.selectOption('#map', 'quad-1');
+  await page.waitForFunction(() => new URL(location.href).searchParams.get('map') === 'quad-1');
+  assert.deepEqual(await page.locator('#model option').allTextContents(), ['quadrotor']);
+});
+
+await check('pause, step and resume a run', async (page) => {
+  await page.goto(`${base}/?map=forest&deterministic=true&paused=true`);
+  await waitStatus(page, /^ready$/);
+  await page.click('#plan');
+  await waitStatus(page, /^run [0-9a-f]+: (queued|running|paused)/);
+  await page.click('#step');
+  await waitStatus(page, /paused, \d+ events/);
+  const events1 = Number((await status(page)).match(/(\d+) events/)[1]);
+  await page.click('#step');
+  await page.waitForFunction((n) => {
+    const m = document.getElementById('status').textContent.match(/(\d+) events/);
+    return m && Number(m[1]) > n;
+  }, events1);
+  await page.click('#resume');
+  await waitStatus(page, /solved in/);
+});
+
+await check('bad input shows the server\'s message', async (page) => {
+  // The start inside the trap's west wall.
+  await page.goto(`${base}/?map=bugtrap&start=5.25,13,0`);
+  await waitStatus(page, /^ready$/);
+  await page.click('#plan');
+  await waitStatus(page, /error: start is inside an obstacle/);
+});
+
+await browser.close();
+server.kill('SIGTERM');
+if (failures) {
+  console.error(`${failures} studio check(s) failed`);
+  process.exit(1);
+}
+console.log('studio: all checks passed');
