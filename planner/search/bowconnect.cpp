@@ -183,8 +183,15 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
   const MotionModel& m = *s.problem.model;
   BridgeOptions bo;
   int attempts_left = 3;  // bridges are costly; a window's worth of states gets a few
+  // Gate evaluations are cheap one by one but not by the thousand: where trees overlap, a
+  // metre's neighbourhood holds thousands of nodes, and scanning all of them for every new
+  // state cost twenty times the window itself (measured: ~9000 gate calls per window on
+  // narrow-passage-2). A window's states are 0.1 s apart, so every third one, nearest
+  // neighbours first, with a budget per window, loses little.
+  int gate_budget = 384;
+  constexpr int kStride = 3;
   const int cells = std::max(1, static_cast<int>(std::ceil(s.connect_radius / s.cell)));
-  for (int i = last_new; i >= first_new && attempts_left > 0 && !s.stop; --i) {
+  for (int i = last_new; i >= first_new && attempts_left > 0 && gate_budget > 0 && !s.stop; i -= kStride) {
     const State mine = w.tree.node(i).state;
     const Vec3 pos = w.tree.position(i);
     for (auto& optr : s.workers) {
@@ -203,6 +210,7 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
             cands.emplace_back(score, j);
           else
             ++w.gate_rejections;
+          return --gate_budget > 0;
         });
       }
       std::sort(cands.begin(), cands.end());
@@ -304,6 +312,11 @@ void iterate(Search& s, Worker& w) {
   // the goal is often one that passes it too fast or at the wrong heading, and choosing it
   // again and again (it stays nearest) starves every other approach.
   if (arrival > 0.0) w.tree.record_failure(near);
+  // Connecting may take at most a third of a worker's time: where the gate passes pairs the
+  // bridge solver cannot join, unbounded attempts cost twenty times the growth itself
+  // (measured on narrow-passage-2: ~1900 failed bridges in 3300 windows), and a worker that
+  // stops growing stops finding better pairs too.
+  if (w.times.connect_s > 0.5 * (w.times.window_s + w.times.sample_s)) return;
   t = Clock::now();
   try_connections(s, w, first_new, w.tree.size() - 1);
   w.times.connect_s += seconds_since(t);

@@ -13,9 +13,11 @@
 // (pressed against a wall) are retired from nearest() so that samples stop picking them.
 // Other workers read a tree while its owner grows it: the owner takes the lock exclusively
 // only to append.
+#include <algorithm>
 #include <cstdint>
 #include <shared_mutex>
 #include <unordered_map>
+#include <type_traits>
 #include <vector>
 
 #include "search/direction.hpp"
@@ -81,14 +83,25 @@ template <class F>
 void MotionTree::for_each_near(const Vec3& p, int cells, F&& f) const {
   int cx, cy, cz;
   cell_of(p, cx, cy, cz);
-  const int zr = dimension_ == 3 ? cells : 0;
-  for (int dz = -zr; dz <= zr; ++dz)
-    for (int dy = -cells; dy <= cells; ++dy)
-      for (int dx = -cells; dx <= cells; ++dx) {
-        auto it = hash_.find(key(cx + dx, cy + dy, cz + dz));
-        if (it == hash_.end()) continue;
-        for (int i : it->second) f(i);
-      }
+  // Ring by ring outwards (Chebyshev distance r in cells), so that a caller stopping early
+  // (f returning false) has seen the nearest cells first.
+  for (int r = 0; r <= cells; ++r) {
+    const int zr = dimension_ == 3 ? r : 0;
+    for (int dz = -zr; dz <= zr; ++dz)
+      for (int dy = -r; dy <= r; ++dy)
+        for (int dx = -r; dx <= r; ++dx) {
+          if (std::max({std::abs(dx), std::abs(dy), std::abs(dz)}) != r) continue;
+          auto it = hash_.find(key(cx + dx, cy + dy, cz + dz));
+          if (it == hash_.end()) continue;
+          for (int i : it->second) {
+            if constexpr (std::is_same_v<decltype(f(i)), bool>) {
+              if (!f(i)) return;
+            } else {
+              f(i);
+            }
+          }
+        }
+  }
 }
 
 }  // namespace bowc
