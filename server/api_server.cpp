@@ -222,7 +222,6 @@ void ApiServer::routes() {
     if (stopping_) throw ApiError(503, "shutting_down", "the server is shutting down", "", 5);
     PlanJob job = parse_plan_request(req.body, config_, *maps_, false);
     PlanSlot slot(plans_in_flight_, config_.max_concurrent_plans);
-    static std::atomic<bool> never{false};
     PlanRequest pr;
     pr.problem = job.problem.get();
     pr.seed = job.seed;

@@ -104,9 +104,10 @@ async function init() {
     const sx = $('canvas').width / r.width, sy = $('canvas').height / r.height;
     const [x, y] = toWorld(view, (ev.clientX - r.left) * sx, (ev.clientY - r.top) * sy);
     const key = ev.shiftKey ? 'goal' : 'start';
+    // x and y from the click; a start's heading (and a 3-D map's height) stay as they were.
     const old = state.scenario[key] ?? [];
-    state.scenario[key] = key === 'start' ? [x, y, ...old.slice(2)] : [x, y, ...old.slice(2)];
-    if (state.scenario[key].length < (key === 'start' ? 3 : 2)) state.scenario[key].push(0);
+    state.scenario[key] = [x, y, ...old.slice(2)];
+    if (key === 'start' && state.scenario.start.length < 3) state.scenario.start.push(0);
     saveScenarioToUrl();
     scheduleDraw();
   };
