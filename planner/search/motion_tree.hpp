@@ -49,7 +49,8 @@ class MotionTree {
   // Records a failed window from node i; after kMaxFailures it is no longer nearest().
   void record_failure(int i);
   static constexpr int kMaxFailures = 3;
-  // Calls f(index) for every node in the cells within `cells` of p's cell (3x3 or 3x3x3 for 1).
+  // Calls f(index) for every node in the cells within `cells` of p's cell (3x3 or 3x3x3 for 1),
+  // ring by ring outwards; an f returning bool stops the scan by returning false.
   template <class F>
   void for_each_near(const Vec3& p, int cells, F&& f) const;
 

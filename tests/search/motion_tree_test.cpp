@@ -1,0 +1,104 @@
+// The MotionTree's spatial hash against brute force: neighbourhood scans find exactly the
+// nodes of the cell box, nearest cells first (so an early stop keeps the nearest), nearest()
+// is the true nearest among nodes not retired, and paths come back in time order.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "search/motion_tree.hpp"
+#include "util/rng.hpp"
+
+namespace bowc {
+namespace {
+
+// (A MotionTree holds a mutex: it is filled in place, not returned.)
+void fill_random(MotionTree& t, int n, Rng& rng) {
+  State s = State::Zero(5);
+  t.add_root(s, Vec3::Zero());
+  for (int i = 1; i < n; ++i) {
+    const Vec3 p(rng.uniform(-5, 5), rng.uniform(-5, 5), 0);
+    s[0] = p[0];
+    s[1] = p[1];
+    t.add(rng.below(i), s, Control::Constant(2, i), p);
+  }
+}
+
+int chebyshev_cells(const Vec3& a, const Vec3& b, double cell) {
+  return std::max(std::abs(static_cast<int>(std::floor(a[0] / cell)) - static_cast<int>(std::floor(b[0] / cell))),
+                  std::abs(static_cast<int>(std::floor(a[1] / cell)) - static_cast<int>(std::floor(b[1] / cell))));
+}
+
+TEST(MotionTree, NeighbourhoodScanIsTheCellBoxNearestRingsFirst) {
+  Rng rng(3);
+  const double cell = 0.3;
+  MotionTree t(Direction::Forward, cell, 2);
+  fill_random(t, 3000, rng);
+  for (int q = 0; q < 50; ++q) {
+    const Vec3 p(rng.uniform(-5, 5), rng.uniform(-5, 5), 0);
+    const int cells = 1 + q % 4;
+    std::vector<int> seen;
+    t.for_each_near(p, cells, [&](int i) { seen.push_back(i); });
+    std::set<int> expected;
+    for (int i = 0; i < t.size(); ++i)
+      if (chebyshev_cells(t.position(i), p, cell) <= cells) expected.insert(i);
+    EXPECT_EQ(std::set<int>(seen.begin(), seen.end()), expected);
+    EXPECT_EQ(seen.size(), expected.size()) << "a node was visited twice";
+    for (std::size_t k = 1; k < seen.size(); ++k)
+      ASSERT_LE(chebyshev_cells(t.position(seen[k - 1]), p, cell), chebyshev_cells(t.position(seen[k]), p, cell));
+    // An early stop after 10 visits has the 10 first of that order.
+    std::vector<int> first;
+    t.for_each_near(p, cells, [&](int i) {
+      first.push_back(i);
+      return first.size() < 10;
+    });
+    ASSERT_EQ(first.size(), std::min<std::size_t>(10, seen.size()));
+    EXPECT_TRUE(std::equal(first.begin(), first.end(), seen.begin()));
+  }
+}
+
+TEST(MotionTree, NearestIsTheTrueNearestAmongNodesNotRetired) {
+  Rng rng(4);
+  MotionTree t(Direction::Forward, 0.3, 2);
+  fill_random(t, 2000, rng);
+  std::vector<int> failures(static_cast<std::size_t>(t.size()), 0);
+  for (int i = 0; i < 1500; ++i) {
+    const int n = rng.below(t.size());
+    t.record_failure(n);
+    ++failures[static_cast<std::size_t>(n)];
+  }
+  int retired = 0;
+  for (int f : failures) retired += f >= MotionTree::kMaxFailures;
+  ASSERT_GT(retired, 10);  // the case under test occurs
+  for (int q = 0; q < 300; ++q) {
+    const Vec3 p(rng.uniform(-8, 8), rng.uniform(-8, 8), 0);
+    double best = INFINITY;
+    for (int i = 0; i < t.size(); ++i)
+      if (failures[static_cast<std::size_t>(i)] < MotionTree::kMaxFailures) best = std::min(best, (t.position(i) - p).norm());
+    const int got = t.nearest(p);
+    ASSERT_GE(got, 0);
+    EXPECT_LT(failures[static_cast<std::size_t>(got)], MotionTree::kMaxFailures) << "a retired node was returned";
+    EXPECT_NEAR((t.position(got) - p).norm(), best, 1e-12);
+  }
+}
+
+TEST(MotionTree, ControlsAlongAPathComeInTimeOrder) {
+  MotionTree fwd(Direction::Forward, 0.3, 2), bwd(Direction::Backward, 0.3, 2);
+  State s = State::Zero(5);
+  for (MotionTree* t : {&fwd, &bwd}) {
+    int parent = t->add_root(s, Vec3::Zero());
+    for (int k = 1; k <= 4; ++k) parent = t->add(parent, s, Control::Constant(2, k), Vec3(k, 0, 0));
+  }
+  // Forward: root to node, in the order the controls were applied.
+  const auto f = fwd.controls_along(4);
+  ASSERT_EQ(f.size(), 4u);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(f[static_cast<std::size_t>(k)][0], k + 1);
+  // Backward trees grow in reverse time: from the node to the root, the newest first.
+  const auto b = bwd.controls_along(4);
+  ASSERT_EQ(b.size(), 4u);
+  for (int k = 0; k < 4; ++k) EXPECT_EQ(b[static_cast<std::size_t>(k)][0], 4 - k);
+}
+
+}  // namespace
+}  // namespace bowc
