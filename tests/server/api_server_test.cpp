@@ -248,12 +248,20 @@ TEST_F(Api, RunStreamsItsEventsInOrderAndEndsWithAFeasibleTrajectory) {
   const auto& done = s.messages.back();
   ASSERT_TRUE(done["solved"].get<bool>()) << done.dump().substr(0, 300);
   expect_feasible(done["trajectory"]);
-  // A window carries the GP maps.
+  // Windows carry their candidates and the GP maps (12 x 12 by default).
+  int windows = 0, with_grid = 0;
   for (const auto& m : s.messages)
-    if (m["type"] == "window" && m.contains("grid")) {
-      EXPECT_EQ(m["grid"]["reward_mean"].size(), 144u);
-      break;
+    if (m["type"] == "window") {
+      ++windows;
+      EXPECT_FALSE(m["candidates"].empty());
+      if (m.contains("grid")) {
+        ++with_grid;
+        EXPECT_EQ(m["grid"]["reward_mean"].size(), 144u);
+        EXPECT_EQ(m["grid"]["acquisition"].size(), 144u);
+      }
     }
+  EXPECT_GT(windows, 0);
+  EXPECT_EQ(with_grid, windows);
   // The status endpoint has the result; the tree endpoint every edge.
   const auto st = http(port(), "GET", "/api/runs/" + id).json();
   EXPECT_EQ(st["status"], "done");

@@ -41,7 +41,7 @@ async function check(name, fn) {
     console.log(`ok: ${name}`);
   } catch (e) {
     failures++;
-    console.error(`FAIL: ${name}: ${e.message} (status: ${await status(page).catch(() => '?')}; url ${page.url()})`);
+    console.error(`FAIL: ${name}: ${e.message} (status: ${await status(page).catch(() => '?')}; url ${page.url()}; page errors: ${errors.join(' | ') || 'none'})`);
   } finally {
     await page.close();
   }
@@ -84,6 +84,16 @@ await check('plans a run, draws its trees and solution, shares the scenario in t
   assert.match(await page.locator('#result').textContent(), /length_m/);
   assert.ok((await countPixels(page, 'blue')) > blueBefore + 50, 'no forward tree drawn');
   assert.ok((await countPixels(page, 'black')) > blackBefore + 50, 'no solution drawn');
+  // The GP panel shows the last window's maps.
+  assert.match(await page.locator('#gp-caption').textContent(), /worker \d+ \((forward|backward)\), \d+ candidates/);
+  const gpColours = await page.evaluate(() => {
+    const c = document.getElementById('gp-acquisition');
+    const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+    const seen = new Set();
+    for (let i = 0; i < d.length; i += 16) seen.add(`${d[i]},${d[i + 1]},${d[i + 2]}`);
+    return seen.size;
+  });
+  assert.ok(gpColours > 8, `the acquisition map is flat (${gpColours} colours)`);
   const url = new URL(page.url());
   assert.equal(url.searchParams.get("map"), "forest");
   assert.equal(url.searchParams.get('seed'), '3');

@@ -2,6 +2,7 @@
 import { api, openStream } from './api.js';
 import { state, loadScenarioFromUrl, saveScenarioToUrl, newRun, applyEvent, currentProblem } from './state.js';
 import { makeView, setMap, draw, toWorld } from './render.js';
+import { drawGp } from './gp_view.js';
 
 const $ = (id) => document.getElementById(id);
 const view = makeView($('canvas'));
@@ -10,7 +11,11 @@ let config = null, models = [], stream = null, redraw = 0;
 function status(text) { $('status').textContent = text; }
 function scheduleDraw() {
   if (redraw) return;
-  redraw = requestAnimationFrame(() => { redraw = 0; draw(view, { ...state.scenario, robotRadius: state.mapInfo?.problem?.robot_radius }, state.run); });
+  redraw = requestAnimationFrame(() => {
+    redraw = 0;
+    draw(view, { ...state.scenario, robotRadius: state.mapInfo?.problem?.robot_radius }, state.run);
+    drawGp(state.run?.lastWindow, $('gp-caption'));
+  });
 }
 
 function fill(select, items, value) {

@@ -32,7 +32,7 @@ export function saveScenarioToUrl() {
 }
 
 export function newRun(id) {
-  state.run = { id, events: [], trees: new Map(), windows: 0, solution: null, done: null };
+  state.run = { id, events: [], trees: new Map(), windows: 0, lastWindow: null, solution: null, done: null };
 }
 
 // Folds one stream message into the run.
@@ -43,7 +43,10 @@ export function applyEvent(m) {
   if (m.type === 'tree') {
     if (!run.trees.has(m.worker)) run.trees.set(m.worker, { direction: m.direction, edges: [] });
     run.trees.get(m.worker).edges.push(...m.edges);
-  } else if (m.type === 'window') run.windows += 1;
+  } else if (m.type === 'window') {
+    run.windows += 1;
+    if (m.grid) run.lastWindow = m;
+  }
   else if (m.type === 'solution') run.solution = m.positions;
   else if (m.type === 'done') run.done = m;
 }

@@ -1,0 +1,51 @@
+// The GP panel: a BOW window's four maps over the two control dimensions it was sampled in
+// (reward mean, reward sigma, P(feasible), acquisition), each scaled to its own range, with
+// the evaluated candidates on top (white: feasible, black: not; ringed: the chosen one).
+const MAPS = ['reward_mean', 'reward_sigma', 'p_feasible', 'acquisition'];
+
+// Blue -> green -> yellow -> red, like the server's pictures.
+function ramp(t) {
+  const stops = [[40, 70, 200], [30, 170, 210], [60, 180, 75], [240, 200, 40], [215, 40, 40]];
+  const x = Math.min(Math.max(t, 0), 1) * 4, i = Math.min(3, Math.floor(x)), f = x - i;
+  return stops[i].map((a, k) => Math.round(a * (1 - f) + stops[i + 1][k] * f));
+}
+
+export function drawGp(window, caption) {
+  if (!window?.grid) return;
+  const g = window.grid, n = g.size;
+  for (const key of MAPS) {
+    const canvas = document.getElementById(`gp-${key}`);
+    const ctx = canvas.getContext('2d');
+    const values = g[key];
+    let lo = Infinity, hi = -Infinity;
+    for (const v of values) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+    const img = ctx.createImageData(n, n);
+    for (let row = 0; row < n; row++)
+      for (let col = 0; col < n; col++) {
+        // Row-major over [0,1]^2 with the second dimension along rows; draw it upwards.
+        const [r, gr, b] = ramp(hi > lo ? (values[row * n + col] - lo) / (hi - lo) : 0.5);
+        const o = ((n - 1 - row) * n + col) * 4;
+        img.data.set([r, gr, b, 255], o);
+      }
+    const tmp = new OffscreenCanvas(n, n);
+    tmp.getContext('2d').putImageData(img, 0, 0);
+    ctx.imageSmoothingEnabled = false;
+    ctx.drawImage(tmp, 0, 0, canvas.width, canvas.height);
+    window.candidates.forEach((c, i) => {
+      const x = c.z[g.dims[0]] * canvas.width, y = (1 - c.z[g.dims[1]]) * canvas.height;
+      ctx.fillStyle = c.feasible ? '#fff' : '#000';
+      ctx.beginPath();
+      ctx.arc(x, y, 3, 0, 2 * Math.PI);
+      ctx.fill();
+      if (i === window.chosen) {
+        ctx.strokeStyle = '#fff';
+        ctx.lineWidth = 2;
+        ctx.beginPath();
+        ctx.arc(x, y, 6, 0, 2 * Math.PI);
+        ctx.stroke();
+      }
+    });
+  }
+  caption.textContent = `worker ${window.worker} (${window.direction}), ${window.candidates.length} candidates, ` +
+    `chosen ${window.chosen < 0 ? 'none feasible' : `#${window.chosen}`}, t = ${window.t.toFixed(3)} s`;
+}
