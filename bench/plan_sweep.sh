@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# A quick sweep until `bowconnect bench` lands: plans every problem of a problem set with
+# The first session's sweep, kept to reproduce the tables of docs/MEASUREMENTS.md that cite
+# it; `bowconnect bench` (isolated runs, resume, baselines, tables) supersedes it. It plans every problem of a problem set with
 # each model that fits, for N seeds, checks every trajectory with the independent checker,
 # and prints a Markdown table of success, verified count and median planning time (the
 # planner's own planning_time_s, without process start-up and map loading).
