@@ -94,6 +94,18 @@ await check('plans a run, draws its trees and solution, shares the scenario in t
     return seen.size;
   });
   assert.ok(gpColours > 8, `the acquisition map is flat (${gpColours} colours)`);
+  // The timeline: at its start the trees are gone, at the end they are back.
+  const events = Number(await page.locator('#scrub').getAttribute('max'));
+  assert.ok(events > 10, `only ${events} events`);
+  assert.match(await page.locator('#scrub-label').textContent(), /\(live\)/);
+  await page.locator('#scrub').fill('1');
+  await page.waitForFunction(() => /^event 1 of/.test(document.getElementById('scrub-label').textContent));
+  await page.waitForTimeout(100);
+  assert.ok((await countPixels(page, 'blue')) <= blueBefore + 5, 'trees drawn at the start of the timeline');
+  await page.locator('#scrub').fill(String(events));
+  await page.waitForFunction(() => /\(live\)/.test(document.getElementById('scrub-label').textContent));
+  await page.waitForTimeout(100);
+  assert.ok((await countPixels(page, 'blue')) > blueBefore + 50, 'trees missing at the end of the timeline');
   const url = new URL(page.url());
   assert.equal(url.searchParams.get("map"), "forest");
   assert.equal(url.searchParams.get('seed'), '3');

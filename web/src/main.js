@@ -1,21 +1,43 @@
 // Wires the panels, the API client, the state and the renderer together.
 import { api, openStream } from './api.js';
-import { state, loadScenarioFromUrl, saveScenarioToUrl, newRun, applyEvent, currentProblem } from './state.js';
+import { state, loadScenarioFromUrl, saveScenarioToUrl, newRun, applyEvent, currentProblem, runAt } from './state.js';
 import { makeView, setMap, draw, toWorld } from './render.js';
 import { drawGp } from './gp_view.js';
 
 const $ = (id) => document.getElementById(id);
 const view = makeView($('canvas'));
 let config = null, models = [], stream = null, redraw = 0;
+// null: follow the run live; otherwise the number of events shown (the timeline's position).
+let cursor = null;
 
 function status(text) { $('status').textContent = text; }
 function scheduleDraw() {
   if (redraw) return;
   redraw = requestAnimationFrame(() => {
     redraw = 0;
-    draw(view, { ...state.scenario, robotRadius: state.mapInfo?.problem?.robot_radius }, state.run);
-    drawGp(state.run?.lastWindow, $('gp-caption'));
+    const run = state.run && cursor !== null ? runAt(state.run, cursor) : state.run;
+    draw(view, { ...state.scenario, robotRadius: state.mapInfo?.problem?.robot_radius }, run);
+    drawGp(run?.lastWindow, $('gp-caption'));
+    updateTimeline();
   });
+}
+
+// The timeline: one step per event; dragging it shows the run as it stood then, and the
+// right end follows the run live.
+function updateTimeline() {
+  const slider = $('scrub'), run = state.run;
+  if (!run) {
+    slider.disabled = true;
+    $('scrub-label').textContent = 'no run';
+    return;
+  }
+  const n = run.events.length;
+  slider.disabled = false;
+  slider.max = String(n);
+  const shown = cursor === null ? n : cursor;
+  slider.value = String(shown);
+  const last = run.events[shown - 1];
+  $('scrub-label').textContent = `event ${shown} of ${n}, t = ${(last?.t ?? 0).toFixed(3)} s` + (cursor === null ? ' (live)' : '');
 }
 
 function fill(select, items, value) {
@@ -51,6 +73,7 @@ async function plan() {
   try {
     const run = await api.startRun(currentProblem());
     newRun(run.id);
+    cursor = null;
     const pausable = state.scenario.planner === 'bow' || state.scenario.planner === 'bowconnect';
     setRunButtons(true, pausable);
     status(`run ${run.id}: ${run.status}`);
@@ -103,6 +126,11 @@ async function init() {
   $('seed').onchange = () => { state.scenario.seed = Number($('seed').value) || 0; saveScenarioToUrl(); };
   for (const id of ['deterministic', 'paused']) $(id).onchange = () => { state.scenario[id] = $(id).checked; saveScenarioToUrl(); };
   $('plan').onclick = plan;
+  $('scrub').oninput = () => {
+    const v = Number($('scrub').value);
+    cursor = state.run && v >= state.run.events.length ? null : v;
+    scheduleDraw();
+  };
   for (const a of ['pause', 'step', 'resume', 'cancel']) $(a).onclick = () => control(a);
   $('canvas').onclick = (ev) => {
     const r = $('canvas').getBoundingClientRect();

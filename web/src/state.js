@@ -35,11 +35,23 @@ export function newRun(id) {
   state.run = { id, events: [], trees: new Map(), windows: 0, lastWindow: null, solution: null, done: null };
 }
 
-// Folds one stream message into the run.
+// Folds one stream message into the run (the live view).
 export function applyEvent(m) {
   const run = state.run;
   if (!run) return;
   run.events.push(m);
+  fold(run, m);
+}
+
+// The run as it stood after its first `count` events: the timeline's view. Every event
+// carries its time, so a position on the timeline is an event count.
+export function runAt(run, count) {
+  const view = { id: run.id, events: run.events, trees: new Map(), windows: 0, lastWindow: null, solution: null, done: null };
+  for (let i = 0; i < Math.min(count, run.events.length); i++) fold(view, run.events[i]);
+  return view;
+}
+
+function fold(run, m) {
   if (m.type === 'tree') {
     if (!run.trees.has(m.worker)) run.trees.set(m.worker, { direction: m.direction, edges: [] });
     run.trees.get(m.worker).edges.push(...m.edges);
