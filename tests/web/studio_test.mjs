@@ -80,7 +80,7 @@ await check('plans a run, draws its trees and solution, shares the scenario in t
   const blueBefore = await countPixels(page, 'blue');
   const blackBefore = await countPixels(page, 'black');
   await page.click('#plan');
-  await waitStatus(page, /solved in/);
+  await waitStatus(page, /solved$/);
   assert.match(await page.locator('#result').textContent(), /length_m/);
   assert.ok((await countPixels(page, 'blue')) > blueBefore + 50, 'no forward tree drawn');
   assert.ok((await countPixels(page, 'black')) > blackBefore + 50, 'no solution drawn');
@@ -125,16 +125,17 @@ await check('pause, step and resume a run', async (page) => {
   await waitStatus(page, /^ready$/);
   await page.click('#plan');
   await waitStatus(page, /^run [0-9a-f]+: (queued|running|paused)/);
-  await page.click('#step');
+  await page.getByTestId('step-button').click();
   await waitStatus(page, /paused, \d+ events/);
   const events1 = Number((await status(page)).match(/(\d+) events/)[1]);
-  await page.click('#step');
+  await page.getByTestId('step-button').click();
   await page.waitForFunction((n) => {
     const m = document.getElementById('status').textContent.match(/(\d+) events/);
     return m && Number(m[1]) > n;
   }, events1);
-  await page.click('#resume');
-  await waitStatus(page, /solved in/);
+  assert.equal(await page.getByTestId('play-pause').textContent(), 'Resume');
+  await page.getByTestId('play-pause').click();
+  await waitStatus(page, /solved$/);
 });
 
 await check('bad input shows the server\'s message', async (page) => {

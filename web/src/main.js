@@ -9,6 +9,7 @@ const view = makeView($('canvas'));
 let config = null, models = [], stream = null, redraw = 0;
 // null: follow the run live; otherwise the number of events shown (the timeline's position).
 let cursor = null;
+let runStatus = '';  // the current run's state as the server last said it
 
 function status(text) { $('status').textContent = text; }
 function scheduleDraw() {
@@ -62,9 +63,11 @@ async function loadMap(name) {
   scheduleDraw();
 }
 
-function setRunButtons(active, pausable) {
-  for (const id of ['pause', 'step', 'resume', 'cancel']) $(id).disabled = !active;
-  if (!pausable) for (const id of ['pause', 'step', 'resume']) $(id).disabled = true;
+function setRunButtons(active, pausable, paused = false) {
+  for (const id of ['play-pause', 'step', 'cancel']) $(id).disabled = !active;
+  if (!pausable) for (const id of ['play-pause', 'step']) $(id).disabled = true;
+  $('play-pause').textContent = paused ? 'Resume' : 'Pause';
+  $('step').disabled = $('step').disabled || !paused;
 }
 
 async function plan() {
@@ -75,14 +78,17 @@ async function plan() {
     newRun(run.id);
     cursor = null;
     const pausable = state.scenario.planner === 'bow' || state.scenario.planner === 'bowconnect';
-    setRunButtons(true, pausable);
+    setRunButtons(true, pausable, state.scenario.paused);
     status(`run ${run.id}: ${run.status}`);
+    runStatus = state.scenario.paused ? 'paused' : 'running';
     stream = openStream(config.ws_url, run.id, (m) => {
       applyEvent(m);
+      if (m.type !== 'done') status(`run ${run.id}: ${runStatus}, ${state.run.events.length} events`);
       if (m.type === 'done') {
         setRunButtons(false, false);
         const d = m;
-        status(`run ${run.id}: ${d.status}${d.solved ? `, solved in ${d.planning_time_s.toFixed(3)} s` : ''}`);
+        // The text ends in "solved" or "failed" (tests and screen readers rely on it).
+        status(`run ${run.id}: ${d.status} after ${(d.planning_time_s ?? 0).toFixed(3)} s, ${d.solved ? 'solved' : 'failed'}`);
         $('result').textContent = d.solved
           ? JSON.stringify(d.trajectory.metrics, null, 1)
           : d.message;
@@ -97,8 +103,13 @@ async function plan() {
 async function control(action) {
   if (!state.run) return;
   try {
+    if (action === 'play-pause') action = $('play-pause').textContent === 'Pause' ? 'pause' : 'resume';
     const s = action === 'cancel' ? await api.cancel(state.run.id) : await api.control(state.run.id, action);
-    status(`run ${s.id}: ${s.status}, ${s.events} events`);
+    if (!state.run.done) {
+      runStatus = s.status;
+      setRunButtons(true, true, s.status === 'paused');
+      status(`run ${s.id}: ${s.status}, ${state.run.events.length} events`);
+    }
   } catch (e) {
     status(`error: ${e.message}`);
   }
@@ -131,7 +142,7 @@ async function init() {
     cursor = state.run && v >= state.run.events.length ? null : v;
     scheduleDraw();
   };
-  for (const a of ['pause', 'step', 'resume', 'cancel']) $(a).onclick = () => control(a);
+  for (const a of ['play-pause', 'step', 'cancel']) $(a).onclick = () => control(a);
   $('canvas').onclick = (ev) => {
     const r = $('canvas').getBoundingClientRect();
     const sx = $('canvas').width / r.width, sy = $('canvas').height / r.height;

@@ -33,6 +33,31 @@ function polyline(ctx, view, pts, from) {
   ctx.stroke();
 }
 
+// Blue (slow) -> green -> yellow -> red (fast), the server's ramp.
+function ramp(t) {
+  const stops = [[40, 70, 200], [30, 170, 210], [60, 180, 75], [240, 200, 40], [215, 40, 40]];
+  const x = Math.min(Math.max(t, 0), 1) * 4, i = Math.min(3, Math.floor(x)), f = x - i;
+  return `rgb(${stops[i].map((a, k) => Math.round(a * (1 - f) + stops[i + 1][k] * f)).join(',')})`;
+}
+
+// The returned trajectory, coloured by speed over a dark outline.
+function drawTrajectory(ctx, view, traj) {
+  const speed = (s) => (traj.model === 'quadrotor' ? Math.hypot(s[4], s[5], s[6]) : Math.abs(s[3]));
+  const vmax = Math.max(1e-9, ...traj.states.map(speed));
+  const pts = traj.states.map((s) => [s[0], s[1]]);
+  ctx.strokeStyle = '#111';
+  ctx.lineWidth = 5;
+  polyline(ctx, view, pts);
+  ctx.lineWidth = 3;
+  for (let k = 0; k + 1 < pts.length; k++) {
+    ctx.strokeStyle = ramp(speed(traj.states[k]) / vmax);
+    ctx.beginPath();
+    ctx.moveTo(...toPixel(view, pts[k]));
+    ctx.lineTo(...toPixel(view, pts[k + 1]));
+    ctx.stroke();
+  }
+}
+
 export function draw(view, scenario, run) {
   const { ctx, canvas } = view;
   ctx.clearRect(0, 0, canvas.width, canvas.height);
@@ -45,7 +70,9 @@ export function draw(view, scenario, run) {
       // Each edge is a chain of states hanging from the node at `from`.
       for (const e of tree.edges) polyline(ctx, view, e.points, e.from);
     }
-    if (run.solution) {
+    const traj = run.done?.trajectory;
+    if (traj?.states?.length > 1) drawTrajectory(ctx, view, traj);
+    else if (run.solution) {
       ctx.strokeStyle = '#111';
       ctx.lineWidth = 3;
       polyline(ctx, view, run.solution);
