@@ -112,6 +112,53 @@ await check('plans a run, draws its trees and solution, shares the scenario in t
   assert.ok(url.searchParams.get('start'), 'start not in the URL');
 });
 
+await check('the parameters panel follows the planner, and its values reach the URL and the run', async (page) => {
+  await page.goto(`${base}/?map=forest&deterministic=true`);
+  await waitStatus(page, /^ready$/);
+  await page.click('#params-panel summary');
+  const windowInput = page.locator('#params input[data-param="window_s"]');
+  assert.equal(await windowInput.inputValue(), '3');
+  await windowInput.fill('2');
+  await windowInput.dispatchEvent('change');
+  assert.equal(new URL(page.url()).searchParams.get('p.window_s'), '2');
+  await page.click('#plan');
+  await waitStatus(page, /solved$/);
+  // The OMPL planners have their own table.
+  await page.selectOption('#planner', 'rrt');
+  assert.equal(await page.locator('#params input[data-param="window_s"]').count(), 0);
+  assert.equal(await page.locator('#params input[data-param="max_control_steps"]').count(), 1);
+  assert.equal(new URL(page.url()).searchParams.get('p.window_s'), null);
+  // A value out of range comes back as the server's message.
+  await page.selectOption('#planner', 'bowconnect');
+  await page.locator('#params input[data-param="window_s"]').fill('99');
+  await page.locator('#params input[data-param="window_s"]').dispatchEvent('change');
+  await page.click('#plan');
+  await waitStatus(page, /error: params\.window_s must be between/);
+});
+
+await check('exports the trajectory as JSON and CSV, the tree, and a PNG', async (page) => {
+  await page.goto(`${base}/?map=forest&deterministic=true&seed=2`);
+  await waitStatus(page, /^ready$/);
+  await page.click('#plan');
+  await waitStatus(page, /solved$/);
+  const read = async (testid) => {
+    const [dl] = await Promise.all([page.waitForEvent('download'), page.getByTestId(testid).click()]);
+    const stream = await dl.createReadStream();
+    const chunks = [];
+    for await (const c of stream) chunks.push(c);
+    return { name: dl.suggestedFilename(), body: Buffer.concat(chunks) };
+  };
+  const json = JSON.parse((await read('export-json')).body.toString());
+  assert.ok(json.states.length > 10 && json.controls.length === json.states.length - 1);
+  const csv = (await read('export-csv')).body.toString().trim().split('\n');
+  assert.equal(csv[0], 't,x,y,theta,v,omega,v_cmd,omega_cmd');
+  assert.equal(csv.length, json.states.length + 1);
+  const tree = JSON.parse((await read('export-tree')).body.toString());
+  assert.ok(tree.workers.length >= 1 && tree.workers[0].edges.length > 0);
+  const png = await read('export-png');
+  assert.equal(png.body.subarray(1, 4).toString(), 'PNG');
+});
+
 await check('a 3-D map offers only the quadrotor', async (page) => {
   await page.goto(base);
   await waitStatus(page, /^ready$/);

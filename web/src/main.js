@@ -3,10 +3,12 @@ import { api, openStream } from './api.js';
 import { state, loadScenarioFromUrl, saveScenarioToUrl, newRun, applyEvent, currentProblem, runAt } from './state.js';
 import { makeView, setMap, draw, toWorld } from './render.js';
 import { drawGp } from './gp_view.js';
+import { buildParamsPanel } from './params_panel.js';
+import { exportTrajectoryJson, exportTrajectoryCsv, exportTree, exportPng } from './export.js';
 
 const $ = (id) => document.getElementById(id);
 const view = makeView($('canvas'));
-let config = null, models = [], stream = null, redraw = 0;
+let config = null, models = [], planners = [], stream = null, redraw = 0;
 // null: follow the run live; otherwise the number of events shown (the timeline's position).
 let cursor = null;
 let runStatus = '';  // the current run's state as the server last said it
@@ -73,6 +75,7 @@ function setRunButtons(active, pausable, paused = false) {
 async function plan() {
   stream?.close();
   $('result').textContent = '';
+  for (const id of ['export-traj-json', 'export-traj-csv', 'export-tree']) $(id).disabled = true;
   try {
     const run = await api.startRun(currentProblem());
     newRun(run.id);
@@ -86,6 +89,8 @@ async function plan() {
       if (m.type !== 'done') status(`run ${run.id}: ${runStatus}, ${state.run.events.length} events`);
       if (m.type === 'done') {
         setRunButtons(false, false);
+        $('export-traj-json').disabled = $('export-traj-csv').disabled = !m.solved;
+        $('export-tree').disabled = false;
         const d = m;
         // The text ends in "solved" or "failed" (tests and screen readers rely on it).
         status(`run ${run.id}: ${d.status} after ${(d.planning_time_s ?? 0).toFixed(3)} s, ${d.solved ? 'solved' : 'failed'}`);
@@ -118,7 +123,8 @@ async function control(action) {
 async function init() {
   loadScenarioFromUrl();
   [config, models] = await Promise.all([api.config(), api.models()]);
-  const [maps, planners] = await Promise.all([api.maps(), api.planners()]);
+  let maps;
+  [maps, planners] = await Promise.all([api.maps(), api.planners()]);
   fill($('map'), maps.map((m) => m.name), state.scenario.map);
   fill($('planner'), planners.map((p) => p.name), state.scenario.planner);
   $('seed').value = state.scenario.seed;
@@ -133,7 +139,21 @@ async function init() {
     state.run = null;
     await loadMap(state.scenario.map);
   };
-  for (const id of ['model', 'planner']) $(id).onchange = () => { state.scenario[id] = $(id).value; saveScenarioToUrl(); };
+  const rebuildParams = () =>
+    buildParamsPanel($('params'), planners.find((p) => p.name === state.scenario.planner), state.scenario.params, saveScenarioToUrl);
+  rebuildParams();
+  $('model').onchange = () => { state.scenario.model = $('model').value; saveScenarioToUrl(); };
+  $('planner').onchange = () => {
+    state.scenario.planner = $('planner').value;
+    state.scenario.params = {};  // parameters belong to a planner
+    rebuildParams();
+    saveScenarioToUrl();
+  };
+  $('export-traj-json').onclick = () => exportTrajectoryJson(state.run.done.trajectory, state.run.id);
+  $('export-traj-csv').onclick = () =>
+    exportTrajectoryCsv(state.run.done.trajectory, state.run.id, models.find((m) => m.name === state.run.done.trajectory.model));
+  $('export-tree').onclick = () => exportTree(state.run.id);
+  $('export-png').onclick = () => exportPng($('canvas'), `${state.scenario.map}-${state.run?.id ?? 'map'}`);
   $('seed').onchange = () => { state.scenario.seed = Number($('seed').value) || 0; saveScenarioToUrl(); };
   for (const id of ['deterministic', 'paused']) $(id).onchange = () => { state.scenario[id] = $(id).checked; saveScenarioToUrl(); };
   $('plan').onclick = plan;

@@ -1,9 +1,11 @@
 // The scenario (what the URL shares) and the events of the current run.
 const KEYS = ['map', 'model', 'planner', 'seed', 'deterministic', 'paused', 'start', 'goal'];
+// Planner parameters travel as p.<name>=<value>.
+const PARAM_PREFIX = 'p.';
 
 export const state = {
   scenario: { map: 'bugtrap', model: '', planner: 'bowconnect', seed: 1, deterministic: false, paused: false,
-              start: null, goal: null },
+              start: null, goal: null, params: {} },
   mapInfo: null,        // GET /api/maps/{name}
   run: null,            // { id, events: [], trees: Map(worker -> {direction, edges}), solution, done }
 };
@@ -11,6 +13,7 @@ export const state = {
 // The scenario is mirrored in the URL's query, so a view can be shared as a link.
 export function loadScenarioFromUrl() {
   const q = new URLSearchParams(location.search);
+  for (const [k, v] of q) if (k.startsWith(PARAM_PREFIX)) state.scenario.params[k.slice(PARAM_PREFIX.length)] = JSON.parse(v);
   for (const k of KEYS) {
     if (!q.has(k)) continue;
     const v = q.get(k);
@@ -28,6 +31,7 @@ export function saveScenarioToUrl() {
     if (v === null || v === '' || v === undefined) continue;
     q.set(k, Array.isArray(v) ? v.map((x) => +x.toFixed(3)).join(',') : String(v));
   }
+  for (const [k, v] of Object.entries(state.scenario.params)) q.set(PARAM_PREFIX + k, JSON.stringify(v));
   history.replaceState(null, '', `${location.pathname}?${q}`);
 }
 
@@ -71,7 +75,7 @@ export function currentProblem() {
   if (s.model) p.model = s.model;
   if (s.start) p.start = s.start;
   if (s.goal) p.goal = s.goal;
-  p.params = { ...(base.params ?? {}), deterministic: s.deterministic };
+  p.params = { ...(base.params ?? {}), ...s.params, deterministic: s.deterministic };
   if (s.paused) p.paused = true;
   return p;
 }
