@@ -159,6 +159,31 @@ await check('exports the trajectory as JSON and CSV, the tree, and a PNG', async
   assert.equal(png.body.subarray(1, 4).toString(), 'PNG');
 });
 
+await check('saves a scenario and loads it back', async (page) => {
+  await page.goto(`${base}/?map=nonconvex&planner=bow&seed=7&start=3,4,0.5&p.window_s=2.5`);
+  await waitStatus(page, /^ready$/);
+  const [dl] = await Promise.all([page.waitForEvent('download'), page.getByTestId('save-scenario').click()]);
+  const path = await dl.path();
+  const doc = JSON.parse(await (await import('node:fs/promises')).readFile(path, 'utf8'));
+  assert.equal(doc.format, 'bowconnect-studio-scenario');
+  assert.equal(doc.scenario.map, 'nonconvex');
+  assert.equal(doc.problem.planner, 'bow');
+  assert.equal(doc.problem.params.window_s, 2.5);
+  assert.deepEqual(doc.problem.start, [3, 4, 0.5]);
+  // Load it into a fresh page showing another map.
+  await page.goto(`${base}/?map=forest`);
+  await waitStatus(page, /^ready$/);
+  await page.getByTestId('load-scenario').setInputFiles(path);
+  await page.waitForURL(/map=nonconvex/);
+  await waitStatus(page, /^ready$/);
+  assert.equal(await page.locator('#planner').inputValue(), 'bow');
+  assert.equal(await page.locator('#seed').inputValue(), '7');
+  assert.equal(new URL(page.url()).searchParams.get('p.window_s'), '2.5');
+  // Something else is refused with a message.
+  await page.getByTestId('load-scenario').setInputFiles({ name: 'x.json', mimeType: 'application/json', buffer: Buffer.from('{"a": 1}') });
+  await waitStatus(page, /error: not a saved studio scenario/);
+});
+
 await check('a 3-D map offers only the quadrotor', async (page) => {
   await page.goto(base);
   await waitStatus(page, /^ready$/);

@@ -1,6 +1,7 @@
 // Wires the panels, the API client, the state and the renderer together.
 import { api, openStream } from './api.js';
-import { state, loadScenarioFromUrl, saveScenarioToUrl, newRun, applyEvent, currentProblem, runAt } from './state.js';
+import { state, loadScenarioFromUrl, saveScenarioToUrl, newRun, applyEvent, currentProblem, runAt,
+         scenarioDocument, applyScenarioDocument } from './state.js';
 import { makeView, setMap, draw, toWorld } from './render.js';
 import { drawGp } from './gp_view.js';
 import { buildParamsPanel } from './params_panel.js';
@@ -153,6 +154,25 @@ async function init() {
   $('export-traj-csv').onclick = () =>
     exportTrajectoryCsv(state.run.done.trajectory, state.run.id, models.find((m) => m.name === state.run.done.trajectory.model));
   $('export-tree').onclick = () => exportTree(state.run.id);
+  $('save-scenario').onclick = () => {
+    const blob = new Blob([JSON.stringify(scenarioDocument(), null, 1)], { type: 'application/json' });
+    const a = Object.assign(document.createElement('a'), { href: URL.createObjectURL(blob), download: `scenario-${state.scenario.map}.json` });
+    document.body.append(a);
+    a.click();
+    a.remove();
+  };
+  $('load-scenario').onchange = async () => {
+    const file = $('load-scenario').files[0];
+    if (!file) return;
+    try {
+      applyScenarioDocument(JSON.parse(await file.text()));
+      // The URL is the scenario: reload the page on it, so every panel starts from it.
+      saveScenarioToUrl();
+      location.reload();
+    } catch (e) {
+      status(`error: ${e.message}`);
+    }
+  };
   $('export-png').onclick = () => exportPng($('canvas'), `${state.scenario.map}-${state.run?.id ?? 'map'}`);
   $('seed').onchange = () => { state.scenario.seed = Number($('seed').value) || 0; saveScenarioToUrl(); };
   for (const id of ['deterministic', 'paused']) $(id).onchange = () => { state.scenario[id] = $(id).checked; saveScenarioToUrl(); };

@@ -79,3 +79,16 @@ export function currentProblem() {
   if (s.paused) p.paused = true;
   return p;
 }
+
+// A saved scenario: everything the URL holds, plus the problem the server would be sent.
+export function scenarioDocument() {
+  return { format: 'bowconnect-studio-scenario', version: 1, scenario: structuredClone(state.scenario), problem: currentProblem() };
+}
+
+// Reads a saved scenario back; throws with a message a person can act on.
+export function applyScenarioDocument(doc) {
+  if (!doc || doc.format !== 'bowconnect-studio-scenario' || typeof doc.scenario !== 'object')
+    throw new Error('not a saved studio scenario (expected {"format": "bowconnect-studio-scenario", ...})');
+  const s = doc.scenario;
+  state.scenario = { ...state.scenario, ...s, params: { ...(s.params ?? {}) } };
+}
