@@ -32,7 +32,7 @@ const browser = await chromium.launch({
 });
 let failures = 0;
 async function check(name, fn) {
-  const page = await browser.newPage();
+  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });  // the whole map on screen
   const errors = [];
   page.on('pageerror', (e) => errors.push(e.message));
   try {
@@ -46,6 +46,8 @@ async function check(name, fn) {
     await page.close();
   }
 }
+// The page's URL as the page has it (page.url() learns of history.replaceState late).
+const href = (page) => page.evaluate(() => location.href);
 async function status(page) { return page.locator('#status').textContent(); }
 const waitStatus = (page, re, timeout = 30000) =>
   page.waitForFunction((s) => new RegExp(s).test(document.getElementById('status').textContent), re.source, { timeout });
@@ -106,7 +108,7 @@ await check('plans a run, draws its trees and solution, shares the scenario in t
   await page.waitForFunction(() => /\(live\)/.test(document.getElementById('scrub-label').textContent));
   await page.waitForTimeout(100);
   assert.ok((await countPixels(page, 'blue')) > blueBefore + 50, 'trees missing at the end of the timeline');
-  const url = new URL(page.url());
+  const url = new URL(await href(page));
   assert.equal(url.searchParams.get("map"), "forest");
   assert.equal(url.searchParams.get('seed'), '3');
   assert.ok(url.searchParams.get('start'), 'start not in the URL');
@@ -120,14 +122,14 @@ await check('the parameters panel follows the planner, and its values reach the 
   assert.equal(await windowInput.inputValue(), '3');
   await windowInput.fill('2');
   await windowInput.dispatchEvent('change');
-  assert.equal(new URL(page.url()).searchParams.get('p.window_s'), '2');
+  assert.equal(new URL(await href(page)).searchParams.get('p.window_s'), '2');
   await page.click('#plan');
   await waitStatus(page, /solved$/);
   // The OMPL planners have their own table.
   await page.selectOption('#planner', 'rrt');
   assert.equal(await page.locator('#params input[data-param="window_s"]').count(), 0);
   assert.equal(await page.locator('#params input[data-param="max_control_steps"]').count(), 1);
-  assert.equal(new URL(page.url()).searchParams.get('p.window_s'), null);
+  assert.equal(new URL(await href(page)).searchParams.get('p.window_s'), null);
   // A value out of range comes back as the server's message.
   await page.selectOption('#planner', 'bowconnect');
   await page.locator('#params input[data-param="window_s"]').fill('99');
@@ -178,10 +180,59 @@ await check('saves a scenario and loads it back', async (page) => {
   await waitStatus(page, /^ready$/);
   assert.equal(await page.locator('#planner').inputValue(), 'bow');
   assert.equal(await page.locator('#seed').inputValue(), '7');
-  assert.equal(new URL(page.url()).searchParams.get('p.window_s'), '2.5');
+  assert.equal(new URL(await href(page)).searchParams.get('p.window_s'), '2.5');
   // Something else is refused with a message.
   await page.getByTestId('load-scenario').setInputFiles({ name: 'x.json', mimeType: 'application/json', buffer: Buffer.from('{"a": 1}') });
   await waitStatus(page, /error: not a saved studio scenario/);
+});
+
+await check('edits the world: add, undo, redo, delete, revert; the edited map is what is planned in', async (page) => {
+  await page.goto(`${base}/?map=forest&deterministic=true`);
+  await waitStatus(page, /^ready$/);
+  const info = await (await fetch(`${base}/api/maps/forest`)).json();
+  const b = info.bounds;
+  const client = async ([wx, wy]) => {
+    const r = await page.locator('#canvas').boundingBox();
+    return [r.x + ((wx - b.min[0]) / (b.max[0] - b.min[0])) * r.width, r.y + ((b.max[1] - wy) / (b.max[1] - b.min[1])) * r.height];
+  };
+  const drag = async (from, to) => {
+    const [x0, y0] = await client(from), [x1, y1] = await client(to);
+    await page.mouse.move(x0, y0);
+    await page.mouse.down();
+    await page.mouse.move(x1, y1);
+    await page.mouse.up();
+  };
+  // (location.href, not page.url(): playwright learns of replaceState a moment later.)
+  const obstacles = async () => {
+    const c = new URL(await page.evaluate(() => location.href)).searchParams.get('custom');
+    return c ? JSON.parse(c).obstacles.length : null;
+  };
+  const n0 = info.map.obstacles.length;
+  assert.equal(await obstacles(), null);
+  // A rectangle over the start: the server refuses the edited world's start.
+  await page.selectOption('#tool', 'rect');
+  await drag([0.5, 0.5], [1.6, 1.6]);
+  assert.equal(await obstacles(), n0 + 1);
+  await page.click('#plan');
+  await waitStatus(page, /error: start is inside an obstacle/);
+  // Undo takes it away again (the planner then solves), redo brings it back.
+  await page.click('#undo');
+  assert.equal(await obstacles(), n0);
+  await page.click('#redo');
+  assert.equal(await obstacles(), n0 + 1);
+  await page.keyboard.press('Control+z');
+  assert.equal(await obstacles(), n0);
+  await page.click('#plan');
+  await waitStatus(page, /solved$/);
+  // A circle, then delete it by clicking inside it.
+  await page.selectOption('#tool', 'circle');
+  await drag([10, 3], [10.8, 3]);
+  assert.equal(await obstacles(), n0 + 1);
+  await page.selectOption('#tool', 'delete');
+  await drag([10.1, 3.1], [10.1, 3.1]);
+  assert.equal(await obstacles(), n0);
+  await page.click('#revert');
+  assert.equal(await obstacles(), null);
 });
 
 await check('a 3-D map offers only the quadrotor', async (page) => {

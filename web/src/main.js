@@ -5,6 +5,7 @@ import { state, loadScenarioFromUrl, saveScenarioToUrl, newRun, applyEvent, curr
 import { makeView, setMap, draw, toWorld } from './render.js';
 import { drawGp } from './gp_view.js';
 import { buildParamsPanel } from './params_panel.js';
+import { applyGesture, undo, redo } from './editor.js';
 import { exportTrajectoryJson, exportTrajectoryCsv, exportTree, exportPng } from './export.js';
 
 const $ = (id) => document.getElementById(id);
@@ -136,7 +137,7 @@ async function init() {
   status('ready');
 
   $('map').onchange = async () => {
-    Object.assign(state.scenario, { map: $('map').value, start: null, goal: null, model: '' });
+    Object.assign(state.scenario, { map: $('map').value, start: null, goal: null, model: '', customMap: null });
     state.run = null;
     await loadMap(state.scenario.map);
   };
@@ -183,10 +184,30 @@ async function init() {
     scheduleDraw();
   };
   for (const a of ['play-pause', 'step', 'cancel']) $(a).onclick = () => control(a);
-  $('canvas').onclick = (ev) => {
+  const worldAt = (ev) => {
     const r = $('canvas').getBoundingClientRect();
     const sx = $('canvas').width / r.width, sy = $('canvas').height / r.height;
-    const [x, y] = toWorld(view, (ev.clientX - r.left) * sx, (ev.clientY - r.top) * sy);
+    return toWorld(view, (ev.clientX - r.left) * sx, (ev.clientY - r.top) * sy);
+  };
+  const edited = () => { saveScenarioToUrl(); scheduleDraw(); };
+  let dragFrom = null;
+  $('canvas').onmousedown = (ev) => { if ($('tool').value !== 'place') dragFrom = worldAt(ev); };
+  $('canvas').onmouseup = (ev) => {
+    if (!dragFrom) return;
+    if (applyGesture($('tool').value, dragFrom, worldAt(ev))) edited();
+    dragFrom = null;
+  };
+  $('undo').onclick = () => undo() && edited();
+  $('redo').onclick = () => redo() && edited();
+  $('revert').onclick = () => { state.scenario.customMap = null; edited(); };
+  document.addEventListener('keydown', (ev) => {
+    if (!(ev.ctrlKey || ev.metaKey) || ev.target.tagName === 'INPUT') return;
+    if (ev.key === 'z') { ev.preventDefault(); undo() && edited(); }
+    if (ev.key === 'y') { ev.preventDefault(); redo() && edited(); }
+  });
+  $('canvas').onclick = (ev) => {
+    if ($('tool').value !== 'place') return;
+    const [x, y] = worldAt(ev);
     const key = ev.shiftKey ? 'goal' : 'start';
     // x and y from the click; a start's heading (and a 3-D map's height) stay as they were.
     const old = state.scenario[key] ?? [];

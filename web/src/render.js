@@ -58,10 +58,32 @@ function drawTrajectory(ctx, view, traj) {
   }
 }
 
+// An inline planar map (the editor's): obstacles filled over white.
+function drawVectorMap(ctx, view, map) {
+  ctx.fillStyle = '#fff';
+  ctx.fillRect(0, 0, view.canvas.width, view.canvas.height);
+  ctx.fillStyle = '#2b2b33';
+  const s = view.canvas.width / (view.bounds.max[0] - view.bounds.min[0]);
+  for (const o of map.obstacles) {
+    ctx.beginPath();
+    if (o.type === 'rect') {
+      const [x0, y0] = toPixel(view, [o.min[0], o.max[1]]), [x1, y1] = toPixel(view, [o.max[0], o.min[1]]);
+      ctx.rect(x0, y0, x1 - x0, y1 - y0);
+    } else if (o.type === 'circle') {
+      ctx.arc(...toPixel(view, o.center), o.radius * s, 0, 2 * Math.PI);
+    } else if (o.type === 'polygon') {
+      o.points.forEach((p, i) => (i ? ctx.lineTo(...toPixel(view, p)) : ctx.moveTo(...toPixel(view, p))));
+      ctx.closePath();
+    }
+    ctx.fill();
+  }
+}
+
 export function draw(view, scenario, run) {
   const { ctx, canvas } = view;
   ctx.clearRect(0, 0, canvas.width, canvas.height);
-  if (view.image) ctx.drawImage(view.image, 0, 0, canvas.width, canvas.height);
+  if (scenario.customMap && view.bounds) drawVectorMap(ctx, view, scenario.customMap);
+  else if (view.image) ctx.drawImage(view.image, 0, 0, canvas.width, canvas.height);
   if (!view.bounds) return;
   if (run) {
     ctx.lineWidth = 1;

@@ -1,11 +1,11 @@
 // The scenario (what the URL shares) and the events of the current run.
-const KEYS = ['map', 'model', 'planner', 'seed', 'deterministic', 'paused', 'start', 'goal'];
+const KEYS = ['map', 'model', 'planner', 'seed', 'deterministic', 'paused', 'start', 'goal', 'custom'];
 // Planner parameters travel as p.<name>=<value>.
 const PARAM_PREFIX = 'p.';
 
 export const state = {
   scenario: { map: 'bugtrap', model: '', planner: 'bowconnect', seed: 1, deterministic: false, paused: false,
-              start: null, goal: null, params: {} },
+              start: null, goal: null, params: {}, customMap: null },
   mapInfo: null,        // GET /api/maps/{name}
   run: null,            // { id, events: [], trees: Map(worker -> {direction, edges}), solution, done }
 };
@@ -20,6 +20,7 @@ export function loadScenarioFromUrl() {
     if (k === 'seed') state.scenario.seed = Number(v) || 0;
     else if (k === 'deterministic' || k === 'paused') state.scenario[k] = v === 'true';
     else if (k === 'start' || k === 'goal') state.scenario[k] = v.split(',').map(Number);
+    else if (k === 'custom') state.scenario.customMap = JSON.parse(v);
     else state.scenario[k] = v;
   }
 }
@@ -27,7 +28,7 @@ export function loadScenarioFromUrl() {
 export function saveScenarioToUrl() {
   const q = new URLSearchParams();
   for (const k of KEYS) {
-    const v = state.scenario[k];
+    const v = k === 'custom' ? (state.scenario.customMap && JSON.stringify(state.scenario.customMap)) : state.scenario[k];
     if (v === null || v === '' || v === undefined) continue;
     q.set(k, Array.isArray(v) ? v.map((x) => +x.toFixed(3)).join(',') : String(v));
   }
@@ -71,7 +72,8 @@ function fold(run, m) {
 export function currentProblem() {
   const s = state.scenario;
   const base = state.mapInfo?.problem ?? {};
-  const p = { ...base, map: s.map, planner: s.planner, seed: s.seed };
+  // An edited world goes inline; otherwise the built-in map by name.
+  const p = { ...base, map: s.customMap ?? s.map, planner: s.planner, seed: s.seed };
   if (s.model) p.model = s.model;
   if (s.start) p.start = s.start;
   if (s.goal) p.goal = s.goal;
