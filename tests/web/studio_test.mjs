@@ -233,6 +233,21 @@ await check('edits the world: add, undo, redo, delete, revert; the edited map is
   assert.equal(await obstacles(), n0);
   await page.click('#revert');
   assert.equal(await obstacles(), null);
+  // Place: a drag from a point sets the start there, heading along the drag; a shift-drag
+  // sets the goal and its radius.
+  await page.selectOption('#tool', 'place');
+  await drag([3, 3], [3, 5]);
+  let q = new URL(await href(page)).searchParams;
+  const [sx, sy, sh] = q.get('start').split(',').map(Number);
+  assert.ok(Math.abs(sx - 3) < 0.1 && Math.abs(sy - 3) < 0.1 && Math.abs(sh - Math.PI / 2) < 0.1, q.get('start'));
+  await page.keyboard.down('Shift');
+  await drag([18, 18], [18.8, 18]);
+  await page.keyboard.up('Shift');
+  q = new URL(await href(page)).searchParams;
+  assert.ok(Math.abs(Number(q.get('goalRadius')) - 0.8) < 0.1, q.get('goalRadius'));
+  assert.ok(Math.abs(Number(q.get('goal').split(',')[0]) - 18) < 0.1, q.get('goal'));
+  await page.click('#plan');
+  await waitStatus(page, /solved$/);
 });
 
 await check('a 3-D map offers only the quadrotor', async (page) => {

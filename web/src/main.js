@@ -21,7 +21,8 @@ function scheduleDraw() {
   redraw = requestAnimationFrame(() => {
     redraw = 0;
     const run = state.run && cursor !== null ? runAt(state.run, cursor) : state.run;
-    draw(view, { ...state.scenario, robotRadius: state.mapInfo?.problem?.robot_radius }, run);
+    draw(view, { ...state.scenario, robotRadius: state.mapInfo?.problem?.robot_radius,
+                 goalRadiusShown: state.scenario.goalRadius ?? state.mapInfo?.problem?.goal_radius }, run);
     drawGp(run?.lastWindow, $('gp-caption'));
     updateTimeline();
   });
@@ -190,12 +191,33 @@ async function init() {
     return toWorld(view, (ev.clientX - r.left) * sx, (ev.clientY - r.top) * sy);
   };
   const edited = () => { saveScenarioToUrl(); scheduleDraw(); };
+  // Place mode: click sets the start (shift: the goal); dragging from the start point sets
+  // its heading, dragging from the goal point sets the goal radius. Edit tools: a gesture.
   let dragFrom = null;
-  $('canvas').onmousedown = (ev) => { if ($('tool').value !== 'place') dragFrom = worldAt(ev); };
+  $('canvas').onmousedown = (ev) => { dragFrom = worldAt(ev); };
   $('canvas').onmouseup = (ev) => {
     if (!dragFrom) return;
-    if (applyGesture($('tool').value, dragFrom, worldAt(ev))) edited();
+    const from = dragFrom, to = worldAt(ev);
     dragFrom = null;
+    const tool = $('tool').value;
+    if (tool !== 'place') {
+      if (applyGesture(tool, from, to)) edited();
+      return;
+    }
+    const dx = to[0] - from[0], dy = to[1] - from[1], dragged = Math.hypot(dx, dy) > 0.2;
+    if (ev.shiftKey) {
+      const old = state.scenario.goal ?? [];
+      state.scenario.goal = [from[0], from[1], ...old.slice(2)];
+      if (dragged) state.scenario.goalRadius = Math.round(Math.hypot(dx, dy) * 1000) / 1000;
+    } else {
+      // x and y from the press; the heading from the drag, else as it was (3-D: height kept).
+      const old = state.scenario.start ?? [from[0], from[1], 0];
+      const start = [from[0], from[1], ...old.slice(2)];
+      if (start.length < 3) start.push(0);
+      if (dragged) start[start.length === 4 ? 3 : 2] = Math.atan2(dy, dx);
+      state.scenario.start = start;
+    }
+    edited();
   };
   $('undo').onclick = () => undo() && edited();
   $('redo').onclick = () => redo() && edited();
@@ -205,17 +227,7 @@ async function init() {
     if (ev.key === 'z') { ev.preventDefault(); undo() && edited(); }
     if (ev.key === 'y') { ev.preventDefault(); redo() && edited(); }
   });
-  $('canvas').onclick = (ev) => {
-    if ($('tool').value !== 'place') return;
-    const [x, y] = worldAt(ev);
-    const key = ev.shiftKey ? 'goal' : 'start';
-    // x and y from the click; a start's heading (and a 3-D map's height) stay as they were.
-    const old = state.scenario[key] ?? [];
-    state.scenario[key] = [x, y, ...old.slice(2)];
-    if (key === 'start' && state.scenario.start.length < 3) state.scenario.start.push(0);
-    saveScenarioToUrl();
-    scheduleDraw();
-  };
+
 }
 
 init().catch((e) => status(`error: ${e.message}`));

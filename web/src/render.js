@@ -100,13 +100,30 @@ export function draw(view, scenario, run) {
       polyline(ctx, view, run.solution);
     }
   }
-  const r = Math.max(4, (scenario.robotRadius ?? 0.3) * canvas.width / (view.bounds.max[0] - view.bounds.min[0]));
-  for (const [p, color] of [[scenario.start, '#2ca02c'], [scenario.goal, '#d62728']]) {
-    if (!p) continue;
-    const [x, y] = toPixel(view, p);
-    ctx.fillStyle = color;
+  const scale = canvas.width / (view.bounds.max[0] - view.bounds.min[0]);
+  const r = Math.max(4, (scenario.robotRadius ?? 0.3) * scale);
+  if (scenario.goal) {
+    const [x, y] = toPixel(view, scenario.goal);
+    ctx.fillStyle = 'rgba(214,39,40,0.25)';
+    ctx.strokeStyle = '#d62728';
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    ctx.arc(x, y, Math.max(3, (scenario.goalRadiusShown ?? 0.3) * scale), 0, 2 * Math.PI);
+    ctx.fill();
+    ctx.stroke();
+  }
+  if (scenario.start) {
+    const [x, y] = toPixel(view, scenario.start);
+    const heading = scenario.start.length === 4 ? scenario.start[3] : scenario.start[2] ?? 0;
+    ctx.fillStyle = '#2ca02c';
     ctx.beginPath();
     ctx.arc(x, y, r, 0, 2 * Math.PI);
     ctx.fill();
+    ctx.strokeStyle = '#145214';
+    ctx.lineWidth = 2;
+    ctx.beginPath();
+    ctx.moveTo(x, y);
+    ctx.lineTo(x + 2.5 * r * Math.cos(heading), y - 2.5 * r * Math.sin(heading));
+    ctx.stroke();
   }
 }

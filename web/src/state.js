@@ -1,11 +1,11 @@
 // The scenario (what the URL shares) and the events of the current run.
-const KEYS = ['map', 'model', 'planner', 'seed', 'deterministic', 'paused', 'start', 'goal', 'custom'];
+const KEYS = ['map', 'model', 'planner', 'seed', 'deterministic', 'paused', 'start', 'goal', 'goalRadius', 'custom'];
 // Planner parameters travel as p.<name>=<value>.
 const PARAM_PREFIX = 'p.';
 
 export const state = {
   scenario: { map: 'bugtrap', model: '', planner: 'bowconnect', seed: 1, deterministic: false, paused: false,
-              start: null, goal: null, params: {}, customMap: null },
+              start: null, goal: null, goalRadius: null, params: {}, customMap: null },
   mapInfo: null,        // GET /api/maps/{name}
   run: null,            // { id, events: [], trees: Map(worker -> {direction, edges}), solution, done }
 };
@@ -18,6 +18,7 @@ export function loadScenarioFromUrl() {
     if (!q.has(k)) continue;
     const v = q.get(k);
     if (k === 'seed') state.scenario.seed = Number(v) || 0;
+    else if (k === 'goalRadius') state.scenario.goalRadius = Number(v) || null;
     else if (k === 'deterministic' || k === 'paused') state.scenario[k] = v === 'true';
     else if (k === 'start' || k === 'goal') state.scenario[k] = v.split(',').map(Number);
     else if (k === 'custom') state.scenario.customMap = JSON.parse(v);
@@ -77,6 +78,7 @@ export function currentProblem() {
   if (s.model) p.model = s.model;
   if (s.start) p.start = s.start;
   if (s.goal) p.goal = s.goal;
+  if (s.goalRadius) p.goal_radius = s.goalRadius;
   p.params = { ...(base.params ?? {}), ...s.params, deterministic: s.deterministic };
   if (s.paused) p.paused = true;
   return p;
