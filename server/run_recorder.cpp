@@ -101,7 +101,7 @@ void RunRecorder::on_connection(const ConnectionEvent& e) {
         {"forward", point(e.forward_position)},
         {"backward", point(e.backward_position)},
         {"accepted", e.accepted},
-        {"bridge_error", std::isfinite(e.bridge_error) ? nlohmann::json(e.bridge_error) : nlohmann::json(nullptr)},
+        {"bridge_error", std::isfinite(e.bridge_error) && e.bridge_error >= 0 ? nlohmann::json(e.bridge_error) : nlohmann::json(nullptr)},
         {"bridge", bridge}});
 }
 

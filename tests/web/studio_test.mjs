@@ -108,6 +108,17 @@ await check('plans a run, draws its trees and solution, shares the scenario in t
   await page.waitForFunction(() => /\(live\)/.test(document.getElementById('scrub-label').textContent));
   await page.waitForTimeout(100);
   assert.ok((await countPixels(page, 'blue')) > blueBefore + 50, 'trees missing at the end of the timeline');
+  // Replay: one event at a time with its caption, the keyboard too, then a timed replay to the end.
+  await page.locator('#scrub').fill('1');
+  assert.match(await page.getByTestId('caption').textContent(), /^The run starts: bowconnect with the unicycle model/);
+  await page.getByTestId('replay-next').click();
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(() => /^event 3 of/.test(document.getElementById('scrub-label').textContent));
+  assert.match(await page.getByTestId('caption').textContent(), /worker \d/);
+  await page.selectOption('#replay-speed', '4');
+  await page.getByTestId('replay').click();
+  await page.waitForFunction(() => /\(live\)/.test(document.getElementById('scrub-label').textContent), null, { timeout: 20000 });
+  assert.match(await page.getByTestId('caption').textContent(), /^Done: solved in/);
   const url = new URL(await href(page));
   assert.equal(url.searchParams.get("map"), "forest");
   assert.equal(url.searchParams.get('seed'), '3');

@@ -4,6 +4,7 @@ import { state, loadScenarioFromUrl, saveScenarioToUrl, newRun, applyEvent, curr
          scenarioDocument, applyScenarioDocument } from './state.js';
 import { makeView, setMap, draw, toWorld } from './render.js';
 import { drawGp } from './gp_view.js';
+import { caption } from './captions.js';
 import { buildParamsPanel } from './params_panel.js';
 import { applyGesture, undo, redo } from './editor.js';
 import { exportTrajectoryJson, exportTrajectoryCsv, exportTree, exportPng } from './export.js';
@@ -32,6 +33,7 @@ function scheduleDraw() {
 // right end follows the run live.
 function updateTimeline() {
   const slider = $('scrub'), run = state.run;
+  for (const id of ['replay', 'replay-back', 'replay-next']) $(id).disabled = !run?.done;
   if (!run) {
     slider.disabled = true;
     $('scrub-label').textContent = 'no run';
@@ -39,11 +41,47 @@ function updateTimeline() {
   }
   const n = run.events.length;
   slider.disabled = false;
+  $('caption').textContent = caption(run.events[(cursor === null ? n : cursor) - 1]);
   slider.max = String(n);
   const shown = cursor === null ? n : cursor;
   slider.value = String(shown);
   const last = run.events[shown - 1];
   $('scrub-label').textContent = `event ${shown} of ${n}, t = ${(last?.t ?? 0).toFixed(3)} s` + (cursor === null ? ' (live)' : '');
+}
+
+// Replay of a finished run on its own clock (events carry their time), at a chosen speed.
+let replayTimer = 0;
+function stopReplay() {
+  clearInterval(replayTimer);
+  replayTimer = 0;
+  $('replay').textContent = 'Replay';
+}
+function toggleReplay() {
+  const run = state.run;
+  if (!run?.done) return;
+  if (replayTimer) return stopReplay();
+  if (cursor === null || cursor >= run.events.length) cursor = 0;
+  const speed = Number($('replay-speed').value);
+  const t0 = performance.now(), runT0 = run.events[cursor]?.t ?? 0;
+  $('replay').textContent = 'Pause replay';
+  replayTimer = setInterval(() => {
+    const now = runT0 + ((performance.now() - t0) / 1000) * speed;
+    while (cursor < run.events.length && run.events[cursor].t <= now) cursor++;
+    if (cursor >= run.events.length) {
+      cursor = null;
+      stopReplay();
+    }
+    scheduleDraw();
+  }, 30);
+}
+function stepReplay(delta) {
+  const run = state.run;
+  if (!run?.done) return;
+  stopReplay();
+  const n = run.events.length;
+  cursor = Math.min(n, Math.max(0, (cursor === null ? n : cursor) + delta));
+  if (cursor === n) cursor = null;
+  scheduleDraw();
 }
 
 function fill(select, items, value) {
@@ -82,6 +120,7 @@ async function plan() {
   try {
     const run = await api.startRun(currentProblem());
     newRun(run.id);
+    stopReplay();
     cursor = null;
     const pausable = state.scenario.planner === 'bow' || state.scenario.planner === 'bowconnect';
     setRunButtons(true, pausable, state.scenario.paused);
@@ -179,7 +218,17 @@ async function init() {
   $('seed').onchange = () => { state.scenario.seed = Number($('seed').value) || 0; saveScenarioToUrl(); };
   for (const id of ['deterministic', 'paused']) $(id).onchange = () => { state.scenario[id] = $(id).checked; saveScenarioToUrl(); };
   $('plan').onclick = plan;
+  $('replay').onclick = toggleReplay;
+  $('replay-back').onclick = () => stepReplay(-1);
+  $('replay-next').onclick = () => stepReplay(1);
+  document.addEventListener('keydown', (ev) => {
+    if (['INPUT', 'SELECT', 'TEXTAREA'].includes(ev.target.tagName) || ev.ctrlKey || ev.metaKey) return;
+    if (ev.key === ' ') { ev.preventDefault(); toggleReplay(); }
+    else if (ev.key === 'ArrowRight') stepReplay(1);
+    else if (ev.key === 'ArrowLeft') stepReplay(-1);
+  });
   $('scrub').oninput = () => {
+    stopReplay();
     const v = Number($('scrub').value);
     cursor = state.run && v >= state.run.events.length ? null : v;
     scheduleDraw();
