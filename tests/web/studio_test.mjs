@@ -61,7 +61,9 @@ const countPixels = (page, kind) =>
     let n = 0;
     for (let i = 0; i < d.length; i += 4) {
       const [r, g, b] = [d[i], d[i + 1], d[i + 2]];
-      if (kind === 'blue' ? b > r + 40 && b > g + 10 : r < 40 && g < 40 && b < 40) n++;
+      if (kind === 'blue' ? b > r + 40 && b > g + 10
+          : kind === 'grey' ? Math.abs(r - 90) < 20 && Math.abs(g - 90) < 20 && Math.abs(b - 90) < 20
+          : r < 40 && g < 40 && b < 40) n++;
     }
     return n;
   }, kind);
@@ -115,6 +117,13 @@ await check('plans a run, draws its trees and solution, shares the scenario in t
   await page.keyboard.press('ArrowRight');
   await page.waitForFunction(() => /^event 3 of/.test(document.getElementById('scrub-label').textContent));
   assert.match(await page.getByTestId('caption').textContent(), /worker \d/);
+  // Mid-run, the last window's rollouts are in the map (grey where they stay clear).
+  for (let i = 0; i < 40 && !/plans a window/.test(await page.getByTestId('caption').textContent()); i++)
+    await page.keyboard.press('ArrowRight');
+  assert.match(await page.getByTestId('caption').textContent(), /plans a window/);
+  await page.waitForTimeout(100);
+  const rolloutGrey = await countPixels(page, 'grey');
+  assert.ok(rolloutGrey > 30, `no rollouts drawn (${rolloutGrey} grey pixels)`);
   await page.selectOption('#replay-speed', '4');
   await page.getByTestId('replay').click();
   await page.waitForFunction(() => /\(live\)/.test(document.getElementById('scrub-label').textContent), null, { timeout: 20000 });

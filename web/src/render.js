@@ -40,6 +40,28 @@ function ramp(t) {
   return `rgb(${stops[i].map((a, k) => Math.round(a * (1 - f) + stops[i + 1][k] * f)).join(',')})`;
 }
 
+// The last BOW window in the map: every candidate's rollout (grey if it stays clear, red if
+// not, the chosen one thick), its end coloured by the acquisition at that candidate's control:
+// the learned local cost map.
+function drawWindow(ctx, view, w) {
+  const g = w.grid;
+  let lo = Infinity, hi = -Infinity;
+  for (const v of g?.acquisition ?? []) { lo = Math.min(lo, v); hi = Math.max(hi, v); }
+  w.candidates.forEach((c, i) => {
+    if (c.rollout.length < 2) return;
+    ctx.strokeStyle = c.feasible ? 'rgba(90,90,90,0.8)' : 'rgba(200,30,30,0.8)';
+    ctx.lineWidth = i === w.chosen ? 3 : 1;
+    polyline(ctx, view, c.rollout);
+    if (!g) return;
+    const n = g.size, col = Math.min(n - 1, Math.floor(c.z[g.dims[0]] * n)), row = Math.min(n - 1, Math.floor(c.z[g.dims[1]] * n));
+    const a = g.acquisition[row * n + col];
+    ctx.fillStyle = ramp(hi > lo ? (a - lo) / (hi - lo) : 0.5);
+    ctx.beginPath();
+    ctx.arc(...toPixel(view, c.rollout[c.rollout.length - 1]), 4, 0, 2 * Math.PI);
+    ctx.fill();
+  });
+}
+
 // The returned trajectory, coloured by speed over a dark outline.
 function drawTrajectory(ctx, view, traj) {
   const speed = (s) => (traj.model === 'quadrotor' ? Math.hypot(s[4], s[5], s[6]) : Math.abs(s[3]));
@@ -92,6 +114,7 @@ export function draw(view, scenario, run) {
       // Each edge is a chain of states hanging from the node at `from`.
       for (const e of tree.edges) polyline(ctx, view, e.points, e.from);
     }
+    if (run.lastWindow && !run.done) drawWindow(ctx, view, run.lastWindow);
     const traj = run.done?.trajectory;
     if (traj?.states?.length > 1) drawTrajectory(ctx, view, traj);
     else if (run.solution) {
