@@ -150,7 +150,10 @@ std::string markdown_speedup(const std::vector<EnvironmentSummary>& all, const s
     md += "| " + e.environment + " (" + e.model + ") | " + fmt(us->censored_median_time, 3) + " | " +
           std::to_string(us->solved) + "/" + std::to_string(us->runs) + " | " + best->planner + " | " +
           fmt(best->censored_median_time, 3) + " | " + std::to_string(best->solved) + "/" + std::to_string(best->runs) +
-          " | " + fmt(ratio, 1) + "x |\n";
+          " | " +
+          // No ratio without a solution of ours; against a baseline that never solved, the
+          // ratio is only a lower bound (its failures are counted at its time limit).
+          (us->solved == 0 ? std::string("—") : (best->solved == 0 ? "> " : "") + fmt(ratio, 1) + "x") + " |\n";
   }
   return md;
 }

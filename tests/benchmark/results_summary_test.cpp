@@ -80,6 +80,12 @@ TEST(ResultsSummary, MarkdownHasThePapersColumnsBoldBestAndDashesForFailures) {
 TEST(ResultsSummary, SpeedupAgainstTheBestBaselineUsesCensoredMedians) {
   const std::string md = markdown_speedup(summarise(fixture()));
   EXPECT_NE(md.find("| maze (unicycle) | 0.200 | 3/3 | rrt | 4.000 | 2/3 | 20.0x |"), std::string::npos) << md;
+  // No ratio where we solved nothing; a lower bound where no baseline solved anything.
+  std::vector<nlohmann::json> r = {rec("bowconnect", 1, false, 30.0, 0, 0, 0, "hard"), rec("rrt", 1, true, 2.0, 9, 0.4, 0.5, "hard"),
+                                   rec("bowconnect", 1, true, 1.0, 9, 0.4, 0.5, "open"), rec("rrt", 1, false, 30.0, 0, 0, 0, "open")};
+  const std::string md2 = markdown_speedup(summarise(r));
+  EXPECT_NE(md2.find("| hard (unicycle) | 30.000 | 0/1 | rrt | 2.000 | 1/1 | — |"), std::string::npos) << md2;
+  EXPECT_NE(md2.find("| open (unicycle) | 1.000 | 1/1 | rrt | 30.000 | 0/1 | > 30.0x |"), std::string::npos) << md2;
 }
 
 TEST(ResultsSummary, PlannerArenaLogFollowsOmplsLayout) {
