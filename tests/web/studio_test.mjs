@@ -88,6 +88,10 @@ await check('plans a run, draws its trees and solution, shares the scenario in t
   assert.match(await page.locator('#result').textContent(), /length_m/);
   assert.ok((await countPixels(page, 'blue')) > blueBefore + 50, 'no forward tree drawn');
   assert.ok((await countPixels(page, 'black')) > blackBefore + 50, 'no solution drawn');
+  // Plots of speed, turning and jerk over time (uPlot) appear with the answer.
+  assert.equal(await page.locator('#plots canvas').count(), 3);
+  assert.deepEqual(await page.locator('#plots > div').evaluateAll((ds) => ds.map((d) => d.dataset.plot)),
+                   ['speed (m/s)', 'yaw rate (rad/s)', 'jerk (m/s³)']);
   // The GP panel shows the last window's maps.
   assert.match(await page.locator('#gp-caption').textContent(), /worker \d+ \((forward|backward)\), \d+ candidates/);
   const gpColours = await page.evaluate(() => {

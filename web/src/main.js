@@ -5,6 +5,7 @@ import { state, loadScenarioFromUrl, saveScenarioToUrl, newRun, applyEvent, curr
 import { makeView, setMap, draw, toWorld } from './render.js';
 import { drawGp } from './gp_view.js';
 import { caption } from './captions.js';
+import { drawPlots } from './plots.js';
 import { buildParamsPanel } from './params_panel.js';
 import { applyGesture, undo, redo } from './editor.js';
 import { exportTrajectoryJson, exportTrajectoryCsv, exportTree, exportPng } from './export.js';
@@ -117,6 +118,7 @@ async function plan() {
   stream?.close();
   $('result').textContent = '';
   for (const id of ['export-traj-json', 'export-traj-csv', 'export-tree']) $(id).disabled = true;
+  drawPlots($('plots'), null);
   try {
     const run = await api.startRun(currentProblem());
     newRun(run.id);
@@ -132,6 +134,7 @@ async function plan() {
       if (m.type === 'done') {
         setRunButtons(false, false);
         $('export-traj-json').disabled = $('export-traj-csv').disabled = !m.solved;
+        drawPlots($('plots'), m.solved ? m.trajectory : null);
         $('export-tree').disabled = false;
         const d = m;
         // The text ends in "solved" or "failed" (tests and screen readers rely on it).
