@@ -274,6 +274,18 @@ await check('edits the world: add, undo, redo, delete, revert; the edited map is
   await waitStatus(page, /solved$/);
 });
 
+await check('compares planners on the scenario: a table and overlaid trajectories', async (page) => {
+  await page.goto(`${base}/?map=forest&seed=2`);
+  await waitStatus(page, /^ready$/);
+  await page.locator('#compare-planners input[data-compare="kpiece"]').check();
+  await page.getByTestId('compare-button').click();
+  await waitStatus(page, /^compared 4 planners$/, 120000);
+  const rows = await page.locator('#compare-table tr').allTextContents();
+  assert.equal(rows.length, 5);
+  for (const name of ['bowconnect', 'bow', 'rrt', 'kpiece']) assert.ok(rows.some((r) => r.includes(name)), `${name} missing`);
+  assert.ok(rows.filter((r) => r.includes('yes')).length >= 3, rows.join(' / '));
+});
+
 await check('a 3-D map offers only the quadrotor', async (page) => {
   await page.goto(base);
   await waitStatus(page, /^ready$/);

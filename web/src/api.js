@@ -19,6 +19,7 @@ export const api = {
   map: (name) => request('GET', `/api/maps/${encodeURIComponent(name)}`),
   models: () => request('GET', '/api/models'),
   planners: () => request('GET', '/api/planners'),
+  plan: (problem) => request('POST', '/api/plan', problem),
   startRun: (problem) => request('POST', '/api/runs', problem),
   run: (id) => request('GET', `/api/runs/${id}`),
   control: (id, action) => request('POST', `/api/runs/${id}/${action}`),

@@ -6,6 +6,7 @@ import { makeView, setMap, draw, toWorld } from './render.js';
 import { drawGp } from './gp_view.js';
 import { caption } from './captions.js';
 import { drawPlots } from './plots.js';
+import { comparePlanners, renderCompareTable, COMPARE_COLOURS } from './compare.js';
 import { buildParamsPanel } from './params_panel.js';
 import { applyGesture, undo, redo } from './editor.js';
 import { exportTrajectoryJson, exportTrajectoryCsv, exportTree, exportPng } from './export.js';
@@ -15,7 +16,8 @@ const view = makeView($('canvas'));
 let config = null, models = [], planners = [], stream = null, redraw = 0;
 // null: follow the run live; otherwise the number of events shown (the timeline's position).
 let cursor = null;
-let runStatus = '';  // the current run's state as the server last said it
+let runStatus = '';
+let comparison = null;  // { results, colours } of the last comparison, drawn until the next run  // the current run's state as the server last said it
 
 function status(text) { $('status').textContent = text; }
 function scheduleDraw() {
@@ -24,7 +26,7 @@ function scheduleDraw() {
     redraw = 0;
     const run = state.run && cursor !== null ? runAt(state.run, cursor) : state.run;
     draw(view, { ...state.scenario, robotRadius: state.mapInfo?.problem?.robot_radius,
-                 goalRadiusShown: state.scenario.goalRadius ?? state.mapInfo?.problem?.goal_radius }, run);
+                 goalRadiusShown: state.scenario.goalRadius ?? state.mapInfo?.problem?.goal_radius }, run, comparison);
     drawGp(run?.lastWindow, $('gp-caption'));
     updateTimeline();
   });
@@ -122,6 +124,7 @@ async function plan() {
   try {
     const run = await api.startRun(currentProblem());
     newRun(run.id);
+    comparison = null;
     stopReplay();
     cursor = null;
     const pausable = state.scenario.planner === 'bow' || state.scenario.planner === 'bowconnect';
@@ -221,6 +224,25 @@ async function init() {
   $('seed').onchange = () => { state.scenario.seed = Number($('seed').value) || 0; saveScenarioToUrl(); };
   for (const id of ['deterministic', 'paused']) $(id).onchange = () => { state.scenario[id] = $(id).checked; saveScenarioToUrl(); };
   $('plan').onclick = plan;
+  // Compare: a checkbox per planner (ours and RRT ticked), then one plan each.
+  for (const p of planners) {
+    const label = document.createElement('label');
+    const box = Object.assign(document.createElement('input'), { type: 'checkbox', value: p.name, checked: ['bowconnect', 'bow', 'rrt'].includes(p.name) });
+    box.dataset.compare = p.name;
+    label.append(box, p.name);
+    $('compare-planners').append(label);
+  }
+  $('compare-run').onclick = async () => {
+    const chosen = [...document.querySelectorAll('#compare-planners input:checked')].map((b) => b.value);
+    $('compare-run').disabled = true;
+    state.run = null;
+    const results = await comparePlanners(currentProblem(), chosen, (name) => status(`comparing: ${name}…`));
+    comparison = { results, colours: COMPARE_COLOURS };
+    renderCompareTable($('compare-table'), results);
+    $('compare-run').disabled = false;
+    status(`compared ${results.length} planners`);
+    scheduleDraw();
+  };
   $('replay').onclick = toggleReplay;
   $('replay-back').onclick = () => stepReplay(-1);
   $('replay-next').onclick = () => stepReplay(1);

@@ -101,7 +101,18 @@ function drawVectorMap(ctx, view, map) {
   }
 }
 
-export function draw(view, scenario, run) {
+// Trajectories of a comparison, each in its planner's colour.
+function drawComparison(ctx, view, results, colours) {
+  results.forEach((r, i) => {
+    const s = r.traj?.solved ? r.traj.states : null;
+    if (!s) return;
+    ctx.strokeStyle = colours[i % colours.length];
+    ctx.lineWidth = 2.5;
+    polyline(ctx, view, s.map((x) => [x[0], x[1]]));
+  });
+}
+
+export function draw(view, scenario, run, comparison = null) {
   const { ctx, canvas } = view;
   ctx.clearRect(0, 0, canvas.width, canvas.height);
   if (scenario.customMap && view.bounds) drawVectorMap(ctx, view, scenario.customMap);
@@ -123,6 +134,7 @@ export function draw(view, scenario, run) {
       polyline(ctx, view, run.solution);
     }
   }
+  if (comparison) drawComparison(ctx, view, comparison.results, comparison.colours);
   const scale = canvas.width / (view.bounds.max[0] - view.bounds.min[0]);
   const r = Math.max(4, (scenario.robotRadius ?? 0.3) * scale);
   if (scenario.goal) {
