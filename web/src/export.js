@@ -1,6 +1,6 @@
 // Downloads: the trajectory (the server's JSON, or CSV with one row per state), the run's
 // tree (GET /api/runs/{id}/tree), and a PNG of the map view.
-function download(name, blob) {
+export function download(name, blob) {
   const a = document.createElement('a');
   a.href = URL.createObjectURL(blob);
   a.download = name;

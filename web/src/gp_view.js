@@ -1,14 +1,9 @@
 // The GP panel: a BOW window's four maps over the two control dimensions it was sampled in
 // (reward mean, reward sigma, P(feasible), acquisition), each scaled to its own range, with
 // the evaluated candidates on top (white: feasible, black: not; ringed: the chosen one).
-const MAPS = ['reward_mean', 'reward_sigma', 'p_feasible', 'acquisition'];
+import { ramp } from './colour.js';
 
-// Blue -> green -> yellow -> red, like the server's pictures.
-function ramp(t) {
-  const stops = [[40, 70, 200], [30, 170, 210], [60, 180, 75], [240, 200, 40], [215, 40, 40]];
-  const x = Math.min(Math.max(t, 0), 1) * 4, i = Math.min(3, Math.floor(x)), f = x - i;
-  return stops[i].map((a, k) => Math.round(a * (1 - f) + stops[i + 1][k] * f));
-}
+const MAPS = ['reward_mean', 'reward_sigma', 'p_feasible', 'acquisition'];
 
 export function drawGp(window, caption) {
   if (!window?.grid) return;

@@ -9,7 +9,7 @@ import { drawPlots } from './plots.js';
 import { comparePlanners, renderCompareTable, COMPARE_COLOURS } from './compare.js';
 import { buildParamsPanel } from './params_panel.js';
 import { applyGesture, undo, redo } from './editor.js';
-import { exportTrajectoryJson, exportTrajectoryCsv, exportTree, exportPng } from './export.js';
+import { download, exportTrajectoryJson, exportTrajectoryCsv, exportTree, exportPng } from './export.js';
 
 const $ = (id) => document.getElementById(id);
 const view = makeView($('canvas'));
@@ -202,11 +202,7 @@ async function init() {
     exportTrajectoryCsv(state.run.done.trajectory, state.run.id, models.find((m) => m.name === state.run.done.trajectory.model));
   $('export-tree').onclick = () => exportTree(state.run.id);
   $('save-scenario').onclick = () => {
-    const blob = new Blob([JSON.stringify(scenarioDocument(), null, 1)], { type: 'application/json' });
-    const a = Object.assign(document.createElement('a'), { href: URL.createObjectURL(blob), download: `scenario-${state.scenario.map}.json` });
-    document.body.append(a);
-    a.click();
-    a.remove();
+    download(`scenario-${state.scenario.map}.json`, new Blob([JSON.stringify(scenarioDocument(), null, 1)], { type: 'application/json' }));
   };
   $('load-scenario').onchange = async () => {
     const file = $('load-scenario').files[0];

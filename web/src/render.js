@@ -1,5 +1,7 @@
 // Drawing: the map picture (from the server, north up over the map's bounds), the trees
 // (forward blue, backward orange), the solution, start and goal.
+import { rampCss } from './colour.js';
+
 const COLORS = { forward: 'rgba(31,119,180,0.55)', backward: 'rgba(255,127,14,0.55)' };
 
 export function makeView(canvas) {
@@ -33,13 +35,6 @@ function polyline(ctx, view, pts, from) {
   ctx.stroke();
 }
 
-// Blue (slow) -> green -> yellow -> red (fast), the server's ramp.
-function ramp(t) {
-  const stops = [[40, 70, 200], [30, 170, 210], [60, 180, 75], [240, 200, 40], [215, 40, 40]];
-  const x = Math.min(Math.max(t, 0), 1) * 4, i = Math.min(3, Math.floor(x)), f = x - i;
-  return `rgb(${stops[i].map((a, k) => Math.round(a * (1 - f) + stops[i + 1][k] * f)).join(',')})`;
-}
-
 // The last BOW window in the map: every candidate's rollout (grey if it stays clear, red if
 // not, the chosen one thick), its end coloured by the acquisition at that candidate's control:
 // the learned local cost map.
@@ -55,7 +50,7 @@ function drawWindow(ctx, view, w) {
     if (!g) return;
     const n = g.size, col = Math.min(n - 1, Math.floor(c.z[g.dims[0]] * n)), row = Math.min(n - 1, Math.floor(c.z[g.dims[1]] * n));
     const a = g.acquisition[row * n + col];
-    ctx.fillStyle = ramp(hi > lo ? (a - lo) / (hi - lo) : 0.5);
+    ctx.fillStyle = rampCss(hi > lo ? (a - lo) / (hi - lo) : 0.5);
     ctx.beginPath();
     ctx.arc(...toPixel(view, c.rollout[c.rollout.length - 1]), 4, 0, 2 * Math.PI);
     ctx.fill();
@@ -72,7 +67,7 @@ function drawTrajectory(ctx, view, traj) {
   polyline(ctx, view, pts);
   ctx.lineWidth = 3;
   for (let k = 0; k + 1 < pts.length; k++) {
-    ctx.strokeStyle = ramp(speed(traj.states[k]) / vmax);
+    ctx.strokeStyle = rampCss(speed(traj.states[k]) / vmax);
     ctx.beginPath();
     ctx.moveTo(...toPixel(view, pts[k]));
     ctx.lineTo(...toPixel(view, pts[k + 1]));
