@@ -1,5 +1,6 @@
 #include "plan_request.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <thread>
 
@@ -28,8 +29,36 @@ void check_inline_map(const nlohmann::json& map, const ServerConfig& cfg) {
     }
   if (map.contains("image"))
     throw ApiError(422, "inline_image", "inline maps cannot reference image files; use a built-in map", "map.image");
+  if (map.contains("occupancy") && !map["occupancy"].is_object())
+    throw ApiError(422, "inline_occupancy_file",
+                   "inline maps cannot name occupancy files; send the cells inline ({resolution, origin, width, "
+                   "height, runs}) or use a built-in map",
+                   "map.occupancy");
   const int dim = map.value("dimension", 2) == 3 ? 3 : 2;
   double cells = static_cast<double>(dim == 2 ? kAutoGridCells2d : kAutoGridCells3d);
+  // An inline occupancy layer sets the grid's resolution; it spans the bounds and the layer.
+  if (map.contains("occupancy")) {
+    const auto& o = map["occupancy"];
+    const auto num = [&](const char* k) { return o.contains(k) && o[k].is_number() ? o[k].get<double>() : 0.0; };
+    cells = (num("width") + 2) * (num("height") + 2);
+    if (num("resolution") > 0 && map.contains("bounds") && map["bounds"].is_object()) {
+      const auto& b = map["bounds"];
+      if (b.contains("min") && b.contains("max") && b["min"].is_array() && b["max"].is_array()) {
+        double span = 1.0;
+        for (std::size_t i = 0; i < 2 && i < b["min"].size() && i < b["max"].size(); ++i)
+          if (b["min"][i].is_number() && b["max"][i].is_number())
+            span *= std::ceil(std::abs(b["max"][i].get<double>() - b["min"][i].get<double>()) / num("resolution")) + 2;
+        cells = std::max(cells, span);
+      }
+    }
+    if (cells > static_cast<double>(cfg.max_map_cells))
+      throw ApiError(422, "map_too_large",
+                     "the inline occupancy map would need " + std::to_string(static_cast<long long>(cells)) +
+                         " grid cells; this server takes at most " + std::to_string(cfg.max_map_cells) +
+                         " (use a coarser resolution or a smaller map)",
+                     "map.occupancy");
+    return;
+  }
   if (map.contains("sdf_resolution") && map["sdf_resolution"].is_number() && map["sdf_resolution"].get<double>() > 0 &&
       map.contains("bounds") && map["bounds"].is_object()) {
     const auto& b = map["bounds"];

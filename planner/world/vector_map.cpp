@@ -7,6 +7,7 @@
 #include "world/map_limits.hpp"
 #include "world/mesh_obstacle.hpp"
 #include "world/occupancy_geometry.hpp"
+#include "world/inline_occupancy.hpp"
 #include "world/occupancy_map.hpp"
 #include "world/primitives.hpp"
 #include "world/sdf_builder.hpp"
@@ -222,10 +223,18 @@ World load_vector_map(const nlohmann::json& map, const fs::path& base_dir, const
     if (res_it != map.end())
       throw InputError(rf, rf + " cannot be combined with " + of +
                                ": the grid follows the occupancy image's resolution");
-    const std::string rel = string_value(*it, of);
-    auto geom = std::make_unique<OccupancyGeometry>(load_occupancy_grid(base_dir / rel, of));
+    // A file name (FORMATS.md) or the cells themselves (inline_occupancy.hpp).
+    std::string what = "the inline occupancy";
+    std::unique_ptr<OccupancyGeometry> geom;
+    if (it->is_object()) {
+      geom = std::make_unique<OccupancyGeometry>(occupancy_grid_from_json(*it, of));
+    } else {
+      const std::string rel = string_value(*it, of);
+      what = "'" + rel + "'";
+      geom = std::make_unique<OccupancyGeometry>(load_occupancy_grid(base_dir / rel, of));
+    }
     L = layout_on_image(geom->grid(), lo, hi, bf);
-    occupancy_layer = occupancy_layer_on(geom->grid(), L, lo, hi, of + ": no free cell of '" + rel + "' lies inside " + bf, of);
+    occupancy_layer = occupancy_layer_on(geom->grid(), L, lo, hi, of + ": no free cell of " + what + " lies inside " + bf, of);
     occupancy = geom.get();
     sources.push_back(std::move(geom));
   } else {

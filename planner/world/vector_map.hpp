@@ -1,7 +1,7 @@
 #pragma once
 // Vector maps (FORMATS.md): JSON with "dimension" (2 or 3, default 2), "bounds", "obstacles"
 // (2-D: rect, circle, polygon; 3-D: box, sphere, mesh), optionally "name", "occupancy" (a ROS
-// YAML to combine with, 2-D only) and "sdf_resolution" (metres; otherwise chosen from the
+// YAML to combine with, or the same cells inline: inline_occupancy.hpp; 2-D only) and "sdf_resolution" (metres; otherwise chosen from the
 // map's size). Outside the bounds is obstacle.
 #include <filesystem>
 #include <string>

@@ -1,6 +1,7 @@
 // The planning server against a real process on loopback: every endpoint, a table of bad
 // input, concurrency and capacity, asynchronous runs read over WebSocket (order of events,
 // the final trajectory's feasibility), late clients, pause/step, cancel and SIGTERM.
+#include <cmath>
 #include <fstream>
 #include <future>
 #include <set>
@@ -9,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "api_server.hpp"
+#include "io/json_text.hpp"
 #include "io/problem.hpp"
 #include "io/trajectory.hpp"
 #include "metrics/feasibility.hpp"
@@ -122,7 +124,7 @@ TEST_F(Api, OpenApiDescribesEveryRouteAndNoOther) {
   // And each is really routed: no generic "no such endpoint" for any of them.
   for (const auto& [method, path] : served) {
     std::string p = path;
-    for (auto [from, to] : {std::pair<std::string, std::string>{"{name}", "bugtrap"}, {"{id}", "0123abcd"}})
+    for (auto [from, to] : {std::pair<std::string, std::string>{"{name}", "bugtrap"}, {"{id}", "0123abcd"}, {"{index}", "0"}})
       if (auto k = p.find(from); k != std::string::npos) p.replace(k, from.size(), to);
     const auto reply = http(port(), method == "get" ? "GET" : method == "delete" ? "DELETE" : "POST", p, "{}");
     ASSERT_NE(reply.status, 0) << path;
@@ -130,6 +132,41 @@ TEST_F(Api, OpenApiDescribesEveryRouteAndNoOther) {
       EXPECT_NE(reply.json()["error"]["code"], "not_found") << method << " " << path;
     }
   }
+}
+
+// The studio's 3-D view draws mesh obstacles from these: each named mesh of a built-in map
+// (STL in quad-1, OBJ in quad-3) as triangles inside the map's bounds; nothing else.
+TEST_F(Api, MeshObstaclesOfBuiltInMapsAsTriangles) {
+  int meshes = 0;
+  for (const std::string name : {"quad-1", "quad-3"}) {
+    const auto map = read_json_file(test::maps_dir() / (name + ".map.json"));
+    const auto& lo = map["bounds"]["min"];
+    const auto& hi = map["bounds"]["max"];
+    for (std::size_t i = 0; i < map["obstacles"].size(); ++i) {
+      const auto r = http(port(), "GET", "/api/maps/" + name + "/obstacles/" + std::to_string(i) + "/mesh");
+      if (map["obstacles"][i]["type"] != "mesh") {
+        EXPECT_EQ(r.status, 404) << name << " " << i;
+        EXPECT_EQ(r.json()["error"]["code"], "not_a_mesh");
+        continue;
+      }
+      ++meshes;
+      ASSERT_EQ(r.status, 200) << r.body;
+      const auto j = r.json();
+      EXPECT_EQ(j["path"], map["obstacles"][i]["path"]);
+      const auto& xyz = j["positions"];
+      ASSERT_GT(j["triangles"].get<int>(), 3);
+      ASSERT_EQ(xyz.size(), 9 * j["triangles"].get<std::size_t>());
+      for (std::size_t k = 0; k < xyz.size(); ++k) {
+        EXPECT_GE(xyz[k].get<double>(), lo[k % 3].get<double>() - 1e-9);
+        EXPECT_LE(xyz[k].get<double>(), hi[k % 3].get<double>() + 1e-9);
+      }
+    }
+  }
+  EXPECT_EQ(meshes, 3);
+  EXPECT_EQ(http(port(), "GET", "/api/maps/quad-3/obstacles/100000/mesh").json()["error"]["code"], "not_a_mesh");
+  EXPECT_EQ(http(port(), "GET", "/api/maps/bugtrap/obstacles/0/mesh").json()["error"]["code"], "not_a_mesh");
+  EXPECT_EQ(http(port(), "GET", "/api/maps/nowhere/obstacles/0/mesh").json()["error"]["code"], "unknown_map");
+  EXPECT_EQ(http(port(), "GET", "/api/maps/quad-1/obstacles/..%2F..%2Fetc/mesh").status, 404);
 }
 
 TEST_F(Api, SyncPlanReturnsAFeasibleTrajectory) {
@@ -179,6 +216,9 @@ TEST_F(Api, BadInputGetsAClearErrorNeverA500) {
       {"path traversal", with("map", "../maps/bugtrap"), 404, "map"},
       {"absolute path", with("map", "/etc/passwd"), 404, "map"},
       {"huge inline map", with("map", {{"dimension", 2}, {"bounds", {{"min", {0, 0}}, {"max", {1000, 1000}}}}, {"sdf_resolution", 0.01}, {"obstacles", nlohmann::json::array()}}), 422, "map.sdf_resolution"},
+      {"inline occupancy file", with("map", {{"dimension", 2}, {"bounds", {{"min", {0, 0}}, {"max", {20, 20}}}}, {"occupancy", "../../etc/x.yaml"}}), 422, "map.occupancy"},
+      {"huge inline occupancy", with("map", {{"dimension", 2}, {"bounds", {{"min", {0, 0}}, {"max", {20, 20}}}}, {"occupancy", {{"resolution", 0.001}, {"origin", {0, 0}}, {"width", 20000}, {"height", 20000}, {"runs", {400000000}}}}}), 422, "map.occupancy"},
+      {"bad inline occupancy", with("map", {{"dimension", 2}, {"bounds", {{"min", {0, 0}}, {"max", {20, 20}}}}, {"occupancy", {{"resolution", 0.5}, {"origin", {0, 0}}, {"width", 40}, {"height", 40}, {"runs", {1500}}}}}), 422, "map.occupancy.runs"},
       {"inline mesh", with("map", {{"dimension", 3}, {"bounds", {{"min", {0, 0, 0}}, {"max", {10, 10, 4}}}}, {"obstacles", {{{"type", "mesh"}, {"path", "/etc/passwd"}}}}}), 422, "map.obstacles[0]"},
   };
   for (const auto& c : cases) {
@@ -197,6 +237,40 @@ TEST_F(Api, BadInputGetsAClearErrorNeverA500) {
   EXPECT_EQ(http(port(), "GET", "/api/runs/deadbeef").status, 404);
   EXPECT_EQ(http(port(), "GET", "/api/maps/..%2F..%2Fetc").status, 404);
   EXPECT_EQ(http(port(), "GET", "/api/health").status, 200);
+}
+
+// The studio's uploaded and painted maps: cells inline (inline_occupancy.hpp). A wall of
+// cells across x = 0 with one gap at y in [2, 4]: the path must go through the gap.
+TEST_F(Api, InlineOccupancyCellsArePlannedAround) {
+  const int n = 60;  // 0.2 m cells over [-6, 6]^2
+  std::vector<int> occupied(n * n, 0);
+  for (int row = 0; row < n; ++row) {
+    const double y = 6.0 - (row + 0.5) * 0.2;  // row 0 is the top
+    if (y > 2.0 && y < 4.0) continue;
+    for (int col = 28; col < 32; ++col) occupied[row * n + col] = 1;
+  }
+  nlohmann::json runs = nlohmann::json::array();
+  int current = 0, count = 0;
+  for (int o : occupied) {
+    if (o == current) { ++count; continue; }
+    runs.push_back(count);
+    current = o;
+    count = 1;
+  }
+  runs.push_back(count);
+  nlohmann::json problem = nlohmann::json::parse(small_problem());
+  problem["map"] = {{"dimension", 2},
+                    {"bounds", {{"min", {-6, -6}}, {"max", {6, 6}}}},
+                    {"occupancy", {{"resolution", 0.2}, {"origin", {-6, -6}}, {"width", n}, {"height", n}, {"runs", runs}}}};
+  const auto r = http(port(), "POST", "/api/plan", problem.dump());
+  ASSERT_EQ(r.status, 200) << r.body;
+  const auto j = r.json();
+  ASSERT_TRUE(j["solved"].get<bool>()) << j.value("message", "");
+  expect_feasible(j, problem.dump());
+  bool through_gap = false;
+  for (const auto& st : j["states"])
+    if (std::abs(st[0].get<double>()) < 0.2) through_gap = through_gap || (st[1].get<double>() > 2.0 && st[1].get<double>() < 4.0);
+  EXPECT_TRUE(through_gap);
 }
 
 TEST_F(Api, ThirtyTwoConcurrentPlans) {
