@@ -1,23 +1,34 @@
-// Editing a planar world: the built-in map's JSON becomes the scenario's own inline map
-// (sent to the server as the problem's "map"), and the tools add rectangles and circles by
-// dragging or delete what is clicked. Every edit is undoable.
+// Editing a planar world: the built-in map's JSON (or an uploaded map) becomes the
+// scenario's own inline map, sent to the server as the problem's "map". Tools add rectangles,
+// circles and polygons, move, resize or delete what is under the pointer, and paint or erase
+// occupancy cells. Every edit is undoable.
 import { state } from './state.js';
+import { obstacleAt } from './world_query.js';
+import { blankLayer, decodeRuns, encodeRuns, paintSegment } from './occupancy.js';
 
 const history = { undo: [], redo: [] };
+const r3 = (v) => Math.round(v * 1000) / 1000;
 
 function snapshot() {
   history.undo.push(JSON.stringify(state.scenario.customMap));
   history.redo = [];
 }
 
-// The map being edited; made from the built-in one on first use.
+// The map being edited; made from the built-in one on first use. Maps that are only an
+// image on the server (ROS maps) cannot be edited here: upload their YAML and image instead.
 export function editableMap() {
   if (!state.scenario.customMap) {
     const m = state.mapInfo?.map;
-    if (!m || m.dimension !== 2 || !Array.isArray(m.obstacles)) return null;
+    if (!m || m.dimension !== 2 || !Array.isArray(m.obstacles) || typeof m.occupancy === 'string') return null;
     state.scenario.customMap = { dimension: 2, bounds: m.bounds, obstacles: structuredClone(m.obstacles) };
   }
   return state.scenario.customMap;
+}
+
+// An uploaded map replaces the edited one (undoably).
+export function replaceMap(map) {
+  snapshot();
+  state.scenario.customMap = map;
 }
 
 export function undo() {
@@ -34,46 +45,150 @@ export function redo() {
   return true;
 }
 
-function inside(o, [x, y]) {
-  if (o.type === 'rect') return x >= o.min[0] && x <= o.max[0] && y >= o.min[1] && y <= o.max[1];
-  if (o.type === 'circle') return Math.hypot(x - o.center[0], y - o.center[1]) <= o.radius;
-  if (o.type === 'polygon') {
-    let c = false;
-    const p = o.points;
-    for (let i = 0, j = p.length - 1; i < p.length; j = i++)
-      if ((p[i][1] > y) !== (p[j][1] > y) && x < ((p[j][0] - p[i][0]) * (y - p[i][1])) / (p[j][1] - p[i][1]) + p[i][0]) c = !c;
-    return c;
-  }
-  return false;
+function translate(o, dx, dy) {
+  const t = ([x, y]) => [r3(x + dx), r3(y + dy)];
+  if (o.type === 'rect') { o.min = t(o.min); o.max = t(o.max); }
+  else if (o.type === 'circle') o.center = t(o.center);
+  else if (o.type === 'polygon') o.points = o.points.map(t);
 }
 
-// A finished gesture of a tool, in world coordinates; returns whether the map changed.
+// Resizing drags the handle nearest to where the gesture began: a rectangle's corner (the
+// opposite one stays), a circle's rim, a polygon's vertex.
+function resize(o, from, to) {
+  if (o.type === 'rect') {
+    const corner = [Math.abs(from[0] - o.min[0]) < Math.abs(from[0] - o.max[0]) ? 0 : 1,
+                    Math.abs(from[1] - o.min[1]) < Math.abs(from[1] - o.max[1]) ? 0 : 1];
+    const fixed = [corner[0] ? o.min[0] : o.max[0], corner[1] ? o.min[1] : o.max[1]];
+    const min = [Math.min(fixed[0], to[0]), Math.min(fixed[1], to[1])].map(r3);
+    const max = [Math.max(fixed[0], to[0]), Math.max(fixed[1], to[1])].map(r3);
+    if (max[0] - min[0] < 0.05 || max[1] - min[1] < 0.05) return false;
+    Object.assign(o, { min, max });
+  } else if (o.type === 'circle') {
+    const radius = r3(Math.hypot(to[0] - o.center[0], to[1] - o.center[1]));
+    if (radius < 0.05) return false;
+    o.radius = radius;
+  } else if (o.type === 'polygon') {
+    let best = 0;
+    o.points.forEach((p, i) => {
+      if (Math.hypot(p[0] - from[0], p[1] - from[1]) < Math.hypot(o.points[best][0] - from[0], o.points[best][1] - from[1])) best = i;
+    });
+    o.points[best] = to.map(r3);
+  } else return false;
+  return true;
+}
+
+// The obstacle a move gesture grabs is the one under the press. A resize grabs the nearest
+// handle (corner, rim or vertex) within half a metre, from inside or out, else the obstacle
+// under the press.
+function grabbed(map, from, tool) {
+  if (tool !== 'resize') return obstacleAt(map, from);
+  let best = obstacleAt(map, from), bestD = 0.5;
+  map.obstacles.forEach((o, k) => {
+    const d = o.type === 'circle' ? Math.abs(Math.hypot(from[0] - o.center[0], from[1] - o.center[1]) - o.radius)
+      : o.type === 'rect' ? Math.min(...[o.min, o.max, [o.min[0], o.max[1]], [o.max[0], o.min[1]]].map((c) => Math.hypot(c[0] - from[0], c[1] - from[1])))
+      : Math.min(...o.points.map((c) => Math.hypot(c[0] - from[0], c[1] - from[1])));
+    if (d < bestD) { best = k; bestD = d; }
+  });
+  return best;
+}
+
+// A finished drag of a tool, in world coordinates; returns whether the map changed.
 export function applyGesture(tool, from, to) {
   const map = editableMap();
   if (!map) return false;
-  const r = (v) => Math.round(v * 1000) / 1000;
   if (tool === 'rect') {
-    const min = [Math.min(from[0], to[0]), Math.min(from[1], to[1])].map(r);
-    const max = [Math.max(from[0], to[0]), Math.max(from[1], to[1])].map(r);
+    const min = [Math.min(from[0], to[0]), Math.min(from[1], to[1])].map(r3);
+    const max = [Math.max(from[0], to[0]), Math.max(from[1], to[1])].map(r3);
     if (max[0] - min[0] < 0.05 || max[1] - min[1] < 0.05) return false;
     snapshot();
     map.obstacles.push({ type: 'rect', min, max });
     return true;
   }
   if (tool === 'circle') {
-    const radius = r(Math.hypot(to[0] - from[0], to[1] - from[1]));
+    const radius = r3(Math.hypot(to[0] - from[0], to[1] - from[1]));
     if (radius < 0.05) return false;
     snapshot();
-    map.obstacles.push({ type: 'circle', center: from.map(r), radius });
+    map.obstacles.push({ type: 'circle', center: from.map(r3), radius });
     return true;
   }
   if (tool === 'delete') {
-    for (let i = map.obstacles.length - 1; i >= 0; i--)
-      if (inside(map.obstacles[i], to)) {
-        snapshot();
-        map.obstacles.splice(i, 1);
-        return true;
-      }
+    const i = obstacleAt(map, to);
+    if (i < 0) return false;
+    snapshot();
+    map.obstacles.splice(i, 1);
+    return true;
+  }
+  if (tool === 'move' || tool === 'resize') {
+    const i = grabbed(map, from, tool);
+    if (i < 0 || Math.hypot(to[0] - from[0], to[1] - from[1]) < 1e-6) return false;
+    const before = JSON.stringify(map);
+    const o = structuredClone(map.obstacles[i]);
+    if (tool === 'move') translate(o, to[0] - from[0], to[1] - from[1]);
+    else if (!resize(o, from, to)) return false;
+    history.undo.push(before);
+    history.redo = [];
+    map.obstacles[i] = o;
+    return true;
   }
   return false;
+}
+
+// Polygons are clicked vertex by vertex; a click near the first vertex (or Enter) closes it.
+let polygon = null;
+export function polygonInProgress() { return polygon; }
+export function cancelPolygon() { polygon = null; }
+export function addPolygonPoint(p, closeDistance) {
+  if (!polygon) polygon = [];
+  if (polygon.length >= 3 && Math.hypot(p[0] - polygon[0][0], p[1] - polygon[0][1]) < closeDistance) return finishPolygon();
+  // A double click (which closes the polygon) clicks twice on the same spot: one vertex.
+  const last = polygon[polygon.length - 1];
+  if (!last || Math.hypot(p[0] - last[0], p[1] - last[1]) >= closeDistance / 4) polygon.push(p.map(r3));
+  return false;
+}
+export function finishPolygon() {
+  const pts = polygon;
+  polygon = null;
+  const map = editableMap();
+  if (!map || !pts || pts.length < 3) return false;
+  // A polygon with no area (collinear clicks) would be refused by the server; drop it here.
+  let area = 0;
+  pts.forEach((a, i) => { const b = pts[(i + 1) % pts.length]; area += a[0] * b[1] - b[0] * a[1]; });
+  if (Math.abs(area) < 1e-4) return false;
+  snapshot();
+  map.obstacles.push({ type: 'polygon', points: pts });
+  return true;
+}
+
+// Painting: a stroke is one undo step. Cells are decoded at its start and coded back to runs
+// at its end, so the map (and the URL) never holds the decoded array.
+let stroke = null;
+export function beginStroke() {
+  const map = editableMap();
+  if (!map) return false;
+  const before = JSON.stringify(map);
+  if (!map.occupancy) map.occupancy = blankLayer(map.bounds);
+  stroke = { before, cells: decodeRuns(map.occupancy), changed: 0 };
+  return true;
+}
+export function strokeTo(a, b, radius, value) {
+  if (!stroke) return 0;
+  const n = paintSegment(state.scenario.customMap.occupancy, stroke.cells, a, b, radius, value);
+  stroke.changed += n;
+  return n;
+}
+// The cells of the stroke in progress, for drawing it before it is coded.
+export function strokeCells() { return stroke?.cells ?? null; }
+export function endStroke() {
+  if (!stroke) return false;
+  const { before, cells, changed } = stroke;
+  stroke = null;
+  const map = state.scenario.customMap;
+  if (!changed) {
+    Object.assign(state.scenario, { customMap: JSON.parse(before) });
+    return false;
+  }
+  map.occupancy = { ...map.occupancy, runs: encodeRuns(cells) };
+  history.undo.push(before);
+  history.redo = [];
+  return true;
 }

@@ -1,8 +1,15 @@
 // Drawing: the map picture (from the server, north up over the map's bounds), the trees
-// (forward blue, backward orange), the solution, start and goal.
+// (forward blue, backward orange, a shade per worker), the solution, start and goal.
 import { rampCss } from './colour.js';
+import { decodeRuns } from './occupancy.js';
 
-const COLORS = { forward: 'rgba(31,119,180,0.55)', backward: 'rgba(255,127,14,0.55)' };
+// Forward trees in blues, backward in oranges; workers of one direction differ in lightness
+// so a teacher can point at "worker 3's tree".
+const HUES = { forward: 205, backward: 28 };
+export function treeColour(direction, worker) {
+  const light = [38, 52, 30, 60, 45][worker % 5];
+  return `hsla(${HUES[direction] ?? 280}, 75%, ${light}%, 0.6)`;
+}
 
 export function makeView(canvas) {
   return { canvas, ctx: canvas.getContext('2d'), image: null, bounds: null };
@@ -33,6 +40,83 @@ function polyline(ctx, view, pts, from) {
   ctx.moveTo(x0, y0);
   for (const p of pts) ctx.lineTo(...toPixel(view, p));
   ctx.stroke();
+}
+
+// The trees live on their own canvas, drawn incrementally: a frame draws only the edges that
+// arrived since the last one, in one path per tree, so 100k edges cost no more per frame than
+// a few hundred (bench/studio_render.mjs). Any shrink (another run, the timeline moved back, a
+// resize) starts the layer over.
+function treeLayer(view, run) {
+  const { canvas } = view;
+  let L = view.trees;
+  if (!L || L.canvas.width !== canvas.width || L.canvas.height !== canvas.height || L.runId !== run.id ||
+      [...L.drawn].some(([w, n]) => (run.trees.get(w)?.edges.length ?? 0) < n)) {
+    const c = L?.canvas ?? document.createElement('canvas');
+    c.width = canvas.width;
+    c.height = canvas.height;
+    L = view.trees = { canvas: c, ctx: c.getContext('2d'), runId: run.id, drawn: new Map() };
+  }
+  const ctx = L.ctx;
+  ctx.lineWidth = 1;
+  for (const [worker, tree] of run.trees) {
+    const from = L.drawn.get(worker) ?? 0;
+    if (from >= tree.edges.length) continue;
+    ctx.strokeStyle = treeColour(tree.direction, worker);
+    ctx.beginPath();
+    // Each edge is a chain of states hanging from the node at `from`.
+    for (let k = from; k < tree.edges.length; k++) {
+      const e = tree.edges[k];
+      ctx.moveTo(...toPixel(view, e.from ?? e.points[0]));
+      for (const p of e.points) ctx.lineTo(...toPixel(view, p));
+    }
+    ctx.stroke();
+    L.drawn.set(worker, tree.edges.length);
+  }
+  return L.canvas;
+}
+
+// The robot's footprint at one state of the trajectory: its disc and heading.
+function drawFootprint(ctx, view, traj, k, radius) {
+  const s = traj.states[Math.min(k, traj.states.length - 1)];
+  const scale = view.canvas.width / (view.bounds.max[0] - view.bounds.min[0]);
+  const [x, y] = toPixel(view, s);
+  const heading = traj.model === 'quadrotor' ? s[3] : s[2];
+  const r = Math.max(3, radius * scale);
+  ctx.fillStyle = 'rgba(148,103,189,0.45)';
+  ctx.strokeStyle = '#4b2a6b';
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  ctx.arc(x, y, r, 0, 2 * Math.PI);
+  ctx.fill();
+  ctx.stroke();
+  ctx.beginPath();
+  ctx.moveTo(x, y);
+  ctx.lineTo(x + r * Math.cos(heading), y - r * Math.sin(heading));
+  ctx.stroke();
+}
+
+// A polygon being clicked, and the outline of a drag in progress.
+function drawPending(ctx, view, pending) {
+  ctx.strokeStyle = '#9467bd';
+  ctx.setLineDash([6, 4]);
+  ctx.lineWidth = 2;
+  if (pending.polygon?.length) {
+    polyline(ctx, view, pending.polygon);
+    for (const p of pending.polygon) {
+      ctx.beginPath();
+      ctx.arc(...toPixel(view, p), 3, 0, 2 * Math.PI);
+      ctx.stroke();
+    }
+  }
+  const { tool, from, to } = pending.drag ?? {};
+  if (from && to && tool === 'rect') polyline(ctx, view, [from, [to[0], from[1]], to, [from[0], to[1]], from]);
+  else if (from && to && tool === 'circle') {
+    const scale = view.canvas.width / (view.bounds.max[0] - view.bounds.min[0]);
+    ctx.beginPath();
+    ctx.arc(...toPixel(view, from), Math.hypot(to[0] - from[0], to[1] - from[1]) * scale, 0, 2 * Math.PI);
+    ctx.stroke();
+  } else if (from && to && (tool === 'move' || tool === 'resize')) polyline(ctx, view, [from, to]);
+  ctx.setLineDash([]);
 }
 
 // The last BOW window in the map: every candidate's rollout (grey if it stays clear, red if
@@ -75,10 +159,38 @@ function drawTrajectory(ctx, view, traj) {
   }
 }
 
-// An inline planar map (the editor's): obstacles filled over white.
-function drawVectorMap(ctx, view, map) {
+// Occupancy cells as a picture one pixel per cell, cached per layer (its runs change identity
+// on every edit), or drawn from the cells of a stroke in progress.
+const cellPictures = new WeakMap();
+function cellPicture(layer, liveCells) {
+  if (!liveCells && cellPictures.has(layer)) return cellPictures.get(layer);
+  const cells = liveCells ?? decodeRuns(layer);
+  const c = document.createElement('canvas');
+  c.width = layer.width;
+  c.height = layer.height;
+  const cx = c.getContext('2d');
+  const img = cx.createImageData(layer.width, layer.height);
+  for (let i = 0; i < cells.length; i++) {
+    const v = cells[i] ? 43 : 255;
+    img.data.set([v, v, cells[i] ? 51 : 255, 255], 4 * i);
+  }
+  cx.putImageData(img, 0, 0);
+  if (!liveCells) cellPictures.set(layer, c);
+  return c;
+}
+
+// An inline planar map (the editor's): occupancy cells and obstacles over white.
+function drawVectorMap(ctx, view, map, liveCells) {
   ctx.fillStyle = '#fff';
   ctx.fillRect(0, 0, view.canvas.width, view.canvas.height);
+  const occ = map.occupancy;
+  if (occ && typeof occ === 'object') {
+    const [x0, y0] = toPixel(view, [occ.origin[0], occ.origin[1] + occ.height * occ.resolution]);
+    const [x1, y1] = toPixel(view, [occ.origin[0] + occ.width * occ.resolution, occ.origin[1]]);
+    ctx.imageSmoothingEnabled = false;  // cells stay crisp squares when zoomed
+    ctx.drawImage(cellPicture(occ, liveCells), x0, y0, x1 - x0, y1 - y0);
+    ctx.imageSmoothingEnabled = true;
+  }
   ctx.fillStyle = '#2b2b33';
   const s = view.canvas.width / (view.bounds.max[0] - view.bounds.min[0]);
   for (const o of map.obstacles) {
@@ -110,19 +222,17 @@ function drawComparison(ctx, view, results, colours) {
 export function draw(view, scenario, run, comparison = null) {
   const { ctx, canvas } = view;
   ctx.clearRect(0, 0, canvas.width, canvas.height);
-  if (scenario.customMap && view.bounds) drawVectorMap(ctx, view, scenario.customMap);
+  if (scenario.customMap && view.bounds) drawVectorMap(ctx, view, scenario.customMap, scenario.liveCells);
   else if (view.image) ctx.drawImage(view.image, 0, 0, canvas.width, canvas.height);
   if (!view.bounds) return;
   if (run) {
-    ctx.lineWidth = 1;
-    for (const tree of run.trees.values()) {
-      ctx.strokeStyle = COLORS[tree.direction];
-      // Each edge is a chain of states hanging from the node at `from`.
-      for (const e of tree.edges) polyline(ctx, view, e.points, e.from);
-    }
+    ctx.drawImage(treeLayer(view, run), 0, 0);
     if (run.lastWindow && !run.done) drawWindow(ctx, view, run.lastWindow);
     const traj = run.done?.trajectory;
-    if (traj?.states?.length > 1) drawTrajectory(ctx, view, traj);
+    if (traj?.states?.length > 1) {
+      drawTrajectory(ctx, view, traj);
+      if (scenario.footprintAt != null) drawFootprint(ctx, view, traj, scenario.footprintAt, scenario.robotRadius ?? 0.3);
+    }
     else if (run.solution) {
       ctx.strokeStyle = '#111';
       ctx.lineWidth = 3;
@@ -130,6 +240,7 @@ export function draw(view, scenario, run, comparison = null) {
     }
   }
   if (comparison) drawComparison(ctx, view, comparison.results, comparison.colours);
+  if (scenario.pending) drawPending(ctx, view, scenario.pending);
   const scale = canvas.width / (view.bounds.max[0] - view.bounds.min[0]);
   const r = Math.max(4, (scenario.robotRadius ?? 0.3) * scale);
   if (scenario.goal) {

@@ -1,0 +1,73 @@
+// What every browser test of the studio needs: a real server on free ports serving the
+// source tree's maps and web folder, Debian's chromium through playwright-core, and named
+// checks that each get a fresh page and fail on any uncaught page error.
+import { spawn } from 'node:child_process';
+import assert from 'node:assert/strict';
+import { chromium } from 'playwright-core';
+
+export async function startServer(serverBin, src, extraArgs = []) {
+  const server = spawn(serverBin, ['--port', '0', '--ws-port', '0', '--maps', `${src}/maps`, '--web', `${src}/web`, '--quiet', ...extraArgs],
+                       { stdio: ['ignore', 'ignore', 'pipe'] });
+  const base = await new Promise((resolve, reject) => {
+    let buf = '';
+    server.stderr.on('data', (d) => {
+      buf += d;
+      for (const line of buf.split('\n')) {
+        try {
+          const j = JSON.parse(line);
+          if (j.event === 'listening') resolve(j.http);
+        } catch { /* not a JSON line yet */ }
+      }
+    });
+    server.on('exit', (code) => reject(new Error(`server exited with ${code}: ${buf}`)));
+    setTimeout(() => reject(new Error(`server did not start: ${buf}`)), 30000);
+  });
+  return { server, base };
+}
+
+// extraArgs: e.g. SwiftShader's flags for WebGL without a GPU.
+export function launchBrowser(extraArgs = []) {
+  return chromium.launch({
+    executablePath: '/usr/bin/chromium',
+    args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', ...extraArgs],
+  });
+}
+
+// The page's URL as the page has it (page.url() learns of history.replaceState late).
+export const href = (page) => page.evaluate(() => location.href);
+export const statusOf = (page) => page.locator('#status').textContent();
+export const waitStatus = (page, re, timeout = 30000) =>
+  page.waitForFunction((s) => new RegExp(s).test(document.getElementById('status').textContent), re.source, { timeout });
+
+// Runs named checks, each on a new page (viewport large enough for the whole map), and
+// ends the process: exit 1 when any failed.
+export function suite(name, browser, server) {
+  let failures = 0;
+  return {
+    async check(what, fn) {
+      const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
+      const errors = [];
+      page.on('pageerror', (e) => errors.push(e.message));
+      try {
+        await fn(page);
+        assert.deepEqual(errors, [], 'uncaught page errors');
+        console.log(`ok: ${what}`);
+      } catch (e) {
+        failures++;
+        console.error(`FAIL: ${what}: ${e.message} (status: ${await statusOf(page).catch(() => '?')}; ` +
+                      `url ${await href(page).catch(() => '?')}; page errors: ${errors.join(' | ') || 'none'})`);
+      } finally {
+        await page.close();
+      }
+    },
+    async finish() {
+      await browser.close();
+      server.kill('SIGTERM');
+      if (failures) {
+        console.error(`${failures} ${name} check(s) failed`);
+        process.exit(1);
+      }
+      console.log(`${name}: all checks passed`);
+    },
+  };
+}
