@@ -111,7 +111,8 @@ const std::vector<RouteInfo>& api_routes() {
   static const std::vector<RouteInfo> r = {
       {"get", "/api/health"},          {"get", "/api/config"},
       {"get", "/api/maps"},            {"get", "/api/maps/{name}"},
-      {"get", "/api/maps/{name}/image.png"}, {"get", "/api/models"},
+      {"get", "/api/maps/{name}/image.png"}, {"get", "/api/maps/{name}/obstacles/{index}/mesh"},
+      {"get", "/api/models"},
       {"get", "/api/planners"},        {"post", "/api/plan"},
       {"post", "/api/runs"},           {"get", "/api/runs/{id}"},
       {"delete", "/api/runs/{id}"},    {"post", "/api/runs/{id}/pause"},
@@ -211,6 +212,12 @@ void ApiServer::routes() {
   s.Get(R"(/api/maps/([^/]+)/image\.png)", guarded([this, map_name](const httplib::Request& req, httplib::Response& res) {
     const auto png = maps_->image_png(map_name(req));
     res.set_content(std::string(png.begin(), png.end()), "image/png");
+  }));
+  s.Get(R"(/api/maps/([^/]+)/obstacles/([0-9]{1,6})/mesh)", guarded([this, map_name](const httplib::Request& req, httplib::Response& res) {
+    const std::string name = map_name(req), index = req.matches[2];
+    auto mesh = maps_->mesh(name, std::stoul(index));
+    if (!mesh) throw ApiError(404, "not_a_mesh", "obstacle " + index + " of map '" + name + "' is not a mesh", "index");
+    send_json(res, *mesh);
   }));
   s.Get(R"(/api/maps/([^/]+))", guarded([this, map_name](const httplib::Request& req, httplib::Response& res) {
     send_json(res, maps_->details(map_name(req)));

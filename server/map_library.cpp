@@ -5,6 +5,7 @@
 
 #include "io/json_text.hpp"
 #include "render/map_render.hpp"
+#include "world/mesh_io.hpp"
 #include "util/input_error.hpp"
 
 namespace bowc::server {
@@ -93,6 +94,31 @@ std::vector<std::uint8_t> MapLibrary::image_png(const std::string& name) {
   std::lock_guard lock(mutex_);
   images_[name] = png;
   return png;
+}
+
+std::optional<nlohmann::json> MapLibrary::mesh(const std::string& name, std::size_t index) {
+  const auto f = map_file(name);
+  if (!f || f->extension() != ".json") return std::nullopt;
+  {
+    std::lock_guard lock(mutex_);
+    if (auto it = meshes_.find({name, index}); it != meshes_.end()) return it->second;
+  }
+  const nlohmann::json m = read_json_file(*f);
+  const auto& obstacles = m.value("obstacles", nlohmann::json::array());
+  if (m.value("dimension", 2) != 3 || index >= obstacles.size() || obstacles[index].value("type", "") != "mesh")
+    return std::nullopt;
+  const std::string rel = obstacles[index].at("path").get<std::string>();
+  const std::string field = "obstacles[" + std::to_string(index) + "].path";
+  // Relative to the map file, as the planner resolves it (vector_map.cpp).
+  const auto tris = read_mesh(f->parent_path() / rel, field);
+  std::vector<double> xyz;
+  xyz.reserve(tris.size() * 9);
+  for (const auto& t : tris)
+    for (const auto& v : t) xyz.insert(xyz.end(), {v[0], v[1], v[2]});
+  nlohmann::json out = {{"map", name}, {"obstacle", index}, {"path", rel}, {"triangles", tris.size()}, {"positions", xyz}};
+  std::lock_guard lock(mutex_);
+  meshes_[{name, index}] = out;
+  return out;
 }
 
 }  // namespace bowc::server

@@ -31,6 +31,9 @@ class MapLibrary {
   std::shared_ptr<const World> world(const std::string& name);  // throws InputError
   WorldCache& cache() { return cache_; }  // the worlds requests naming built-in maps share
   std::vector<std::uint8_t> image_png(const std::string& name);  // the map drawn over its bounds
+  // The triangles of obstacle `index` of a 3-D vector map when it is a mesh (for the studio's
+  // 3-D view), nullopt when it is not. Only meshes a built-in map names are ever read.
+  std::optional<nlohmann::json> mesh(const std::string& name, std::size_t index);
   const std::filesystem::path& dir() const { return dir_; }
 
   static bool valid_name(const std::string& name);
@@ -40,6 +43,7 @@ class MapLibrary {
   WorldCache cache_;
   std::mutex mutex_;
   std::map<std::string, std::vector<std::uint8_t>> images_;
+  std::map<std::pair<std::string, std::size_t>, nlohmann::json> meshes_;
 };
 
 }  // namespace bowc::server

@@ -23,6 +23,19 @@ set_tests_properties(bench_end_to_end PROPERTIES TIMEOUT 600)
 
 # The studio in Debian's chromium through playwright-core (installed by scripts/build).
 find_program(BOWC_NODE node REQUIRED)
-add_test(NAME studio_browser
-  COMMAND ${BOWC_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/studio_test.mjs $<TARGET_FILE:bowconnect-server> ${PROJECT_SOURCE_DIR})
-set_tests_properties(studio_browser PROPERTIES TIMEOUT 300)
+# Each file starts its own server and browser (tests/web/support/harness.mjs).
+function(bowc_browser_test name file)
+  add_test(NAME ${name}
+    COMMAND ${BOWC_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/${file} $<TARGET_FILE:bowconnect-server> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+endfunction()
+bowc_browser_test(studio_browser studio_test.mjs)
+bowc_browser_test(studio_bench_view bench_view_test.mjs)
+bowc_browser_test(studio_3d view3d_test.mjs)
+bowc_browser_test(studio_map_edit map_edit_test.mjs)
+
+# The studio's front-end logic under Node's own test runner. The files are passed one by
+# one: Node 18 and 20 treat a directory given to --test differently.
+file(GLOB BOWC_WEB_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/web/unit/*.test.mjs)
+add_test(NAME web_unit COMMAND ${BOWC_NODE} --test ${BOWC_WEB_UNIT_TESTS})
+set_tests_properties(web_unit PROPERTIES TIMEOUT 120)

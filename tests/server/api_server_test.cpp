@@ -129,7 +129,7 @@ TEST_F(Api, OpenApiDescribesEveryRouteAndNoOther) {
     const auto reply = http(port(), method == "get" ? "GET" : method == "delete" ? "DELETE" : "POST", p, "{}");
     ASSERT_NE(reply.status, 0) << path;
     if (reply.status == 404) {
-      EXPECT_NE(reply.json()["error"]["code"], "not_found") << method << " " << path;
+      EXPECT_NE(reply.json()["error"]["code"], "not_found") << method << " " << path << " as " << p;
     }
   }
 }

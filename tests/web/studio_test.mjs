@@ -4,53 +4,14 @@
 // run, and shows the server's message for bad input.
 //
 //   node tests/web/studio_test.mjs SERVER_BINARY SOURCE_DIR
-import { spawn } from 'node:child_process';
 import assert from 'node:assert/strict';
-import { chromium } from 'playwright-core';
+import { startServer, launchBrowser, suite, href, waitStatus, statusOf } from './support/harness.mjs';
 
 const [serverBin, src] = process.argv.slice(2);
-const server = spawn(serverBin, ['--port', '0', '--ws-port', '0', '--maps', `${src}/maps`, '--web', `${src}/web`, '--quiet'],
-                     { stdio: ['ignore', 'ignore', 'pipe'] });
-const base = await new Promise((resolve, reject) => {
-  let buf = '';
-  server.stderr.on('data', (d) => {
-    buf += d;
-    for (const line of buf.split('\n')) {
-      try {
-        const j = JSON.parse(line);
-        if (j.event === 'listening') resolve(j.http);
-      } catch { /* not a JSON line yet */ }
-    }
-  });
-  server.on('exit', (code) => reject(new Error(`server exited with ${code}: ${buf}`)));
-  setTimeout(() => reject(new Error(`server did not start: ${buf}`)), 30000);
-});
-
-const browser = await chromium.launch({
-  executablePath: '/usr/bin/chromium',
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking'],
-});
-let failures = 0;
-async function check(name, fn) {
-  const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });  // the whole map on screen
-  const errors = [];
-  page.on('pageerror', (e) => errors.push(e.message));
-  try {
-    await fn(page);
-    assert.deepEqual(errors, [], 'uncaught page errors');
-    console.log(`ok: ${name}`);
-  } catch (e) {
-    failures++;
-    console.error(`FAIL: ${name}: ${e.message} (status: ${await status(page).catch(() => '?')}; url ${page.url()}; page errors: ${errors.join(' | ') || 'none'})`);
-  } finally {
-    await page.close();
-  }
-}
-// The page's URL as the page has it (page.url() learns of history.replaceState late).
-const href = (page) => page.evaluate(() => location.href);
-async function status(page) { return page.locator('#status').textContent(); }
-const waitStatus = (page, re, timeout = 30000) =>
-  page.waitForFunction((s) => new RegExp(s).test(document.getElementById('status').textContent), re.source, { timeout });
+const { server, base } = await startServer(serverBin, src);
+const browser = await launchBrowser();
+const { check, finish } = suite('studio', browser, server);
+const status = statusOf;
 
 // Pixels of the canvas: bluish ones (the forward tree; the map itself is grey, start green,
 // goal red) and near-black ones (the solution, drawn over everything).
@@ -116,6 +77,7 @@ await check('plans a run, draws its trees and solution, shares the scenario in t
   assert.ok((await countPixels(page, 'blue')) > blueBefore + 50, 'trees missing at the end of the timeline');
   // Replay: one event at a time with its caption, the keyboard too, then a timed replay to the end.
   await page.locator('#scrub').fill('1');
+  await page.waitForFunction(() => /^event 1 of/.test(document.getElementById('scrub-label').textContent));
   assert.match(await page.getByTestId('caption').textContent(), /^The run starts: bowconnect with the unicycle model/);
   await page.getByTestId('replay-next').click();
   await page.keyboard.press('ArrowRight');
@@ -320,10 +282,4 @@ await check('bad input shows the server\'s message', async (page) => {
   await waitStatus(page, /error: start is inside an obstacle/);
 });
 
-await browser.close();
-server.kill('SIGTERM');
-if (failures) {
-  console.error(`${failures} studio check(s) failed`);
-  process.exit(1);
-}
-console.log('studio: all checks passed');
+await finish();

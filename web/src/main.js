@@ -3,16 +3,21 @@ import { api, openStream } from './api.js';
 import { state, loadScenarioFromUrl, saveScenarioToUrl, newRun, applyEvent, currentProblem, runAt,
          scenarioDocument, applyScenarioDocument } from './state.js';
 import { makeView, setMap, draw, toWorld } from './render.js';
+import { makeView3d, setMap3d, draw3d } from './view3d.js';
 import { drawGp } from './gp_view.js';
 import { caption } from './captions.js';
 import { drawPlots } from './plots.js';
 import { comparePlanners, renderCompareTable, COMPARE_COLOURS } from './compare.js';
+import { initBenchView } from './bench_view.js';
 import { buildParamsPanel } from './params_panel.js';
-import { applyGesture, undo, redo } from './editor.js';
+import { undo, redo, replaceMap } from './editor.js';
+import { attachMapInput, pendingScene } from './map_input.js';
+import { mapFromFiles } from './ros_map.js';
 import { download, exportTrajectoryJson, exportTrajectoryCsv, exportTree, exportPng } from './export.js';
 
 const $ = (id) => document.getElementById(id);
 const view = makeView($('canvas'));
+const view3d = makeView3d($('view-3d'));  // shown for 3-D maps, above their top view
 let config = null, models = [], planners = [], stream = null, redraw = 0;
 // null: follow the run live; otherwise the number of events shown (the timeline's position).
 let cursor = null;
@@ -20,13 +25,31 @@ let runStatus = '';
 let comparison = null;  // { results, colours } of the last comparison, drawn until the next run  // the current run's state as the server last said it
 
 function status(text) { $('status').textContent = text; }
+
+// The robot's footprint drives along a solved trajectory on the trajectory's own clock
+// (speeded up by the replay speed), looping while the run is shown live.
+const footprint = {
+  t0: performance.now(),
+  timer: 0,
+  index(run) {
+    const traj = run?.done?.trajectory;
+    if (!traj?.states?.length || !$('animate').checked) return null;
+    const speed = Number($('replay-speed').value) * 4;
+    const k = Math.floor(((performance.now() - this.t0) / 1000) * speed / (traj.dt ?? 0.1)) % traj.states.length;
+    if (!this.timer) this.timer = setTimeout(() => { this.timer = 0; scheduleDraw(); }, 33);
+    return k;
+  },
+};
 function scheduleDraw() {
   if (redraw) return;
   redraw = requestAnimationFrame(() => {
     redraw = 0;
     const run = state.run && cursor !== null ? runAt(state.run, cursor) : state.run;
-    draw(view, { ...state.scenario, robotRadius: state.mapInfo?.problem?.robot_radius,
-                 goalRadiusShown: state.scenario.goalRadius ?? state.mapInfo?.problem?.goal_radius }, run, comparison);
+    const scene = { ...state.scenario, robotRadius: state.mapInfo?.problem?.robot_radius,
+                    goalRadiusShown: state.scenario.goalRadius ?? state.mapInfo?.problem?.goal_radius,
+                    footprintAt: footprint.index(run), ...pendingScene() };
+    draw(view, scene, run, comparison);
+    draw3d(view3d, scene, run, comparison);
     drawGp(run?.lastWindow, $('gp-caption'));
     updateTimeline();
   });
@@ -104,7 +127,9 @@ async function loadMap(name) {
   const img = new Image();
   img.src = state.mapInfo.image_url;
   await img.decode();
-  setMap(view, img, state.mapInfo.bounds);
+  // An uploaded map has its own extent; the built-in picture is not drawn under it.
+  setMap(view, img, state.scenario.customMap?.bounds ?? state.mapInfo.bounds);
+  await setMap3d(view3d, state.mapInfo);
   saveScenarioToUrl();
   scheduleDraw();
 }
@@ -135,6 +160,7 @@ async function plan() {
       applyEvent(m);
       if (m.type !== 'done') status(`run ${run.id}: ${runStatus}, ${state.run.events.length} events`);
       if (m.type === 'done') {
+        footprint.t0 = performance.now();
         setRunButtons(false, false);
         $('export-traj-json').disabled = $('export-traj-csv').disabled = !m.solved;
         drawPlots($('plots'), m.solved ? m.trajectory : null);
@@ -170,9 +196,10 @@ async function control(action) {
 
 async function init() {
   loadScenarioFromUrl();
-  [config, models] = await Promise.all([api.config(), api.models()]);
+  initBenchView();  // needs no server, only the scenario's metric and environment filter
+  // All at once: the page is ready in one round trip, not two (bench/studio_render.mjs).
   let maps;
-  [maps, planners] = await Promise.all([api.maps(), api.planners()]);
+  [config, models, maps, planners] = await Promise.all([api.config(), api.models(), api.maps(), api.planners()]);
   fill($('map'), maps.map((m) => m.name), state.scenario.map);
   fill($('planner'), planners.map((p) => p.name), state.scenario.planner);
   $('seed').value = state.scenario.seed;
@@ -255,43 +282,33 @@ async function init() {
     scheduleDraw();
   };
   for (const a of ['play-pause', 'step', 'cancel']) $(a).onclick = () => control(a);
-  const worldAt = (ev) => {
-    const r = $('canvas').getBoundingClientRect();
-    const sx = $('canvas').width / r.width, sy = $('canvas').height / r.height;
-    return toWorld(view, (ev.clientX - r.left) * sx, (ev.clientY - r.top) * sy);
-  };
-  const edited = () => { saveScenarioToUrl(); scheduleDraw(); };
-  // Place mode: click sets the start (shift: the goal); dragging from the start point sets
-  // its heading, dragging from the goal point sets the goal radius. Edit tools: a gesture.
-  let dragFrom = null;
-  $('canvas').onmousedown = (ev) => { dragFrom = worldAt(ev); };
-  $('canvas').onmouseup = (ev) => {
-    if (!dragFrom) return;
-    const from = dragFrom, to = worldAt(ev);
-    dragFrom = null;
-    const tool = $('tool').value;
-    if (tool !== 'place') {
-      if (applyGesture(tool, from, to)) edited();
-      return;
+  const edited = (changed = true) => { if (changed) saveScenarioToUrl(); scheduleDraw(); };
+  attachMapInput({ canvas: $('canvas'), view, tool: $('tool'), brush: $('brush'), onEdited: edited, say: status });
+  $('upload-map').onchange = async () => {
+    try {
+      replaceMap(await mapFromFiles($('upload-map').files));
+      const b = state.scenario.customMap.bounds;
+      setMap(view, null, b);
+      // A pose off the new map would only earn a 422 on Plan: ask for new ones instead.
+      const on = (p) => p && p[0] > b.min[0] && p[0] < b.max[0] && p[1] > b.min[1] && p[1] < b.max[1];
+      if (!on(state.scenario.start)) state.scenario.start = null;
+      if (!on(state.scenario.goal)) state.scenario.goal = null;
+      state.run = null;
+      status(state.scenario.start && state.scenario.goal ? 'map uploaded' : 'map uploaded: click to place the start, shift-click the goal');
+      edited();
+    } catch (e) {
+      status(`upload refused: ${e.message}`);
     }
-    const dx = to[0] - from[0], dy = to[1] - from[1], dragged = Math.hypot(dx, dy) > 0.2;
-    if (ev.shiftKey) {
-      const old = state.scenario.goal ?? [];
-      state.scenario.goal = [from[0], from[1], ...old.slice(2)];
-      if (dragged) state.scenario.goalRadius = Math.round(Math.hypot(dx, dy) * 1000) / 1000;
-    } else {
-      // x and y from the press; the heading from the drag, else as it was (3-D: height kept).
-      const old = state.scenario.start ?? [from[0], from[1], 0];
-      const start = [from[0], from[1], ...old.slice(2)];
-      if (start.length < 3) start.push(0);
-      if (dragged) start[start.length === 4 ? 3 : 2] = Math.atan2(dy, dx);
-      state.scenario.start = start;
-    }
-    edited();
+    $('upload-map').value = '';
   };
   $('undo').onclick = () => undo() && edited();
   $('redo').onclick = () => redo() && edited();
-  $('revert').onclick = () => { state.scenario.customMap = null; edited(); };
+  $('revert').onclick = async () => {
+    state.scenario.customMap = null;
+    state.run = null;
+    edited();
+    await loadMap(state.scenario.map);  // an uploaded map had replaced the built-in picture
+  };
   document.addEventListener('keydown', (ev) => {
     if (!(ev.ctrlKey || ev.metaKey) || ev.target.tagName === 'INPUT') return;
     if (ev.key === 'z') { ev.preventDefault(); undo() && edited(); }

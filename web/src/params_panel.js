@@ -20,12 +20,24 @@ export function buildParamsPanel(container, planner, values, onChange) {
       input.value = values[spec.name] ?? spec.default;
     }
     input.onchange = () => {
-      const v = spec.type === 'boolean' ? input.checked : Number(input.value);
-      if (v === spec.default || (spec.type !== 'boolean' && Number.isNaN(v))) delete values[spec.name];
-      else values[spec.name] = v;
+      if (!setParam(values, spec, spec.type === 'boolean' ? input.checked : input.value) && spec.type !== 'boolean')
+        input.value = spec.default;
       onChange();
     };
     label.append(spec.name, input);
     container.append(label);
   }
+}
+
+// Sets parameter `spec` in `values` from an input's checked state or text; returns whether
+// it is set (false: back to the default). A number field that is cleared or holds no number
+// reads as '' (the browser's sanitising), which must mean the default, not Number('') = 0.
+export function setParam(values, spec, raw) {
+  const v = spec.type === 'boolean' ? raw : String(raw).trim() === '' ? NaN : Number(raw);
+  if (v === spec.default || (spec.type !== 'boolean' && Number.isNaN(v))) {
+    delete values[spec.name];
+    return false;
+  }
+  values[spec.name] = v;
+  return true;
 }

@@ -1,40 +1,53 @@
 // The scenario (what the URL shares) and the events of the current run.
-const KEYS = ['map', 'model', 'planner', 'seed', 'deterministic', 'paused', 'start', 'goal', 'goalRadius', 'custom'];
+// benchMetric and benchEnv are the benchmark view's (bench_view.js): '' is its default.
+const KEYS = ['map', 'model', 'planner', 'seed', 'deterministic', 'paused', 'start', 'goal', 'goalRadius', 'custom',
+              'benchMetric', 'benchEnv'];
 // Planner parameters travel as p.<name>=<value>.
 const PARAM_PREFIX = 'p.';
 
 export const state = {
   scenario: { map: 'bugtrap', model: '', planner: 'bowconnect', seed: 1, deterministic: false, paused: false,
-              start: null, goal: null, goalRadius: null, params: {}, customMap: null },
+              start: null, goal: null, goalRadius: null, params: {}, customMap: null, benchMetric: '', benchEnv: '' },
   mapInfo: null,        // GET /api/maps/{name}
   run: null,            // { id, events: [], trees: Map(worker -> {direction, edges}), solution, done }
 };
 
 // The scenario is mirrored in the URL's query, so a view can be shared as a link.
 export function loadScenarioFromUrl() {
-  const q = new URLSearchParams(location.search);
-  for (const [k, v] of q) if (k.startsWith(PARAM_PREFIX)) state.scenario.params[k.slice(PARAM_PREFIX.length)] = JSON.parse(v);
-  for (const k of KEYS) {
-    if (!q.has(k)) continue;
-    const v = q.get(k);
-    if (k === 'seed') state.scenario.seed = Number(v) || 0;
-    else if (k === 'goalRadius') state.scenario.goalRadius = Number(v) || null;
-    else if (k === 'deterministic' || k === 'paused') state.scenario[k] = v === 'true';
-    else if (k === 'start' || k === 'goal') state.scenario[k] = v.split(',').map(Number);
-    else if (k === 'custom') state.scenario.customMap = JSON.parse(v);
-    else state.scenario[k] = v;
-  }
+  scenarioFromQuery(location.search, state.scenario);
 }
 
 export function saveScenarioToUrl() {
+  history.replaceState(null, '', `${location.pathname}?${scenarioToQuery(state.scenario)}`);
+}
+
+// Reads a query string into `scenario` (only the keys it holds); returns `scenario`.
+export function scenarioFromQuery(search, scenario) {
+  const q = new URLSearchParams(search);
+  for (const [k, v] of q) if (k.startsWith(PARAM_PREFIX)) scenario.params[k.slice(PARAM_PREFIX.length)] = JSON.parse(v);
+  for (const k of KEYS) {
+    if (!q.has(k)) continue;
+    const v = q.get(k);
+    if (k === 'seed') scenario.seed = Number(v) || 0;
+    else if (k === 'goalRadius') scenario.goalRadius = Number(v) || null;
+    else if (k === 'deterministic' || k === 'paused') scenario[k] = v === 'true';
+    else if (k === 'start' || k === 'goal') scenario[k] = v.split(',').map(Number);
+    else if (k === 'custom') scenario.customMap = JSON.parse(v);
+    else scenario[k] = v;
+  }
+  return scenario;
+}
+
+// The query string for `scenario`; poses are rounded to 3 decimals to keep links short.
+export function scenarioToQuery(scenario) {
   const q = new URLSearchParams();
   for (const k of KEYS) {
-    const v = k === 'custom' ? (state.scenario.customMap && JSON.stringify(state.scenario.customMap)) : state.scenario[k];
+    const v = k === 'custom' ? (scenario.customMap && JSON.stringify(scenario.customMap)) : scenario[k];
     if (v === null || v === '' || v === undefined) continue;
     q.set(k, Array.isArray(v) ? v.map((x) => +x.toFixed(3)).join(',') : String(v));
   }
-  for (const [k, v] of Object.entries(state.scenario.params)) q.set(PARAM_PREFIX + k, JSON.stringify(v));
-  history.replaceState(null, '', `${location.pathname}?${q}`);
+  for (const [k, v] of Object.entries(scenario.params)) q.set(PARAM_PREFIX + k, JSON.stringify(v));
+  return q.toString();
 }
 
 export function newRun(id) {
@@ -91,8 +104,9 @@ export function scenarioDocument() {
 
 // Reads a saved scenario back; throws with a message a person can act on.
 export function applyScenarioDocument(doc) {
-  if (!doc || doc.format !== 'bowconnect-studio-scenario' || typeof doc.scenario !== 'object')
+  // typeof null is 'object': a null scenario must be refused here, not fail on s.params below.
+  const s = doc?.scenario;
+  if (!doc || doc.format !== 'bowconnect-studio-scenario' || !s || typeof s !== 'object' || Array.isArray(s))
     throw new Error('not a saved studio scenario (expected {"format": "bowconnect-studio-scenario", ...})');
-  const s = doc.scenario;
   state.scenario = { ...state.scenario, ...s, params: { ...(s.params ?? {}) } };
 }
