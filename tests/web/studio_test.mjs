@@ -282,4 +282,41 @@ await check('bad input shows the server\'s message', async (page) => {
   await waitStatus(page, /error: start is inside an obstacle/);
 });
 
+await check('a link keeps the panel settings and the timeline position of a deterministic run', async (page) => {
+  await page.goto(`${base}/?map=forest&seed=5&deterministic=true`);
+  await waitStatus(page, /^ready$/);
+  await page.selectOption('#tool', 'circle');
+  await page.fill('#brush', '0.8');
+  await page.locator('#brush').dispatchEvent('change');
+  await page.selectOption('#replay-speed', '4');
+  await page.uncheck('#animate');
+  await page.uncheck('[data-compare="rrt"]');
+  await page.check('[data-compare="sst"]');
+  await page.keyboard.press('p');  // the keyboard's plan
+  await waitStatus(page, /solved$/);
+  const n = Number(await page.locator('#scrub').getAttribute('max'));
+  const at = Math.floor(n / 2);
+  await page.locator('#scrub').fill(String(at));
+  await page.waitForFunction((a) => new RegExp(`^event ${a} of`).test(document.getElementById('scrub-label').textContent), at);
+  const caption = await page.getByTestId('caption').textContent();
+  const link = await href(page);
+  const q = new URL(link).searchParams;
+  assert.deepEqual([q.get('tool'), q.get('brush'), q.get('speed'), q.get('still'), q.get('compare'), q.get('at')],
+                   ['circle', '0.8', '4', 'true', 'bowconnect,bow,sst', String(at)]);
+  // Opened elsewhere: the same settings, and the run replayed to the same event.
+  const other = await page.context().browser().newPage({ viewport: { width: 1400, height: 1000 } });
+  await other.goto(link);
+  await waitStatus(other, /solved$/);
+  await other.waitForFunction((a) => new RegExp(`^event ${a} of`).test(document.getElementById('scrub-label').textContent), at);
+  assert.equal(await other.getByTestId('caption').textContent(), caption);
+  assert.equal(await other.locator('#tool').inputValue(), 'circle');
+  assert.equal(await other.locator('#brush').inputValue(), '0.8');
+  assert.equal(await other.locator('#replay-speed').inputValue(), '4');
+  assert.equal(await other.locator('#animate').isChecked(), false);
+  assert.equal(await other.locator('[data-compare="rrt"]').isChecked(), false);
+  assert.equal(await other.locator('[data-compare="sst"]').isChecked(), true);
+  assert.equal(Number(await other.locator('#scrub').getAttribute('max')), n, 'the replayed run has another number of events');
+  await other.close();
+});
+
 await finish();

@@ -13,18 +13,32 @@ import { buildParamsPanel } from './params_panel.js';
 import { undo, redo, replaceMap } from './editor.js';
 import { attachMapInput, pendingScene } from './map_input.js';
 import { mapFromFiles } from './ros_map.js';
+import { bindPanelSettings } from './ui_state.js';
 import { download, exportTrajectoryJson, exportTrajectoryCsv, exportTree, exportPng } from './export.js';
 
 const $ = (id) => document.getElementById(id);
 const view = makeView($('canvas'));
 const view3d = makeView3d($('view-3d'));  // shown for 3-D maps, above their top view
 let config = null, models = [], planners = [], stream = null, redraw = 0;
-// null: follow the run live; otherwise the number of events shown (the timeline's position).
+// null: follow the run live; otherwise the number of events shown (the timeline's position),
+// kept in the scenario as `at` so a link can point at one moment of a deterministic run.
 let cursor = null;
+function setCursor(c, save = true) {
+  cursor = c;
+  state.scenario.at = c;
+  if (save) saveScenarioToUrl();
+  scheduleDraw();
+}
 let runStatus = '';
 let comparison = null;  // { results, colours } of the last comparison, drawn until the next run  // the current run's state as the server last said it
 
 function status(text) { $('status').textContent = text; }
+// Keys go to the field being typed in (or the slider being moved), not to the shortcuts;
+// a ticked checkbox keeps no keys.
+function typing(ev) {
+  const t = ev.target;
+  return t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' || (t.tagName === 'INPUT' && !['checkbox', 'radio', 'button', 'file'].includes(t.type));
+}
 
 // The robot's footprint drives along a solved trajectory on the trajectory's own clock
 // (speeded up by the replay speed), looping while the run is shown live.
@@ -78,6 +92,7 @@ function updateTimeline() {
 // Replay of a finished run on its own clock (events carry their time), at a chosen speed.
 let replayTimer = 0;
 function stopReplay() {
+  if (replayTimer) setCursor(cursor);
   clearInterval(replayTimer);
   replayTimer = 0;
   $('replay').textContent = 'Replay';
@@ -97,6 +112,7 @@ function toggleReplay() {
       cursor = null;
       stopReplay();
     }
+    state.scenario.at = cursor;  // saved to the URL when the replay stops
     scheduleDraw();
   }, 30);
 }
@@ -105,9 +121,8 @@ function stepReplay(delta) {
   if (!run?.done) return;
   stopReplay();
   const n = run.events.length;
-  cursor = Math.min(n, Math.max(0, (cursor === null ? n : cursor) + delta));
-  if (cursor === n) cursor = null;
-  scheduleDraw();
+  const c = Math.min(n, Math.max(0, (cursor === null ? n : cursor) + delta));
+  setCursor(c === n ? null : c);
 }
 
 function fill(select, items, value) {
@@ -141,7 +156,8 @@ function setRunButtons(active, pausable, paused = false) {
   $('step').disabled = $('step').disabled || !paused;
 }
 
-async function plan() {
+// thenAt: the timeline position to show once the run is done (a shared link's `at`).
+async function plan({ thenAt = null } = {}) {
   stream?.close();
   $('result').textContent = '';
   for (const id of ['export-traj-json', 'export-traj-csv', 'export-tree']) $(id).disabled = true;
@@ -151,7 +167,7 @@ async function plan() {
     newRun(run.id);
     comparison = null;
     stopReplay();
-    cursor = null;
+    setCursor(null);
     const pausable = state.scenario.planner === 'bow' || state.scenario.planner === 'bowconnect';
     setRunButtons(true, pausable, state.scenario.paused);
     status(`run ${run.id}: ${run.status}`);
@@ -171,6 +187,7 @@ async function plan() {
         $('result').textContent = d.solved
           ? JSON.stringify(d.trajectory.metrics, null, 1)
           : d.message;
+        if (thenAt !== null) setCursor(thenAt < state.run.events.length ? thenAt : null);
       }
       scheduleDraw();
     });
@@ -255,6 +272,8 @@ async function init() {
     label.append(box, p.name);
     $('compare-planners').append(label);
   }
+  bindPanelSettings({ tool: $('tool'), brush: $('brush'), speed: $('replay-speed'), animate: $('animate'),
+                      compareBoxes: () => [...document.querySelectorAll('#compare-planners input')] });
   $('compare-run').onclick = async () => {
     const chosen = [...document.querySelectorAll('#compare-planners input:checked')].map((b) => b.value);
     $('compare-run').disabled = true;
@@ -270,16 +289,18 @@ async function init() {
   $('replay-back').onclick = () => stepReplay(-1);
   $('replay-next').onclick = () => stepReplay(1);
   document.addEventListener('keydown', (ev) => {
-    if (['INPUT', 'SELECT', 'TEXTAREA'].includes(ev.target.tagName) || ev.ctrlKey || ev.metaKey) return;
+    if (typing(ev) || ev.ctrlKey || ev.metaKey) return;
     if (ev.key === ' ') { ev.preventDefault(); toggleReplay(); }
     else if (ev.key === 'ArrowRight') stepReplay(1);
     else if (ev.key === 'ArrowLeft') stepReplay(-1);
+    else if (ev.key === 'p') plan();
+    else if (ev.key === 's' && !$('step').disabled) control('step');
+    else if (ev.key === 'k' && !$('play-pause').disabled) control('play-pause');
   });
   $('scrub').oninput = () => {
     stopReplay();
     const v = Number($('scrub').value);
-    cursor = state.run && v >= state.run.events.length ? null : v;
-    scheduleDraw();
+    setCursor(state.run && v >= state.run.events.length ? null : v);
   };
   for (const a of ['play-pause', 'step', 'cancel']) $(a).onclick = () => control(a);
   const edited = (changed = true) => { if (changed) saveScenarioToUrl(); scheduleDraw(); };
@@ -315,6 +336,11 @@ async function init() {
     if (ev.key === 'y') { ev.preventDefault(); redo() && edited(); }
   });
 
+  // A link with a timeline position replays its run (the same run, when deterministic).
+  if (state.scenario.at !== null) {
+    if (state.scenario.deterministic) plan({ thenAt: state.scenario.at });
+    else setCursor(null);
+  }
 }
 
 init().catch((e) => status(`error: ${e.message}`));

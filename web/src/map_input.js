@@ -35,6 +35,7 @@ export function attachMapInput(ui) {
   };
 
   let press = null, last = null;
+  const mm = (v) => Math.round(v * 1000) / 1000;  // placed poses: millimetres, short links
   canvas.addEventListener('mousedown', (ev) => {
     if (!view.bounds) return;
     press = worldAt(ev);
@@ -71,6 +72,8 @@ export function attachMapInput(ui) {
     }
     if (tool !== 'place') return ui.onEdited(applyGesture(tool, from, to));
     const dx = to[0] - from[0], dy = to[1] - from[1], dragged = Math.hypot(dx, dy) > 0.2;
+    from[0] = mm(from[0]);
+    from[1] = mm(from[1]);
     if (ev.shiftKey) {
       const radius = dragged ? Math.round(Math.hypot(dx, dy) * 1000) / 1000 : null;
       if (refused('goal', from, robotRadius())) return ui.onEdited(false);
@@ -83,7 +86,7 @@ export function attachMapInput(ui) {
       const old = state.scenario.start ?? [from[0], from[1], 0];
       const start = [from[0], from[1], ...old.slice(2)];
       if (start.length < 3) start.push(0);
-      if (dragged) start[start.length === 4 ? 3 : 2] = Math.atan2(dy, dx);
+      if (dragged) start[start.length === 4 ? 3 : 2] = mm(Math.atan2(dy, dx));
       state.scenario.start = start;
     }
     ui.say(`${ev.shiftKey ? 'goal' : 'start'} placed`);

@@ -1,13 +1,17 @@
 // The scenario (what the URL shares) and the events of the current run.
-// benchMetric and benchEnv are the benchmark view's (bench_view.js): '' is its default.
+// benchMetric and benchEnv are the benchmark view's (bench_view.js): '' is its default. The
+// rest of the panel's state travels too, so a shared link opens the studio as it was left:
+// the edit tool and brush, the replay speed, the robot animation, the planners ticked for
+// comparison, and `at`, the timeline position (a deterministic run is replayed up to it).
 const KEYS = ['map', 'model', 'planner', 'seed', 'deterministic', 'paused', 'start', 'goal', 'goalRadius', 'custom',
-              'benchMetric', 'benchEnv'];
+              'benchMetric', 'benchEnv', 'tool', 'brush', 'speed', 'still', 'compare', 'at'];
 // Planner parameters travel as p.<name>=<value>.
 const PARAM_PREFIX = 'p.';
 
 export const state = {
   scenario: { map: 'bugtrap', model: '', planner: 'bowconnect', seed: 1, deterministic: false, paused: false,
-              start: null, goal: null, goalRadius: null, params: {}, customMap: null, benchMetric: '', benchEnv: '' },
+              start: null, goal: null, goalRadius: null, params: {}, customMap: null, benchMetric: '', benchEnv: '',
+              tool: '', brush: null, speed: '', still: false, compare: '', at: null },
   mapInfo: null,        // GET /api/maps/{name}
   run: null,            // { id, events: [], trees: Map(worker -> {direction, edges}), solution, done }
 };
@@ -29,8 +33,9 @@ export function scenarioFromQuery(search, scenario) {
     if (!q.has(k)) continue;
     const v = q.get(k);
     if (k === 'seed') scenario.seed = Number(v) || 0;
-    else if (k === 'goalRadius') scenario.goalRadius = Number(v) || null;
-    else if (k === 'deterministic' || k === 'paused') scenario[k] = v === 'true';
+    else if (k === 'goalRadius' || k === 'brush') scenario[k] = Number(v) || null;
+    else if (k === 'at') scenario.at = Number.isInteger(Number(v)) && Number(v) >= 0 ? Number(v) : null;
+    else if (k === 'deterministic' || k === 'paused' || k === 'still') scenario[k] = v === 'true';
     else if (k === 'start' || k === 'goal') scenario[k] = v.split(',').map(Number);
     else if (k === 'custom') scenario.customMap = JSON.parse(v);
     else scenario[k] = v;
@@ -38,13 +43,15 @@ export function scenarioFromQuery(search, scenario) {
   return scenario;
 }
 
-// The query string for `scenario`; poses are rounded to 3 decimals to keep links short.
+// The query string for `scenario`. Numbers are written exactly (the shortest text that reads
+// back the same double): a rounded start would be another problem, hence another run, and a
+// link must reproduce its run. Placing by hand rounds poses to the millimetre instead.
 export function scenarioToQuery(scenario) {
   const q = new URLSearchParams();
   for (const k of KEYS) {
     const v = k === 'custom' ? (scenario.customMap && JSON.stringify(scenario.customMap)) : scenario[k];
-    if (v === null || v === '' || v === undefined) continue;
-    q.set(k, Array.isArray(v) ? v.map((x) => +x.toFixed(3)).join(',') : String(v));
+    if (v === null || v === '' || v === undefined || (k === 'still' && !v)) continue;
+    q.set(k, Array.isArray(v) ? v.map(String).join(',') : String(v));
   }
   for (const [k, v] of Object.entries(scenario.params)) q.set(PARAM_PREFIX + k, JSON.stringify(v));
   return q.toString();

@@ -20,14 +20,16 @@ const test = (name, fn) => nodeTest(name, () => {
 
 const CUSTOM = { kind: 'planar', bounds: [0, 0, 10, 10], obstacles: [{ type: 'circle', center: [5, 5], radius: 1 }] };
 
-test('a scenario saved to the query loads back equal, poses rounded to 3 decimals', () => {
+test('a scenario saved to the query loads back equal, poses exactly (a rounded pose is another run)', () => {
   const saved = {
     ...fresh(), map: 'maze', model: 'bicycle', planner: 'bow', seed: 42, deterministic: true, paused: true,
     start: [1.23456, -2.0004, 3.14159], goal: [9.8765, 8], goalRadius: 0.75,
     params: { window_s: 2.5, max_control_steps: 7, use_gp: false }, customMap: CUSTOM,
   };
   const loaded = scenarioFromQuery(scenarioToQuery(saved), fresh());
-  assert.deepEqual(loaded, { ...saved, start: [1.235, -2, 3.142], goal: [9.877, 8] });
+  assert.deepEqual(loaded, saved);
+  const pi = scenarioFromQuery(scenarioToQuery({ ...saved, start: [0.1 + 0.2, Math.PI / 4, -1e-300] }), fresh());
+  assert.deepEqual(pi.start, [0.1 + 0.2, Math.PI / 4, -1e-300]);
 });
 
 test('the query holds parameters as p.NAME with JSON values and the edited map as JSON', () => {
