@@ -282,6 +282,38 @@ await check('bad input shows the server\'s message', async (page) => {
   await waitStatus(page, /error: start is inside an obstacle/);
 });
 
+// Bridges are rare in these small worlds (a tree usually reaches the goal first), so the
+// drawing of connection attempts is checked on a run made up here, through render.js itself.
+await check('connection attempts are drawn while a run is shown, the bridge in magenta', async (page) => {
+  await page.goto(`${base}/?map=forest`);
+  await waitStatus(page, /^ready$/);
+  const counts = await page.evaluate(async () => {
+    const { makeView, setMap, draw } = await import('/src/render.js');
+    const canvas = document.createElement('canvas');
+    const view = makeView(canvas);
+    setMap(view, null, { min: [0, 0], max: [10, 10] });
+    const scene = { customMap: { dimension: 2, bounds: { min: [0, 0], max: [10, 10] }, obstacles: [] } };
+    const run = (connections, done = null) => ({ id: 'x', trees: new Map(), connections, done, events: [] });
+    const magenta = () => {
+      const d = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+      let n = 0;
+      for (let i = 0; i < d.length; i += 4) if (d[i] > 180 && d[i + 1] < 60 && d[i + 2] > 110) n++;
+      return n;
+    };
+    const refused = { forward: [2, 2], backward: [3, 3], accepted: false, bridge: [] };
+    const bridge = { forward: [2, 8], backward: [8, 8], accepted: true, bridge: [[2, 8], [5, 8.5], [8, 8]] };
+    draw(view, scene, run([refused]));
+    const onlyRefused = magenta();
+    draw(view, scene, run([refused, bridge]));
+    const withBridge = magenta();
+    draw(view, scene, run([refused, bridge], { solved: true }));
+    return { onlyRefused, withBridge, afterDone: magenta() };
+  });
+  assert.ok(counts.onlyRefused < 60, `a refused attempt drawn as a bridge (${counts.onlyRefused})`);
+  assert.ok(counts.withBridge > counts.onlyRefused + 300, JSON.stringify(counts));
+  assert.equal(counts.afterDone, 0, 'attempts still drawn over the answer');
+});
+
 await check('a link keeps the panel settings and the timeline position of a deterministic run', async (page) => {
   await page.goto(`${base}/?map=forest&seed=5&deterministic=true`);
   await waitStatus(page, /^ready$/);

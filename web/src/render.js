@@ -75,6 +75,33 @@ function treeLayer(view, run) {
   return L.canvas;
 }
 
+// Connection attempts between the trees: a dashed grey line for a pair that failed the
+// kinematic test or whose bridge did not close, the bridge itself in magenta when it did, the
+// latest attempt ringed.
+function drawConnections(ctx, view, connections) {
+  connections.forEach((c, i) => {
+    const latest = i === connections.length - 1;
+    if (c.accepted && c.bridge?.length > 1) {
+      ctx.strokeStyle = '#d4008f';
+      ctx.lineWidth = 3;
+      polyline(ctx, view, c.bridge);
+    } else {
+      ctx.strokeStyle = latest ? 'rgba(120,0,90,0.9)' : 'rgba(90,90,90,0.45)';
+      ctx.lineWidth = 1;
+      ctx.setLineDash([4, 3]);
+      polyline(ctx, view, [c.forward, c.backward]);
+      ctx.setLineDash([]);
+    }
+    if (latest) {
+      ctx.strokeStyle = '#d4008f';
+      ctx.lineWidth = 2;
+      ctx.beginPath();
+      ctx.arc(...toPixel(view, c.backward), 6, 0, 2 * Math.PI);
+      ctx.stroke();
+    }
+  });
+}
+
 // The robot's footprint at one state of the trajectory: its disc and heading.
 function drawFootprint(ctx, view, traj, k, radius) {
   const s = traj.states[Math.min(k, traj.states.length - 1)];
@@ -228,6 +255,7 @@ export function draw(view, scenario, run, comparison = null) {
   if (run) {
     ctx.drawImage(treeLayer(view, run), 0, 0);
     if (run.lastWindow && !run.done) drawWindow(ctx, view, run.lastWindow);
+    if (run.connections?.length && !run.done) drawConnections(ctx, view, run.connections);
     const traj = run.done?.trajectory;
     if (traj?.states?.length > 1) {
       drawTrajectory(ctx, view, traj);

@@ -6,6 +6,7 @@
 const KEYS = ['map', 'model', 'planner', 'seed', 'deterministic', 'paused', 'start', 'goal', 'goalRadius', 'custom',
               'benchMetric', 'benchEnv', 'tool', 'brush', 'speed', 'still', 'compare', 'at'];
 // Planner parameters travel as p.<name>=<value>.
+const CONNECTIONS_SHOWN = 40;
 const PARAM_PREFIX = 'p.';
 
 export const state = {
@@ -58,7 +59,7 @@ export function scenarioToQuery(scenario) {
 }
 
 export function newRun(id) {
-  state.run = { id, events: [], trees: new Map(), windows: 0, lastWindow: null, solution: null, done: null };
+  state.run = { id, events: [], trees: new Map(), windows: 0, lastWindow: null, connections: [], solution: null, done: null };
 }
 
 // Folds one stream message into the run (the live view).
@@ -72,7 +73,7 @@ export function applyEvent(m) {
 // The run as it stood after its first `count` events: the timeline's view. Every event
 // carries its time, so a position on the timeline is an event count.
 export function runAt(run, count) {
-  const view = { id: run.id, events: run.events, trees: new Map(), windows: 0, lastWindow: null, solution: null, done: null };
+  const view = { id: run.id, events: run.events, trees: new Map(), windows: 0, lastWindow: null, connections: [], solution: null, done: null };
   for (let i = 0; i < Math.min(count, run.events.length); i++) fold(view, run.events[i]);
   return view;
 }
@@ -84,6 +85,11 @@ function fold(run, m) {
   } else if (m.type === 'window') {
     run.windows += 1;
     if (m.grid) run.lastWindow = m;
+  }
+  else if (m.type === 'connection') {
+    // The recent attempts are drawn; older ones would only hide the trees.
+    run.connections.push(m);
+    if (run.connections.length > CONNECTIONS_SHOWN) run.connections.shift();
   }
   else if (m.type === 'solution') run.solution = m.positions;
   else if (m.type === 'done') run.done = m;
