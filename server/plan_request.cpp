@@ -15,6 +15,19 @@ namespace bowc::server {
 
 namespace {
 
+// Cells of a grid at `res` over the map's bounds (its first `axes` axes, `pad` more per axis),
+// or 0 when the resolution or the bounds are not there to say (parse_problem will).
+double cells_over_bounds(const nlohmann::json& map, double res, int axes, int pad) {
+  if (!(res > 0) || !map.contains("bounds") || !map["bounds"].is_object()) return 0;
+  const auto& b = map["bounds"];
+  if (!b.contains("min") || !b.contains("max") || !b["min"].is_array() || !b["max"].is_array()) return 0;
+  double cells = 1.0;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(axes) && i < b["min"].size() && i < b["max"].size(); ++i)
+    if (b["min"][i].is_number() && b["max"][i].is_number())
+      cells *= std::ceil(std::abs(b["max"][i].get<double>() - b["min"][i].get<double>()) / res) + pad;
+  return cells;
+}
+
 // Inline maps come from the network: they may not name files (meshes would be read from the
 // server's disk), and their distance grid must fit the per-request cap.
 void check_inline_map(const nlohmann::json& map, const ServerConfig& cfg) {
@@ -35,22 +48,15 @@ void check_inline_map(const nlohmann::json& map, const ServerConfig& cfg) {
                    "height, runs}) or use a built-in map",
                    "map.occupancy");
   const int dim = map.value("dimension", 2) == 3 ? 3 : 2;
-  double cells = static_cast<double>(dim == 2 ? kAutoGridCells2d : kAutoGridCells3d);
-  // An inline occupancy layer sets the grid's resolution; it spans the bounds and the layer.
+  const auto number = [](const nlohmann::json& o, const char* k) {
+    return o.is_object() && o.contains(k) && o[k].is_number() ? o[k].get<double>() : 0.0;
+  };
+  // An inline occupancy layer sets the grid's resolution, and the grid spans both the bounds
+  // and the layer; otherwise sdf_resolution does, or the automatic size applies.
   if (map.contains("occupancy")) {
     const auto& o = map["occupancy"];
-    const auto num = [&](const char* k) { return o.contains(k) && o[k].is_number() ? o[k].get<double>() : 0.0; };
-    cells = (num("width") + 2) * (num("height") + 2);
-    if (num("resolution") > 0 && map.contains("bounds") && map["bounds"].is_object()) {
-      const auto& b = map["bounds"];
-      if (b.contains("min") && b.contains("max") && b["min"].is_array() && b["max"].is_array()) {
-        double span = 1.0;
-        for (std::size_t i = 0; i < 2 && i < b["min"].size() && i < b["max"].size(); ++i)
-          if (b["min"][i].is_number() && b["max"][i].is_number())
-            span *= std::ceil(std::abs(b["max"][i].get<double>() - b["min"][i].get<double>()) / num("resolution")) + 2;
-        cells = std::max(cells, span);
-      }
-    }
+    const double cells = std::max((number(o, "width") + 2) * (number(o, "height") + 2),
+                                  cells_over_bounds(map, number(o, "resolution"), 2, 2));
     if (cells > static_cast<double>(cfg.max_map_cells))
       throw ApiError(422, "map_too_large",
                      "the inline occupancy map would need " + std::to_string(static_cast<long long>(cells)) +
@@ -59,17 +65,8 @@ void check_inline_map(const nlohmann::json& map, const ServerConfig& cfg) {
                      "map.occupancy");
     return;
   }
-  if (map.contains("sdf_resolution") && map["sdf_resolution"].is_number() && map["sdf_resolution"].get<double>() > 0 &&
-      map.contains("bounds") && map["bounds"].is_object()) {
-    const auto& b = map["bounds"];
-    if (b.contains("min") && b.contains("max") && b["min"].is_array() && b["max"].is_array()) {
-      const double res = map["sdf_resolution"].get<double>();
-      cells = 1.0;
-      for (std::size_t i = 0; i < b["min"].size() && i < b["max"].size(); ++i)
-        if (b["min"][i].is_number() && b["max"][i].is_number())
-          cells *= std::ceil(std::abs(b["max"][i].get<double>() - b["min"][i].get<double>()) / res);
-    }
-  }
+  double cells = cells_over_bounds(map, number(map, "sdf_resolution"), dim, 0);
+  if (cells == 0) cells = static_cast<double>(dim == 2 ? kAutoGridCells2d : kAutoGridCells3d);
   if (cells > static_cast<double>(cfg.max_map_cells))
     throw ApiError(422, "map_too_large",
                    "the map's distance grid would have " + std::to_string(static_cast<long long>(cells)) +

@@ -9,6 +9,7 @@
 
 #include "search/bow_window.hpp"
 #include "search/bridge_solver.hpp"
+#include "search/car_bridge.hpp"
 #include "search/motion_tree.hpp"
 #include "search/planner_params.hpp"
 #include "search/solution.hpp"
@@ -182,7 +183,14 @@ Vec3 sample_target(Search& s, Worker& w, double& arrival) {
 void try_connections(Search& s, Worker& w, int first_new, int last_new) {
   const MotionModel& m = *s.problem.model;
   BridgeOptions bo;
-  int attempts_left = 3;  // bridges are costly; a window's worth of states gets a few
+  // The bicycle gets the stop-and-go steering function (car_bridge.hpp): the shooting solver
+  // joins none of the pairs two bicycle trees offer (measured on bugtrap: 0 of 600 nearby
+  // pairs, at speed and steering both), while the steering function joins every pair whose
+  // Dubins path is short enough, and only collisions refuse it. Its attempts are cheap (a
+  // few hundred steps, no Jacobians), so a window gets more of them.
+  const bool car = uses_car_bridge(m);
+  const CarBridgeOptions co;
+  int attempts_left = car ? 6 : 3;  // bridges are costly; a window's worth of states gets a few
   // Gate evaluations are cheap one by one but not by the thousand: where trees overlap, a
   // metre's neighbourhood holds thousands of nodes, and scanning all of them for every new
   // state cost twenty times the window itself (measured: ~9000 gate calls per window on
@@ -205,7 +213,9 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
           const State& theirs = o.tree.node(j).state;
           const State& f = w.dir == Direction::Forward ? mine : theirs;
           const State& b = w.dir == Direction::Forward ? theirs : mine;
-          const double score = kinematic_gate(m, f, b, s.connect_radius);
+          const double score = car ? ((m.position(f) - m.position(b)).norm() <= s.connect_radius
+                                          ? car_bridge_score(m, f, b, co) : -1.0)
+                                   : kinematic_gate(m, f, b, s.connect_radius);
           if (score >= 0.0)
             cands.emplace_back(score, j);
           else
@@ -214,7 +224,7 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
         });
       }
       std::sort(cands.begin(), cands.end());
-      for (std::size_t c = 0; c < cands.size() && c < 2 && attempts_left > 0; ++c) {
+      for (std::size_t c = 0; c < cands.size() && c < (car ? 3u : 2u) && attempts_left > 0; ++c) {
         --attempts_left;
         ++w.connection_attempts;
         const int j = cands[c].second;
@@ -228,7 +238,7 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
         const bool fwd = w.dir == Direction::Forward;
         const State& f = fwd ? mine : theirs;
         const State& b = fwd ? theirs : mine;
-        auto bridge = solve_bridge_auto(m, f, b, bo, w.bridges);
+        auto bridge = car ? solve_car_bridge(m, f, b, co, w.bridges) : solve_bridge_auto(m, f, b, bo, w.bridges);
         ConnectionEvent ev{fwd ? w.id : o.id, fwd ? o.id : w.id, m.position(f), m.position(b), false, -1.0, {}};
         if (bridge) {
           ev.bridge_error = bridge->error;
