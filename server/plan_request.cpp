@@ -53,26 +53,22 @@ void check_inline_map(const nlohmann::json& map, const ServerConfig& cfg) {
   };
   // An inline occupancy layer sets the grid's resolution, and the grid spans both the bounds
   // and the layer; otherwise sdf_resolution does, or the automatic size applies.
-  if (map.contains("occupancy")) {
-    const auto& o = map["occupancy"];
-    const double cells = std::max((number(o, "width") + 2) * (number(o, "height") + 2),
-                                  cells_over_bounds(map, number(o, "resolution"), 2, 2));
+  const auto cap = [&](double cells, const std::string& what, const std::string& fix, const std::string& field) {
     if (cells > static_cast<double>(cfg.max_map_cells))
       throw ApiError(422, "map_too_large",
-                     "the inline occupancy map would need " + std::to_string(static_cast<long long>(cells)) +
-                         " grid cells; this server takes at most " + std::to_string(cfg.max_map_cells) +
-                         " (use a coarser resolution or a smaller map)",
-                     "map.occupancy");
+                     what + " would need " + std::to_string(static_cast<long long>(cells)) +
+                         " grid cells; this server takes at most " + std::to_string(cfg.max_map_cells) + " (" + fix + ")",
+                     field);
+  };
+  if (map.contains("occupancy")) {
+    const auto& o = map["occupancy"];
+    cap(std::max((number(o, "width") + 2) * (number(o, "height") + 2), cells_over_bounds(map, number(o, "resolution"), 2, 2)),
+        "the inline occupancy map", "use a coarser resolution or a smaller map", "map.occupancy");
     return;
   }
-  double cells = cells_over_bounds(map, number(map, "sdf_resolution"), dim, 0);
-  if (cells == 0) cells = static_cast<double>(dim == 2 ? kAutoGridCells2d : kAutoGridCells3d);
-  if (cells > static_cast<double>(cfg.max_map_cells))
-    throw ApiError(422, "map_too_large",
-                   "the map's distance grid would have " + std::to_string(static_cast<long long>(cells)) +
-                       " cells; this server takes at most " + std::to_string(cfg.max_map_cells) +
-                       " (use a coarser sdf_resolution)",
-                   "map.sdf_resolution");
+  const double cells = cells_over_bounds(map, number(map, "sdf_resolution"), dim, 0);
+  cap(cells > 0 ? cells : static_cast<double>(dim == 2 ? kAutoGridCells2d : kAutoGridCells3d), "the map's distance grid",
+      "use a coarser sdf_resolution", "map.sdf_resolution");
 }
 
 }  // namespace
