@@ -285,7 +285,25 @@ void iterate(Search& s, Worker& w) {
   if (arrival > 0.0) {
     for (int i = 0; i < s.problem.world->dimension(); ++i) from_here[i] += w.rng.uniform(-1.0, 1.0) * 2.0;
   }
-  int near = w.tree.nearest(from_here);
+  int near = -1;
+  if (uses_car_bridge(m) && s.params.car_heading_weight > 0.0) {
+    // A car cannot turn in place: the Euclidean-nearest node often faces away from the
+    // target, and its windows circle or hit walls (measured: both trees stuck in their rooms
+    // of office, 150k nodes each). Prefer nodes that face the target: cost = distance +
+    // weight * turning radius * bearing error (a crude Dubins length). Backward trees move
+    // in reverse time, so their nodes should face away from the target.
+    const double turn = s.params.car_heading_weight * m.limit("wheelbase") / std::tan(m.limit("delta_max"));
+    const bool back = w.dir == Direction::Backward;
+    near = w.tree.nearest_by(from_here, [&](int i, double d) {
+      if (d < 1e-9) return d;
+      const State& st = w.tree.node(i).state;
+      const Vec3& q = w.tree.position(i);
+      const double bearing = std::atan2(from_here[1] - q[1], from_here[0] - q[0]);
+      return d + turn * std::abs(wrap(bearing - st[2] - (back ? std::numbers::pi : 0.0)));
+    });
+  } else {
+    near = w.tree.nearest(from_here);
+  }
   if (near < 0) near = 0;  // every node retired: keep trying from the root
   w.times.sample_s += seconds_since(t);
 

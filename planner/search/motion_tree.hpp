@@ -14,7 +14,9 @@
 // Other workers read a tree while its owner grows it: the owner takes the lock exclusively
 // only to append.
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <shared_mutex>
 #include <unordered_map>
 #include <type_traits>
@@ -46,6 +48,11 @@ class MotionTree {
 
   // The node whose position is nearest p (Euclidean), among those not retired. -1 if none.
   int nearest(const Vec3& p) const;
+  // The node minimising cost(i, d) among those not retired, where d is node i's Euclidean
+  // distance to p and cost(i, d) >= d (so the same ring search stays exact). -1 if none.
+  // Cars use it to prefer nodes that face the target (search/bowconnect.cpp).
+  template <class Cost>
+  int nearest_by(const Vec3& p, Cost&& cost) const;
   // Records a failed window from node i; after kMaxFailures it is no longer nearest().
   void record_failure(int i);
   static constexpr int kMaxFailures = 3;
@@ -103,6 +110,48 @@ void MotionTree::for_each_near(const Vec3& p, int cells, F&& f) const {
           }
         }
   }
+}
+
+template <class Cost>
+int MotionTree::nearest_by(const Vec3& p, Cost&& cost) const {
+  if (nodes_.empty()) return -1;
+  int c[3];
+  coarse_of(p, c);
+  int rmax = 0;
+  for (int i = 0; i < dimension_; ++i)
+    rmax = std::max({rmax, std::abs(coarse_lo_[i] - c[i]), std::abs(coarse_hi_[i] - c[i])});
+  int best = -1;
+  double bc = std::numeric_limits<double>::infinity();
+  auto scan = [&](int x, int y, int z) {
+    auto it = coarse_.find(key(x, y, z));
+    if (it == coarse_.end()) return;
+    for (int i : it->second) {
+      if (failures_[static_cast<std::size_t>(i)] >= kMaxFailures) continue;
+      const double d = (positions_[static_cast<std::size_t>(i)] - p).norm();
+      if (d >= bc) continue;  // cost >= d: cannot win
+      const double k = cost(i, d);
+      if (k < bc) {
+        bc = k;
+        best = i;
+      }
+    }
+  };
+  const bool is3 = dimension_ == 3;
+  for (int r = 0; r <= rmax; ++r) {
+    if (best >= 0 && (r - 1) * coarse_cell_ > bc) break;  // every cost there exceeds bc
+    const int zr = is3 ? r : 0;
+    for (int dz = -zr; dz <= zr; ++dz)
+      for (int dy = -r; dy <= r; ++dy) {
+        const bool shell = std::abs(dz) == r || std::abs(dy) == r;
+        if (shell) {
+          for (int dx = -r; dx <= r; ++dx) scan(c[0] + dx, c[1] + dy, c[2] + dz);
+        } else {
+          scan(c[0] - r, c[1] + dy, c[2] + dz);
+          if (r > 0) scan(c[0] + r, c[1] + dy, c[2] + dz);
+        }
+      }
+  }
+  return best;
 }
 
 }  // namespace bowc

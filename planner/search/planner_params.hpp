@@ -27,6 +27,7 @@ struct BowParams {
   int workers = 0;                // 0: the hardware threads, at least 2
   bool deterministic = false;     // interleave the workers on one thread: same seed, same result
   double connect_radius = 0.0;    // 0: max(1 m, three robot radii)
+  double car_heading_weight = 1.0;  // bicycle: nearest node by distance + weight * R_min * bearing error
 };
 
 const std::vector<ParamSpec>& bow_param_specs();

@@ -1,6 +1,6 @@
 // What every browser test of the studio needs: a real server on free ports serving the
 // source tree's maps and web folder, Debian's chromium through playwright-core, and named
-// checks that each get a fresh page and fail on any uncaught page error.
+// checks that each get a fresh page and fail on any uncaught page error or console error.
 import { spawn } from 'node:child_process';
 import assert from 'node:assert/strict';
 import { chromium } from 'playwright-core';
@@ -48,9 +48,14 @@ export function suite(name, browser, server) {
       const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
       const errors = [];
       page.on('pageerror', (e) => errors.push(e.message));
+      // Console errors count too (a failed module or resource load shows only there), except
+      // the HTTP errors a check provokes on purpose (bad input answered 4xx).
+      page.on('console', (m) => {
+        if (m.type() === 'error' && !/status of 4\d\d/.test(m.text())) errors.push(`console: ${m.text()}`);
+      });
       try {
         await fn(page);
-        assert.deepEqual(errors, [], 'uncaught page errors');
+        assert.deepEqual(errors, [], 'uncaught page errors or console errors');
         console.log(`ok: ${what}`);
       } catch (e) {
         failures++;
