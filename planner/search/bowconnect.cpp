@@ -340,6 +340,17 @@ void iterate(Search& s, Worker& w) {
   // the goal is often one that passes it too fast or at the wrong heading, and choosing it
   // again and again (it stays nearest) starves every other approach.
   if (arrival > 0.0) w.tree.record_failure(near);
+  // A car's window that commits motion without getting nearer its target counts against its
+  // node too. Where the tree's frontier is a wall (a room with one door), the node nearest
+  // most targets is a corner node; its windows always find *some* feasible motion (slowing,
+  // creeping along the wall), so it never failed, won every later window and the tree piled
+  // up there (measured on office: 3114 of 12156 windows from one corner node, both trees
+  // stuck in their rooms for 30 s). Retiring it lets the rest of the frontier, the door
+  // included, have its turn.
+  else if (uses_car_bridge(m) && s.params.car_retire_no_progress &&
+           (m.position(r.states[static_cast<std::size_t>(res.commit)]) - target).norm() >=
+               (w.tree.position(near) - target).norm() - 0.1 * kDt * res.commit)
+    w.tree.record_failure(near);
   // Connecting may take at most a third of a worker's time: where the gate passes pairs the
   // bridge solver cannot join, unbounded attempts cost twenty times the growth itself
   // (measured on narrow-passage-2: ~1900 failed bridges in 3300 windows), and a worker that

@@ -5,7 +5,7 @@
 //
 //   node tests/web/studio_test.mjs SERVER_BINARY SOURCE_DIR
 import assert from 'node:assert/strict';
-import { startServer, launchBrowser, suite, href, waitStatus, statusOf } from './support/harness.mjs';
+import { startServer, launchBrowser, suite, href, waitStatus, statusOf, screenshotPixels, inkOf } from './support/harness.mjs';
 
 const [serverBin, src] = process.argv.slice(2);
 const { server, base } = await startServer(serverBin, src);
@@ -47,6 +47,9 @@ await check('plans a run, draws its trees and solution, shares the scenario in t
   await page.click('#plan');
   await waitStatus(page, /solved$/);
   assert.match(await page.locator('#result').textContent(), /length_m/);
+  // What the screen shows (a screenshot, not the canvas's own pixels) is a drawn map.
+  const screen = inkOf(await screenshotPixels(page, page.getByTestId('map-canvas')));
+  assert.ok(screen.colours > 40 && screen.ink > 0.05, `the map on screen is nearly blank: ${JSON.stringify(screen)}`);
   assert.ok((await countPixels(page, 'blue')) > blueBefore + 50, 'no forward tree drawn');
   assert.ok((await countPixels(page, 'black')) > blackBefore + 50, 'no solution drawn');
   // Plots of speed, turning and jerk over time (uPlot) appear with the answer.

@@ -5,7 +5,7 @@
 //
 //   node tests/web/view3d_test.mjs SERVER_BINARY SOURCE_DIR
 import assert from 'node:assert/strict';
-import { startServer, launchBrowser, suite, href, waitStatus, statusOf } from './support/harness.mjs';
+import { startServer, launchBrowser, suite, href, waitStatus, statusOf, screenshotPixels } from './support/harness.mjs';
 
 const [serverBin, src] = process.argv.slice(2);
 const { server, base } = await startServer(serverBin, src);
@@ -16,20 +16,8 @@ const status = statusOf;
 const stats = (page) => page.evaluate(() => window.__bowcView3d.stats());
 const canvas3d = (page) => page.locator('[data-testid="view-3d"] canvas');
 
-// The 3-D view as it is on screen (a screenshot, so what the compositor shows, not what
-// WebGL was asked for), decoded by the page itself: [r, g, b] per pixel.
-async function shot(page) {
-  const png = (await canvas3d(page).screenshot()).toString('base64');
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = Object.assign(document.createElement('canvas'), { width: img.width, height: img.height });
-    const ctx = c.getContext('2d');
-    ctx.drawImage(img, 0, 0);
-    return Array.from(ctx.getImageData(0, 0, c.width, c.height).data);
-  }, png);
-}
+// The 3-D view as it is on screen (what the compositor shows, not what WebGL was asked for).
+const shot = (page) => screenshotPixels(page, canvas3d(page));
 function describe(px) {
   const colours = new Set();
   let ink = 0, blue = 0, orange = 0;

@@ -39,6 +39,32 @@ export const statusOf = (page) => page.locator('#status').textContent();
 export const waitStatus = (page, re, timeout = 30000) =>
   page.waitForFunction((s) => new RegExp(s).test(document.getElementById('status').textContent), re.source, { timeout });
 
+// A screenshot of an element, decoded by the page itself: r, g, b, a per pixel.
+export async function screenshotPixels(page, locator) {
+  const png = (await locator.screenshot()).toString('base64');
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = Object.assign(document.createElement('canvas'), { width: img.width, height: img.height });
+    const ctx = c.getContext('2d');
+    ctx.drawImage(img, 0, 0);
+    return Array.from(ctx.getImageData(0, 0, c.width, c.height).data);
+  }, png);
+}
+
+// How much of a picture is drawn: distinct colours (5 bits a channel) and the share of
+// pixels that are not near-white.
+export function inkOf(px) {
+  const colours = new Set();
+  let ink = 0;
+  for (let i = 0; i < px.length; i += 4) {
+    colours.add(`${px[i] >> 3},${px[i + 1] >> 3},${px[i + 2] >> 3}`);
+    if (px[i] < 235 || px[i + 1] < 235 || px[i + 2] < 235) ink++;
+  }
+  return { colours: colours.size, ink: ink / (px.length / 4) };
+}
+
 // Runs named checks, each on a new page (viewport large enough for the whole map), and
 // ends the process: exit 1 when any failed.
 export function suite(name, browser, server) {
