@@ -112,6 +112,7 @@ const std::vector<RouteInfo>& api_routes() {
       {"get", "/api/health"},          {"get", "/api/config"},
       {"get", "/api/maps"},            {"get", "/api/maps/{name}"},
       {"get", "/api/maps/{name}/image.png"}, {"get", "/api/maps/{name}/obstacles/{index}/mesh"},
+      {"get", "/api/maps/{name}/occupancy"},
       {"get", "/api/models"},
       {"get", "/api/planners"},        {"post", "/api/plan"},
       {"post", "/api/runs"},           {"get", "/api/runs/{id}"},
@@ -218,6 +219,12 @@ void ApiServer::routes() {
     auto mesh = maps_->mesh(name, std::stoul(index));
     if (!mesh) throw ApiError(404, "not_a_mesh", "obstacle " + index + " of map '" + name + "' is not a mesh", "index");
     send_json(res, *mesh);
+  }));
+  s.Get(R"(/api/maps/([^/]+)/occupancy)", guarded([this, map_name](const httplib::Request& req, httplib::Response& res) {
+    const std::string name = map_name(req);
+    auto occ = maps_->occupancy(name);
+    if (!occ) throw ApiError(404, "no_occupancy", "map '" + name + "' has no occupancy cells (it is a vector map)", "name");
+    send_json(res, *occ);
   }));
   s.Get(R"(/api/maps/([^/]+))", guarded([this, map_name](const httplib::Request& req, httplib::Response& res) {
     send_json(res, maps_->details(map_name(req)));

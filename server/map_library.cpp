@@ -5,7 +5,9 @@
 
 #include "io/json_text.hpp"
 #include "render/map_render.hpp"
+#include "world/inline_occupancy.hpp"
 #include "world/mesh_io.hpp"
+#include "world/occupancy_map.hpp"
 #include "util/input_error.hpp"
 
 namespace bowc::server {
@@ -68,10 +70,15 @@ nlohmann::json MapLibrary::summary(const std::string& name) const {
   return s;
 }
 
-nlohmann::json MapLibrary::details(const std::string& name) const {
+nlohmann::json MapLibrary::details(const std::string& name) {
   nlohmann::json d = summary(name);
   const auto f = map_file(name);
   d["map"] = f->extension() == ".json" ? read_json_file(*f) : nlohmann::json{{"format", "ros-yaml"}};
+  if (d["bounds"].is_null()) {
+    // A ROS map's extent is its image's: the world (cached) knows it.
+    const Aabb b = world(name)->bounds();
+    d["bounds"] = {{"min", {b.min.x(), b.min.y()}}, {"max", {b.max.x(), b.max.y()}}};
+  }
   d["problem"] = default_problem(name).value_or(nlohmann::json(nullptr));
   return d;
 }
@@ -118,6 +125,35 @@ std::optional<nlohmann::json> MapLibrary::mesh(const std::string& name, std::siz
   nlohmann::json out = {{"map", name}, {"obstacle", index}, {"path", rel}, {"triangles", tris.size()}, {"positions", xyz}};
   std::lock_guard lock(mutex_);
   meshes_[{name, index}] = out;
+  return out;
+}
+
+std::optional<nlohmann::json> MapLibrary::occupancy(const std::string& name) {
+  const auto f = map_file(name);
+  if (!f) return std::nullopt;
+  {
+    std::lock_guard lock(mutex_);
+    if (auto it = occupancy_.find(name); it != occupancy_.end()) return it->second;
+  }
+  nlohmann::json out;
+  if (f->extension() == ".yaml") {
+    const OccupancyGrid g = load_occupancy_grid(*f, "map");
+    const Aabb e = g.image_extent();
+    out = {{"bounds", {{"min", {e.min.x(), e.min.y()}}, {"max", {e.max.x(), e.max.y()}}}},
+           {"obstacles", nlohmann::json::array()},
+           {"occupancy", occupancy_grid_to_json(g)}};
+  } else {
+    const nlohmann::json m = read_json_file(*f);
+    if (!m.contains("occupancy") || !m["occupancy"].is_string()) return std::nullopt;
+    // Relative to the map file, as the planner resolves it (vector_map.cpp).
+    out = {{"bounds", m["bounds"]},
+           {"obstacles", m.value("obstacles", nlohmann::json::array())},
+           {"occupancy", occupancy_grid_to_json(load_occupancy_grid(f->parent_path() / m["occupancy"].get<std::string>(), "occupancy"))}};
+  }
+  out["map"] = name;
+  out["dimension"] = 2;
+  std::lock_guard lock(mutex_);
+  occupancy_[name] = out;
   return out;
 }
 

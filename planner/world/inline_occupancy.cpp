@@ -75,4 +75,25 @@ OccupancyGrid occupancy_grid_from_json(const nlohmann::json& o, const std::strin
   return g;
 }
 
+nlohmann::json occupancy_grid_to_json(const OccupancyGrid& g) {
+  const int width = g.nx - 2, height = g.ny - 2;
+  nlohmann::json runs = nlohmann::json::array();
+  bool occupied = false;
+  long long n = 0;
+  for (int row = 0; row < height; ++row)
+    for (int col = 0; col < width; ++col) {
+      const bool o = g.occupied(col + 1, height - row);
+      if (o == occupied) { ++n; continue; }
+      runs.push_back(n);
+      occupied = o;
+      n = 1;
+    }
+  runs.push_back(n);
+  return {{"resolution", g.resolution},
+          {"origin", {g.origin.x() + g.resolution, g.origin.y() + g.resolution}},
+          {"width", width},
+          {"height", height},
+          {"runs", std::move(runs)}};
+}
+
 }  // namespace bowc

@@ -21,4 +21,7 @@ namespace bowc {
 // Errors are InputErrors naming the field under `field` ("map.occupancy.runs").
 OccupancyGrid occupancy_grid_from_json(const nlohmann::json& occupancy, const std::string& field);
 
+// The inverse: a grid (a ROS map read from disk) as that object, for clients that edit it.
+nlohmann::json occupancy_grid_to_json(const OccupancyGrid& grid);
+
 }  // namespace bowc

@@ -16,6 +16,7 @@
 #include "metrics/feasibility.hpp"
 #include "support/server_process.hpp"
 #include "support/test_paths.hpp"
+#include "world/world_test_support.hpp"
 
 namespace bowc {
 namespace {
@@ -271,6 +272,61 @@ TEST_F(Api, InlineOccupancyCellsArePlannedAround) {
   for (const auto& st : j["states"])
     if (std::abs(st[0].get<double>()) < 0.2) through_gap = through_gap || (st[1].get<double>() > 2.0 && st[1].get<double>() < 4.0);
   EXPECT_TRUE(through_gap);
+}
+
+// ROS maps in the maps folder are editable in the studio through their cells: the route
+// gives the map as an inline one, and planning in that inline map is planning in the file
+// (same deterministic answer).
+TEST(ApiOccupancy, BuiltInRosMapsAsInlineCells) {
+  namespace fs = std::filesystem;
+  const fs::path dir = test::temp_dir("apiocc");
+  const int w = 60, h = 40;  // 0.2 m cells: 12 x 8 m, a wall with a door
+  std::vector<std::uint8_t> px(w * h, 255);
+  for (int r = 0; r < h; ++r)
+    if (r < 14 || r > 22) px[r * w + 30] = px[r * w + 31] = 0;
+  test::write_pgm(dir / "room.pgm", w, h, px);
+  test::write_ros_yaml(dir / "room.yaml", "room.pgm", 0.2, 0.0, 0.0);
+  test::write_json(dir / "combo.map.json", {{"bounds", {{"min", {0.5, 0.5}}, {"max", {11.5, 7.5}}}},
+                                            {"obstacles", {{{"type", "circle"}, {"center", {3, 6}}, {"radius", 0.5}}}},
+                                            {"occupancy", "room.yaml"}});
+  test::write_json(dir / "plain.map.json", {{"bounds", {{"min", {0, 0}}, {"max", {5, 5}}}}, {"obstacles", nlohmann::json::array()}});
+  ServerProcess server({"--maps", dir.string()});
+  const int port = server.http_port();
+  const auto room = http(port, "GET", "/api/maps/room/occupancy");
+  ASSERT_EQ(room.status, 200) << room.body;
+  const auto r = room.json();
+  EXPECT_EQ(r["bounds"]["min"], nlohmann::json({0.0, 0.0}));
+  EXPECT_NEAR(r["bounds"]["max"][0].get<double>(), 12.0, 1e-12);
+  EXPECT_NEAR(r["bounds"]["max"][1].get<double>(), 8.0, 1e-12);
+  EXPECT_EQ(r["occupancy"]["width"], w);
+  long long cells = 0, occupied = 0;
+  for (std::size_t k = 0; k < r["occupancy"]["runs"].size(); ++k) {
+    cells += r["occupancy"]["runs"][k].get<long long>();
+    if (k % 2) occupied += r["occupancy"]["runs"][k].get<long long>();
+  }
+  EXPECT_EQ(cells, w * h);
+  EXPECT_EQ(occupied, 2 * (h - 9));
+  // The map's details carry its extent too (the studio sizes its view by it).
+  EXPECT_NEAR(http(port, "GET", "/api/maps/room").json()["bounds"]["max"][0].get<double>(), 12.0, 1e-12);
+  const auto combo = http(port, "GET", "/api/maps/combo/occupancy").json();
+  EXPECT_EQ(combo["obstacles"].size(), 1u);
+  EXPECT_EQ(combo["occupancy"]["runs"], r["occupancy"]["runs"]);
+  EXPECT_EQ(http(port, "GET", "/api/maps/plain/occupancy").json()["error"]["code"], "no_occupancy");
+  EXPECT_EQ(http(port, "GET", "/api/maps/nowhere/occupancy").json()["error"]["code"], "unknown_map");
+
+  nlohmann::json problem = {{"model", "unicycle"}, {"robot_radius", 0.3}, {"start", {2, 4, 0}}, {"goal", {10, 4}},
+                            {"goal_radius", 0.4}, {"time_limit_s", 10.0}, {"seed", 3}, {"params", {{"deterministic", true}}}};
+  problem["map"] = "room";
+  const auto by_name = http(port, "POST", "/api/plan", problem.dump());
+  nlohmann::json inline_map = r;
+  inline_map.erase("map");
+  problem["map"] = inline_map;
+  const auto by_cells = http(port, "POST", "/api/plan", problem.dump());
+  ASSERT_EQ(by_name.status, 200) << by_name.body;
+  ASSERT_EQ(by_cells.status, 200) << by_cells.body;
+  ASSERT_TRUE(by_name.json()["solved"].get<bool>());
+  EXPECT_EQ(by_cells.json()["states"], by_name.json()["states"]);
+  expect_feasible(by_cells.json(), problem.dump());
 }
 
 TEST_F(Api, ThirtyTwoConcurrentPlans) {

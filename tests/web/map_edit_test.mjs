@@ -196,6 +196,30 @@ for (const [yaml, image] of [['room.yaml', 'room.pgm'], ['room-png.yaml', 'room.
   });
 }
 
+// A ROS map among the server's own maps is edited through its cells.
+const rosMaps = fs.mkdtempSync(path.join(os.tmpdir(), 'bowc-rosmaps-'));
+for (const f of ['room.pgm', 'room.yaml']) fs.copyFileSync(path.join(dir, f), path.join(rosMaps, f));
+fs.writeFileSync(path.join(rosMaps, 'room.problem.json'), JSON.stringify({
+  map: 'room.yaml', model: 'unicycle', robot_radius: 0.3, start: [4, 6, 0], goal: [16, 6], goal_radius: 0.4, time_limit_s: 10 }));
+const ros = await startServer(serverBin, src, ['--maps', rosMaps]);
+await check('a built-in ROS map: start refused on its cells, painted and erased, planned in', async (page) => {
+  await page.goto(`${ros.base}/?map=room&deterministic=true`);
+  await waitStatus(page, /^ready$/);
+  await click(page, [10, 6]);  // on the wall
+  await waitStatus(page, /^start refused .*: in or too close to occupied cells$/);
+  // Erase a second door low in the wall: the cells come from the server, then are edited.
+  await page.selectOption('#tool', 'erase');
+  await page.fill('#brush', '1');
+  await drag(page, [10, 5], [10, 5.01]);
+  const map = await customOf(page);
+  assert.equal(map.occupancy.width, W, 'the edited map is not the built-in one\'s cells');
+  const cells = decodeRuns(map.occupancy);
+  assert.equal(cells.reduce((a, b) => a + b, 0) < 4 * (H - 30), true, 'nothing erased');
+  const result = await planSolved(page);
+  const crossing = result.states.filter((s) => Math.abs(s[0] - 10) < 0.3);
+  assert.ok(crossing.length && crossing.every((s) => (s[1] > 14 && s[1] < 17) || (s[1] > 4 && s[1] < 6)), 'crossed the wall where it stands');
+});
+
 await check('uploads a JSON map, and refuses a bad YAML with its reason', async (page) => {
   await page.goto(`${base}/?map=bugtrap&model=unicycle`);
   await waitStatus(page, /^ready$/);
@@ -208,4 +232,5 @@ await check('uploads a JSON map, and refuses a bad YAML with its reason', async 
   await page.waitForFunction(() => !new URL(location.href).searchParams.get('custom'));
 });
 
+ros.server.kill('SIGTERM');
 await finish();

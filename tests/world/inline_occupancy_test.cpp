@@ -7,6 +7,7 @@
 #include "support/test_paths.hpp"
 #include "util/input_error.hpp"
 #include "world/map_loader.hpp"
+#include "world/occupancy_map.hpp"
 #include "world/world_test_support.hpp"
 
 namespace bowc {
@@ -59,6 +60,25 @@ TEST(InlineOccupancy, EqualsTheSameCellsAsAFile) {
   // The door at image row 5 (from the top) is free; the wall cell above it is not.
   EXPECT_GT(inline_world.clearance_exact(Vec3(-1.0 + 1.25, 2.0 + (h - 5 - 0.5) * 0.1, 0)), 0.0);
   EXPECT_LT(inline_world.clearance_exact(Vec3(-1.0 + 1.25, 2.0 + (h - 4 - 0.5) * 0.1, 0)), 0.0);
+}
+
+TEST(InlineOccupancy, AGridReadFromDiskCodesBackToTheSameCells) {
+  const fs::path dir = test::temp_dir("inlineback");
+  const int w = 7, h = 4;
+  std::vector<std::uint8_t> px(w * h, 255);
+  px[0] = px[1] = px[w * h - 1] = px[2 * w + 3] = 0;  // leading and trailing occupied runs
+  test::write_pgm(dir / "m.pgm", w, h, px);
+  test::write_ros_yaml(dir / "m.yaml", "m.pgm", 0.25, -3.0, 1.5);
+  const OccupancyGrid g = load_occupancy_grid(dir / "m.yaml", "map");
+  const nlohmann::json j = occupancy_grid_to_json(g);
+  EXPECT_EQ(j["runs"], nlohmann::json({0, 2, 15, 1, 9, 1}));
+  EXPECT_EQ(j["origin"], nlohmann::json({-3.0, 1.5}));
+  EXPECT_EQ(j["width"], w);
+  const OccupancyGrid back = occupancy_grid_from_json(j, "occ");
+  EXPECT_EQ(back.occupied_cells, g.occupied_cells);
+  EXPECT_EQ(back.nx, g.nx);
+  EXPECT_DOUBLE_EQ(back.origin.x(), g.origin.x());
+  EXPECT_DOUBLE_EQ(back.origin.y(), g.origin.y());
 }
 
 TEST(InlineOccupancy, LeadingOccupiedRunAndNoRuns) {

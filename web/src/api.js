@@ -17,6 +17,7 @@ export const api = {
   config: () => request('GET', '/api/config'),
   maps: () => request('GET', '/api/maps'),
   map: (name) => request('GET', `/api/maps/${encodeURIComponent(name)}`),
+  occupancy: (name) => request('GET', `/api/maps/${encodeURIComponent(name)}/occupancy`),
   mesh: (name, index) => request('GET', `/api/maps/${encodeURIComponent(name)}/obstacles/${index}/mesh`),
   models: () => request('GET', '/api/models'),
   planners: () => request('GET', '/api/planners'),

@@ -14,13 +14,19 @@ function snapshot() {
   history.redo = [];
 }
 
-// The map being edited; made from the built-in one on first use. Maps that are only an
-// image on the server (ROS maps) cannot be edited here: upload their YAML and image instead.
+// The map being edited; made from the built-in one on first use. A built-in map with
+// occupancy cells (a ROS map) is edited through its cells, which main.js fetched into
+// mapInfo.occupancyMap (GET /api/maps/{name}/occupancy).
 export function editableMap() {
   if (!state.scenario.customMap) {
+    const cells = state.mapInfo?.occupancyMap;
     const m = state.mapInfo?.map;
-    if (!m || m.dimension !== 2 || !Array.isArray(m.obstacles) || typeof m.occupancy === 'string') return null;
-    state.scenario.customMap = { dimension: 2, bounds: m.bounds, obstacles: structuredClone(m.obstacles) };
+    if (cells) {
+      const { dimension, bounds, obstacles, occupancy } = cells;
+      state.scenario.customMap = structuredClone({ dimension, bounds, obstacles, occupancy });
+    } else if (m && m.dimension === 2 && Array.isArray(m.obstacles) && typeof m.occupancy !== 'string') {
+      state.scenario.customMap = { dimension: 2, bounds: m.bounds, obstacles: structuredClone(m.obstacles) };
+    } else return null;
   }
   return state.scenario.customMap;
 }

@@ -132,6 +132,9 @@ function fill(select, items, value) {
 
 async function loadMap(name) {
   state.mapInfo = await api.map(name);
+  // ROS maps (or vector maps over one) are edited, and start and goal checked, by their cells.
+  const m = state.mapInfo.map;
+  if (m?.format === 'ros-yaml' || typeof m?.occupancy === 'string') state.mapInfo.occupancyMap = await api.occupancy(name);
   const dim = state.mapInfo.dimension;
   const fitting = models.filter((m) => m.position_dim === dim).map((m) => m.name);
   fill($('model'), fitting, state.scenario.model);

@@ -25,7 +25,7 @@ export function attachMapInput(ui) {
     const r = canvas.getBoundingClientRect();
     return (view.bounds.max[0] - view.bounds.min[0]) / r.width;
   };
-  const map = () => state.scenario.customMap ?? state.mapInfo?.map;
+  const map = () => state.scenario.customMap ?? state.mapInfo?.occupancyMap ?? state.mapInfo?.map;
   const robotRadius = () => state.mapInfo?.problem?.robot_radius ?? 0.3;
   const refused = (what, p, radius) => {
     const m = map();
@@ -42,7 +42,7 @@ export function attachMapInput(ui) {
     last = press;
     const tool = ui.tool.value;
     if (tool === 'paint' || tool === 'erase') {
-      if (!beginStroke()) { press = null; return ui.say('this map is an image on the server: upload its YAML and image to edit it'); }
+      if (!beginStroke()) { press = null; return ui.say('this map cannot be edited here (3-D maps are edited in their files)'); }
       strokeTo(press, press, Number(ui.brush.value) || 0.3, tool === 'paint' ? 1 : 0);
       ui.onEdited(false);
     }
@@ -66,7 +66,7 @@ export function attachMapInput(ui) {
     const tool = ui.tool.value;
     if (tool === 'paint' || tool === 'erase') return ui.onEdited(endStroke());
     if (tool === 'polygon') {
-      if (!editableMap()) return ui.say('this map is an image on the server: upload its YAML and image to edit it');
+      if (!editableMap()) return ui.say('this map cannot be edited here (3-D maps are edited in their files)');
       // A click near the first vertex closes the polygon: 8 pixels, whatever the zoom.
       return ui.onEdited(addPolygonPoint(to, 8 * metresPerPixel()));
     }
