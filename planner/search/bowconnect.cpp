@@ -36,6 +36,7 @@ struct Worker {
   BridgeCounters bridges;
   long connection_attempts = 0;
   long gate_rejections = 0;
+  long gate_calls = 0;
   long failed_windows = 0;
   long rejected_solutions = 0;  // goal arrivals whose replay failed a check (should stay 0)
   PhaseTimes times;
@@ -110,6 +111,24 @@ std::optional<State> sample_goal_state(const Problem& p, Rng& rng, double radius
     if (!p.world->motion_free(q, q, radius)) continue;
     std::vector<double> pose(q.data(), q.data() + d);
     pose.push_back(rng.uniform(-std::numbers::pi, std::numbers::pi));
+    if (uses_car_bridge(*p.model)) {
+      // The bicycle reaches rest exactly (its control limiting stops it within a step), so
+      // its backward roots are at rest: the trajectory then ends standing. A backward tree
+      // grows behind its root's heading, so of a few random headings the one with the most
+      // room 1 m behind is kept (measured on narrow-passage-2: a root backing into a corner
+      // grew 360k nodes there in 20 s).
+      double best = -1e300;
+      for (int k = 0; k < 8; ++k) {
+        const double h = k == 0 ? pose.back() : rng.uniform(-std::numbers::pi, std::numbers::pi);
+        const Vec3 behind = q - Vec3(std::cos(h), std::sin(h), 0.0);
+        const double room = std::min(p.world->clearance(behind), p.world->clearance(0.5 * (q + behind)));
+        if (room > best) {
+          best = room;
+          pose.back() = h;
+        }
+      }
+      return p.model->rest_state(pose);
+    }
     State s = p.model->rest_state(pose);
     Control z(p.model->control_dim());
     z[0] = rng.uniform(0.5, 0.9);
@@ -216,6 +235,7 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
           const double score = car ? ((m.position(f) - m.position(b)).norm() <= s.connect_radius
                                           ? car_bridge_score(m, f, b, co) : -1.0)
                                    : kinematic_gate(m, f, b, s.connect_radius);
+          ++w.gate_calls;
           if (score >= 0.0)
             cands.emplace_back(score, j);
           else
@@ -304,6 +324,11 @@ void iterate(Search& s, Worker& w) {
   } else {
     near = w.tree.nearest(from_here);
   }
+  if (near < 0 && w.dir == Direction::Backward && uses_car_bridge(m)) {
+    // Every node retired: a car's backward tree starts over from a new root in the goal
+    // region (the tree may hold several; each branch still ends in the goal region).
+    if (auto g = sample_goal_state(s.problem, w.rng, s.radius)) near = w.tree.add_root(*g, m.position(*g));
+  }
   if (near < 0) near = 0;  // every node retired: keep trying from the root
   w.times.sample_s += seconds_since(t);
 
@@ -355,7 +380,13 @@ void iterate(Search& s, Worker& w) {
   // bridge solver cannot join, unbounded attempts cost twenty times the growth itself
   // (measured on narrow-passage-2: ~1900 failed bridges in 3300 windows), and a worker that
   // stops growing stops finding better pairs too.
-  if (w.times.connect_s > 0.5 * (w.times.window_s + w.times.sample_s)) return;
+  // In deterministic mode the budget counts work, not seconds (a clock would make the plan
+  // depend on the machine's load): simulated bridge steps plus gate calls (each about five
+  // steps' worth) against rollout steps.
+  if (s.params.deterministic
+          ? static_cast<double>(w.bridges.steps + 5 * w.gate_calls) > 0.5 * static_cast<double>(w.stats.rollout.steps)
+          : w.times.connect_s > 0.5 * (w.times.window_s + w.times.sample_s))
+    return;
   t = Clock::now();
   try_connections(s, w, first_new, w.tree.size() - 1);
   w.times.connect_s += seconds_since(t);
@@ -406,6 +437,7 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   for (int i = 0; i < n; ++i) {
     const Direction d = i < n_forward ? Direction::Forward : Direction::Backward;
     auto w = std::make_unique<Worker>(i, d, p, params, s.radius, cell, Rng::for_worker(req.seed, i));
+    if (uses_car_bridge(*p.model) && params.car_cell_cap > 0) w->tree.set_selectable_per_cell(params.car_cell_cap);
     if (d == Direction::Forward) {
       w->tree.add_root(start, p.model->position(start));
     } else {

@@ -54,8 +54,10 @@ int MotionTree::add(int parent, const State& s, const Control& u, const Vec3& po
   nodes_.push_back(n);
   positions_.push_back(position);
   failures_.push_back(0);
-  hash_[key(cx, cy, cz)].push_back(idx);
-  coarse_[key(c[0], c[1], c[2])].push_back(idx);
+  auto& fine = hash_[key(cx, cy, cz)];
+  fine.push_back(idx);
+  if (selectable_per_cell_ <= 0 || idx == 0 || static_cast<int>(fine.size()) <= selectable_per_cell_)
+    coarse_[key(c[0], c[1], c[2])].push_back(idx);
   for (int i = 0; i < 3; ++i) {
     if (idx == 0 || c[i] < coarse_lo_[i]) coarse_lo_[i] = c[i];
     if (idx == 0 || c[i] > coarse_hi_[i]) coarse_hi_[i] = c[i];

@@ -42,6 +42,13 @@ class MotionTree {
   int add_root(const State& s, const Vec3& position);
   int add(int parent, const State& s, const Control& u, const Vec3& position);
 
+  // At most this many nodes per fine cell take part in nearest()/nearest_by() (0: all; the
+  // root always does). Every node stays in the tree and in for_each_near(). A tree that
+  // piles up in a room (a car's, before it finds the door) otherwise makes nearest() scan
+  // ten thousand nodes per coarse cell: measured on office with the bicycle, nearest() took
+  // 20 of the 30 s.
+  void set_selectable_per_cell(int n) { selectable_per_cell_ = n; }
+
   int size() const { return static_cast<int>(nodes_.size()); }
   const TreeNode& node(int i) const { return nodes_[static_cast<std::size_t>(i)]; }
   const Vec3& position(int i) const { return positions_[static_cast<std::size_t>(i)]; }
@@ -84,6 +91,7 @@ class MotionTree {
   std::unordered_map<std::uint64_t, std::vector<int>> coarse_;
   int coarse_lo_[3] = {0, 0, 0}, coarse_hi_[3] = {-1, -1, -1};  // occupied coarse-cell box
   std::vector<std::uint8_t> failures_;
+  int selectable_per_cell_ = 0;
   mutable std::shared_mutex mutex_;
 };
 

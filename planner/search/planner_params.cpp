@@ -23,6 +23,7 @@ const std::vector<ParamSpec>& bow_param_specs() {
       {"deterministic", "boolean", d.deterministic ? 1.0 : 0.0, 0, 1, "interleave the workers on one thread so that a seed fixes the result"},
       {"connect_radius", "number", d.connect_radius, 0.0, 10.0, "how near two trees' states must be to try a bridge (m); 0 = max(1 m, three robot radii)"},
       {"car_heading_weight", "number", d.car_heading_weight, 0.0, 10.0, "bicycle only: windows start from the node minimising distance + weight * turning radius * bearing error to the target; 0 = nearest by distance"},
+      {"car_cell_cap", "integer", static_cast<double>(d.car_cell_cap), 0, 1000, "bicycle only: at most this many nodes per robot-radius cell are window starts (0 = all)"},
       {"car_retire_no_progress", "boolean", d.car_retire_no_progress ? 1.0 : 0.0, 0, 1, "bicycle only: a window that commits motion but gets no nearer its target counts as a failure of its node"},
   };
   return specs;
@@ -47,6 +48,7 @@ BowParams parse_bow_params(const nlohmann::json& params, const std::string& fiel
     else if (n == "deterministic") p.deterministic = x != 0.0;
     else if (n == "connect_radius") p.connect_radius = x;
     else if (n == "car_heading_weight") p.car_heading_weight = x;
+    else if (n == "car_cell_cap") p.car_cell_cap = static_cast<int>(x);
     else if (n == "car_retire_no_progress") p.car_retire_no_progress = x != 0.0;
   }
   if (p.commit_s > p.window_s)

@@ -28,6 +28,7 @@ struct BowParams {
   bool deterministic = false;     // interleave the workers on one thread: same seed, same result
   double connect_radius = 0.0;    // 0: max(1 m, three robot radii)
   double car_heading_weight = 1.0;  // bicycle: nearest node by distance + weight * R_min * bearing error
+  int car_cell_cap = 8;             // bicycle: window starts per robot-radius cell (0: all nodes)
   bool car_retire_no_progress = true;  // bicycle: a window that gets no nearer its target counts against its node
 };
 

@@ -106,6 +106,34 @@ TEST(BowConnect, DeterministicModeReproducesBitForBit) {
   EXPECT_FALSE(same) << "a different seed should give a different plan";
 }
 
+// The bicycle's trees are joined by the stop-and-go bridge (search/car_bridge.hpp): before
+// it, no bicycle bridge had ever succeeded (0 of thousands of attempts on bugtrap). On our
+// bugtrap, where the start is inside the trap and the backward tree fills the outside,
+// bridges must succeed and the answers stay feasible; deterministic mode stays bit-for-bit.
+TEST(BowConnect, BicycleTreesAreJoinedByBridges) {
+  const Problem p = load("bugtrap", "bicycle");
+  const nlohmann::json params = {{"deterministic", true}, {"workers", 2}};
+  int solved = 0, by_bridge = 0;
+  long bridges = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const PlanResult r = run(p, "bowconnect", seed, params, 15.0);
+    for (const auto& w : r.stats["workers"]) bridges += w["bridges_solved"].get<long>();
+    if (!r.solved) continue;
+    ++solved;
+    by_bridge += r.stats.value("solution", "") == "bridge";
+    const auto rep = check_feasibility(p, r.trajectory);
+    EXPECT_TRUE(rep.ok) << (rep.reasons.empty() ? "" : rep.reasons.front());
+  }
+  EXPECT_GE(solved, 2);
+  EXPECT_GE(by_bridge, 1);
+  EXPECT_GT(bridges, 0);
+  const PlanResult a = run(p, "bowconnect", 2, params, 15.0), b = run(p, "bowconnect", 2, params, 15.0);
+  ASSERT_EQ(a.solved, b.solved);
+  ASSERT_EQ(a.trajectory.controls.size(), b.trajectory.controls.size());
+  for (std::size_t k = 0; k < a.trajectory.controls.size(); ++k)
+    ASSERT_EQ((a.trajectory.controls[k] - b.trajectory.controls[k]).cwiseAbs().maxCoeff(), 0.0) << k;
+}
+
 TEST(BowConnect, CancellationStopsPromptly) {
   // An unsolvable problem: the goal sits in a sealed box.
   const Problem p = test::make_problem(

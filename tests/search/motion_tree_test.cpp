@@ -83,6 +83,57 @@ TEST(MotionTree, NearestIsTheTrueNearestAmongNodesNotRetired) {
   }
 }
 
+// nearest_by with a cost >= the distance (the car's heading-aware choice) is the true
+// argmin among nodes not retired, and with the cost = the distance it is nearest().
+TEST(MotionTree, NearestByIsTheTrueArgminOfItsCost) {
+  Rng rng(5);
+  MotionTree t(Direction::Forward, 0.3, 2);
+  fill_random(t, 2000, rng);
+  std::vector<int> failures(static_cast<std::size_t>(t.size()), 0);
+  for (int i = 0; i < 1500; ++i) {
+    const int n = rng.below(t.size());
+    t.record_failure(n);
+    ++failures[static_cast<std::size_t>(n)];
+  }
+  std::vector<double> extra(static_cast<std::size_t>(t.size()));
+  for (auto& e : extra) e = rng.uniform(0.0, 3.0);
+  auto cost = [&](int i, double d) { return d + extra[static_cast<std::size_t>(i)]; };
+  for (int q = 0; q < 300; ++q) {
+    const Vec3 p(rng.uniform(-8, 8), rng.uniform(-8, 8), 0);
+    const int near = t.nearest(p);
+    EXPECT_EQ(t.nearest_by(p, [](int, double d) { return d; }), near);
+    // brute force over the nodes nearest() may return
+    double best = INFINITY;
+    for (int i = 0; i < t.size(); ++i)
+      if (failures[static_cast<std::size_t>(i)] < MotionTree::kMaxFailures)
+        best = std::min(best, cost(i, (t.position(i) - p).norm()));
+    const int got = t.nearest_by(p, cost);
+    ASSERT_GE(got, 0);
+    EXPECT_LT(failures[static_cast<std::size_t>(got)], MotionTree::kMaxFailures);
+    EXPECT_NEAR(cost(got, (t.position(got) - p).norm()), best, 1e-12);
+  }
+}
+
+// With a per-cell cap, only the first nodes of each fine cell are window starts, but every
+// node stays in the tree and in neighbourhood scans.
+TEST(MotionTree, SelectableCapLimitsNearestButNotTheTree) {
+  MotionTree t(Direction::Forward, 1.0, 2);
+  t.set_selectable_per_cell(2);
+  State s = State::Zero(5);
+  t.add_root(s, Vec3(0.5, 0.5, 0));
+  for (int i = 1; i < 10; ++i) t.add(i - 1, s, Control::Constant(2, i), Vec3(0.5 + 0.01 * i, 0.5, 0));
+  EXPECT_EQ(t.size(), 10);
+  int seen = 0;
+  t.for_each_near(Vec3(0.5, 0.5, 0), 0, [&](int) { ++seen; });
+  EXPECT_EQ(seen, 10);
+  // the nodes nearest (0.6, 0.5) are 9, 8, ...; only 0 and 1 are selectable
+  EXPECT_EQ(t.nearest(Vec3(0.6, 0.5, 0)), 1);
+  MotionTree u(Direction::Forward, 1.0, 2);
+  u.add_root(s, Vec3(0.5, 0.5, 0));
+  for (int i = 1; i < 10; ++i) u.add(i - 1, s, Control::Constant(2, i), Vec3(0.5 + 0.01 * i, 0.5, 0));
+  EXPECT_EQ(u.nearest(Vec3(0.6, 0.5, 0)), 9);  // uncapped: the true nearest
+}
+
 TEST(MotionTree, ControlsAlongAPathComeInTimeOrder) {
   MotionTree fwd(Direction::Forward, 0.3, 2), bwd(Direction::Backward, 0.3, 2);
   State s = State::Zero(5);

@@ -1,0 +1,237 @@
+#include "search/car_bridge.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+namespace bowc {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+double mod2pi(double a) {
+  a = std::fmod(a, kTwoPi);
+  return a < 0 ? a + kTwoPi : a;
+}
+double wrap(double a) { return std::remainder(a, kTwoPi); }
+
+// Pose after a segment of signed curvature k (0: straight) and length len.
+Vec3 advance(const Vec3& q, double k, double len) {
+  if (std::abs(k) < 1e-12) return Vec3(q[0] + len * std::cos(q[2]), q[1] + len * std::sin(q[2]), q[2]);
+  const double th = q[2] + k * len;
+  return Vec3(q[0] + (std::sin(th) - std::sin(q[2])) / k, q[1] + (std::cos(q[2]) - std::cos(th)) / k, th);
+}
+
+double curvature(char type, double radius) { return type == 'L' ? 1.0 / radius : type == 'R' ? -1.0 / radius : 0.0; }
+
+// The pose reached by braking (or, backwards, by the approach from rest) along a constant
+// steering angle: an arc of length v^2 / (2 a_max). sign -1 walks the arc backwards.
+Vec3 rest_pose_estimate(const Vec3& pose, double v, double delta, double wheelbase, double a_max, double sign) {
+  const double len = v * v / (2.0 * a_max);
+  Vec3 q = pose;
+  if (sign < 0) q[2] += std::numbers::pi;  // walk backwards: reverse heading and curvature
+  Vec3 e = advance(q, std::tan(delta) / wheelbase * (sign < 0 ? -1.0 : 1.0), len);
+  if (sign < 0) e[2] -= std::numbers::pi;
+  return e;
+}
+
+struct CarParams {
+  double wheelbase, a_max, delta_max, rate_max, v_max;
+  explicit CarParams(const MotionModel& m)
+      : wheelbase(m.limit("wheelbase")),
+        a_max(m.limit("a_max")),
+        delta_max(m.limit("delta_max")),
+        rate_max(m.limit("delta_rate_max")),
+        v_max(m.limit("v_max")) {}
+};
+
+// Steering at rest from delta0 to delta1, in whole steps within the rate limit.
+void steer_at_rest(const CarParams& c, double delta0, double delta1, std::vector<Control>& out) {
+  const double d = delta1 - delta0;
+  if (std::abs(d) < 1e-15) return;
+  const int n = static_cast<int>(std::ceil(std::abs(d) / (0.999 * c.rate_max * kDt)));
+  const double rate = d / (n * kDt);
+  for (int k = 0; k < n; ++k) out.push_back(Eigen::Vector2d(0.0, rate));
+}
+
+// Drives `len` metres from rest to rest with the wheels held: k steps at +a, c steps coasting,
+// k steps at -a, with a chosen so that the distance is exact (a_max dt^2 k (k + c) = len
+// for RK4, which integrates v' = a exactly). The fewest steps within a_max and v_max.
+void drive_rest_to_rest(const CarParams& c, double len, std::vector<Control>& out) {
+  if (len < 1e-12) return;
+  const double a_lim = 0.999 * c.a_max, v_lim = 0.999 * c.v_max;
+  int best_k = -1, best_c = 0, best_n = 1 << 30;
+  for (int k = 1; k <= 40; ++k) {
+    const double need_a = len / (kDt * kDt * k * a_lim) - k;
+    const double need_v = len / (kDt * v_lim) - k;
+    const int cst = std::max({0, static_cast<int>(std::ceil(need_a - 1e-12)), static_cast<int>(std::ceil(need_v - 1e-12))});
+    if (2 * k + cst < best_n) {
+      best_n = 2 * k + cst;
+      best_k = k;
+      best_c = cst;
+    }
+  }
+  const double a = len / (kDt * kDt * best_k * (best_k + best_c));
+  for (int i = 0; i < best_k; ++i) out.push_back(Eigen::Vector2d(a, 0.0));
+  for (int i = 0; i < best_c; ++i) out.push_back(Eigen::Vector2d(0.0, 0.0));
+  for (int i = 0; i < best_k; ++i) out.push_back(Eigen::Vector2d(-a, 0.0));
+}
+
+// Rest-to-rest controls along a Dubins path, starting with the wheels at delta0 and ending
+// with them at delta_end.
+void dubins_controls(const CarParams& c, const DubinsPath& path, double radius, double delta0, double delta_end,
+                     std::vector<Control>& out) {
+  const double delta_arc = std::atan(c.wheelbase / radius);
+  double delta = delta0;
+  for (int i = 0; i < 3; ++i) {
+    if (path.lengths[static_cast<std::size_t>(i)] < 1e-12) continue;
+    const char t = path.types[static_cast<std::size_t>(i)];
+    const double want = t == 'L' ? delta_arc : t == 'R' ? -delta_arc : 0.0;
+    steer_at_rest(c, delta, want, out);
+    delta = want;
+    drive_rest_to_rest(c, path.lengths[static_cast<std::size_t>(i)], out);
+  }
+  steer_at_rest(c, delta, delta_end, out);
+}
+
+Vec3 pose_of(const State& s) { return Vec3(s[0], s[1], s[2]); }
+
+}  // namespace
+
+Vec3 dubins_end(const Vec3& from_pose, const DubinsPath& path, double radius) {
+  Vec3 q = from_pose;
+  for (int i = 0; i < 3; ++i)
+    q = advance(q, curvature(path.types[static_cast<std::size_t>(i)], radius), path.lengths[static_cast<std::size_t>(i)]);
+  return q;
+}
+
+std::optional<DubinsPath> dubins_shortest(const Vec3& q0, const Vec3& q1, double radius) {
+  const double dx = q1[0] - q0[0], dy = q1[1] - q0[1];
+  const double d = std::hypot(dx, dy) / radius;
+  const double phi = d > 1e-12 ? std::atan2(dy, dx) : 0.0;
+  const double alpha = mod2pi(q0[2] - phi), beta = mod2pi(q1[2] - phi);
+  const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
+  std::optional<DubinsPath> best;
+  auto consider = [&](const char* types, double t, double p, double q) {
+    DubinsPath w;
+    w.types = {types[0], types[1], types[2]};
+    w.lengths = {t * radius, p * radius, q * radius};
+    w.total = w.lengths[0] + w.lengths[1] + w.lengths[2];
+    if (best && w.total >= best->total) return;
+    // The word formulas are checked against the geometry: only a path that ends where it
+    // should is kept.
+    const Vec3 e = dubins_end(q0, w, radius);
+    if (std::hypot(e[0] - q1[0], e[1] - q1[1]) > 1e-6 * std::max(1.0, radius) || std::abs(wrap(e[2] - q1[2])) > 1e-6) return;
+    best = w;
+  };
+  double tmp = 2.0 + d * d - 2.0 * (ca * cb + sa * sb - d * (sa - sb));
+  if (tmp >= 0) {  // LSL
+    const double th = std::atan2(cb - ca, d + sa - sb);
+    consider("LSL", mod2pi(-alpha + th), std::sqrt(tmp), mod2pi(beta - th));
+  }
+  tmp = 2.0 + d * d - 2.0 * (ca * cb + sa * sb - d * (sb - sa));
+  if (tmp >= 0) {  // RSR
+    const double th = std::atan2(ca - cb, d - sa + sb);
+    consider("RSR", mod2pi(alpha - th), std::sqrt(tmp), mod2pi(-beta + th));
+  }
+  tmp = d * d - 2.0 + 2.0 * (ca * cb + sa * sb - d * (sa + sb));
+  if (tmp >= 0) {  // RSL
+    const double p = std::sqrt(tmp);
+    const double th = std::atan2(ca + cb, d - sa - sb) - std::atan2(2.0, p);
+    consider("RSL", mod2pi(alpha - th), p, mod2pi(beta - th));
+  }
+  tmp = -2.0 + d * d + 2.0 * (ca * cb + sa * sb + d * (sa + sb));
+  if (tmp >= 0) {  // LSR
+    const double p = std::sqrt(tmp);
+    const double th = std::atan2(-ca - cb, d + sa + sb) - std::atan2(-2.0, p);
+    consider("LSR", mod2pi(-alpha + th), p, mod2pi(-beta + th));
+  }
+  tmp = 0.125 * (6.0 - d * d + 2.0 * (ca * cb + sa * sb + d * (sa - sb)));
+  if (std::abs(tmp) <= 1.0) {  // RLR
+    const double p = kTwoPi - std::acos(tmp);
+    const double th = std::atan2(ca - cb, d - sa + sb);
+    const double t = mod2pi(alpha - th + 0.5 * p);
+    consider("RLR", t, p, mod2pi(alpha - beta - t + p));
+  }
+  tmp = 0.125 * (6.0 - d * d + 2.0 * (ca * cb + sa * sb - d * (sa - sb)));
+  if (std::abs(tmp) <= 1.0) {  // LRL
+    const double p = kTwoPi - std::acos(tmp);
+    const double th = std::atan2(-ca + cb, d + sa - sb);
+    const double t = mod2pi(-alpha + th + 0.5 * p);
+    consider("LRL", t, p, mod2pi(beta - alpha - t + p));
+  }
+  return best;
+}
+
+bool uses_car_bridge(const MotionModel& model) { return model.name() == "bicycle"; }
+
+double car_bridge_score(const MotionModel& model, const State& from, const State& to, const CarBridgeOptions& opt) {
+  const CarParams c(model);
+  const double radius = c.wheelbase / std::tan(opt.steer_fraction * c.delta_max);
+  const Vec3 p = rest_pose_estimate(pose_of(from), from[3], from[4], c.wheelbase, c.a_max, 1.0);
+  const Vec3 q = rest_pose_estimate(pose_of(to), to[3], to[4], c.wheelbase, c.a_max, -1.0);
+  const auto path = dubins_shortest(p, q, radius);
+  if (!path || path->total > opt.max_path) return -1.0;
+  return path->total;
+}
+
+std::optional<Bridge> solve_car_bridge(const MotionModel& model, const State& from, const State& to,
+                                       const CarBridgeOptions& opt, BridgeCounters& counters) {
+  ++counters.attempts;
+  const CarParams c(model);
+  const double radius = c.wheelbase / std::tan(opt.steer_fraction * c.delta_max);
+  // 1. Brake to rest, wheels held.
+  std::vector<Control> head;
+  State p = from;
+  for (int k = 0; k < 200 && p[3] > 1e-12; ++k) {
+    head.push_back(Eigen::Vector2d(-c.a_max, 0.0));
+    p = model.step(p, head.back());
+  }
+  // 3b. The target's approach from rest (wheels held), found backwards in time.
+  std::vector<Control> tail;  // forward-time order, filled reversed
+  State q = to;
+  for (int k = 0; k < 200 && q[3] > 1e-12; ++k) {
+    auto r = model.reverse_step(q, Eigen::Vector2d(c.a_max, 0.0));
+    if (!r) return std::nullopt;
+    q = r->state;
+    tail.push_back(r->control);
+  }
+  if (p[3] > 1e-9 || q[3] > 1e-9) return std::nullopt;
+  std::reverse(tail.begin(), tail.end());
+  // 2. The Dubins path from rest to rest, re-aimed until the integration lands on q.
+  Vec3 aim = pose_of(q);
+  const Vec3 goal = pose_of(q);
+  std::vector<Control> mid;
+  State e;
+  for (int it = 0; it < 8; ++it) {
+    const auto path = dubins_shortest(pose_of(p), aim, radius);
+    if (!path || path->total > opt.max_path) return std::nullopt;
+    mid.clear();
+    dubins_controls(c, *path, radius, p[4], q[4], mid);
+    e = p;
+    for (const auto& u : mid) e = model.step(e, u);
+    counters.steps += static_cast<long>(mid.size());
+    const Vec3 err(goal[0] - e[0], goal[1] - e[1], wrap(goal[2] - e[2]));
+    if (err.cwiseAbs().maxCoeff() <= 0.1 * opt.tolerance) break;
+    aim += err;
+  }
+  Bridge b;
+  b.controls = std::move(head);
+  b.controls.insert(b.controls.end(), mid.begin(), mid.end());
+  b.controls.insert(b.controls.end(), tail.begin(), tail.end());
+  b.states.reserve(b.controls.size() + 1);
+  b.states.push_back(from);
+  for (const auto& u : b.controls) {
+    if (!model.control_within_bounds(u, 0.0)) return std::nullopt;
+    b.states.push_back(model.step(b.states.back(), u));
+    if (!model.state_limit_violation(b.states.back(), 1e-9).empty()) return std::nullopt;
+  }
+  counters.steps += static_cast<long>(b.controls.size());
+  b.error = state_distance(model, b.states.back(), to);
+  if (!(b.error <= opt.tolerance)) return std::nullopt;
+  ++counters.solved;
+  return b;
+}
+
+}  // namespace bowc

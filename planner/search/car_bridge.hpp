@@ -1,0 +1,60 @@
+#pragma once
+// The bicycle's bridge: a stop-and-go steering function that solves the two-point boundary
+// value problem exactly where the generic shooting solver (bridge_solver.hpp) cannot.
+//
+// Why: the bicycle's state carries v and the steering angle delta, and delta changes only
+// at 0.7 rad/s. Between two trees' states at speed, a 1-2 s bridge must match pose,
+// speed and steering at once, which is a thin set: on bugtrap (measured, see
+// docs/MEASUREMENTS.md) none of 600 nearby forward/backward pairs had a bridge of 0.4-4 s
+// even for an 8-block shooting solver, and none of the 292 pairs the planner tried.
+// At rest, though, the car can turn its wheels without moving, so rest-to-rest motion can
+// follow any forward Dubins path (arcs of a fixed radius and straights), stopping at each
+// junction to re-steer. The bridge is therefore
+//   1. brake to rest (a = -a_max, wheels held), from `from`;
+//   2. a Dubins path, executed segment by segment: steer at rest, then drive the segment's
+//      length from rest to rest on an exact discrete speed profile;
+//   3. steer at rest to the target's steering angle, then the target's own approach: the
+//      motion that accelerates from rest (wheels held) to `to`, found by reverse_step.
+// The arcs are RK4-integrated, not exact circles; the tiny end error of step 2 is removed
+// by re-aiming the Dubins path at the target shifted by the error (a fixed-point iteration
+// on the model's own integration). The result is checked, not assumed.
+#include <array>
+#include <optional>
+
+#include "model/motion_model.hpp"
+#include "search/bridge_solver.hpp"
+
+namespace bowc {
+
+// A forward-only Dubins path between poses (x, y, heading) for turning radius R:
+// three segments of type 'L' (left arc), 'S' (straight) or 'R' (right arc), lengths in m.
+struct DubinsPath {
+  std::array<char, 3> types{};
+  std::array<double, 3> lengths{};
+  double total = 0.0;
+};
+std::optional<DubinsPath> dubins_shortest(const Vec3& from_pose, const Vec3& to_pose, double radius);
+// The exact end pose of a Dubins path (geometry, no integration).
+Vec3 dubins_end(const Vec3& from_pose, const DubinsPath& path, double radius);
+
+struct CarBridgeOptions {
+  double max_path = 6.0;        // longest Dubins path (m) worth trying
+  double steer_fraction = 0.95; // arcs use this fraction of delta_max (keeps off the clamp)
+  double tolerance = 1e-7;      // max-norm end error, angles modulo 2 pi
+};
+
+// True for models this bridge serves (the kinematic bicycle).
+bool uses_car_bridge(const MotionModel& model);
+
+// The stop-and-go bridge from `from` to `to` (both within limits); nullopt when it does not
+// reach `to` within tolerance or is longer than options.max_path.
+std::optional<Bridge> solve_car_bridge(const MotionModel& model, const State& from, const State& to,
+                                       const CarBridgeOptions& options, BridgeCounters& counters);
+
+// A cheap score for a (forward, backward) pair: the Dubins length between the poses where
+// `from` comes to rest and where `to`'s approach starts from rest (both estimated as arcs).
+// Negative when over max_path.
+double car_bridge_score(const MotionModel& model, const State& from, const State& to,
+                        const CarBridgeOptions& options);
+
+}  // namespace bowc
