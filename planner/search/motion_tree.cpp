@@ -67,43 +67,20 @@ int MotionTree::add(int parent, const State& s, const Control& u, const Vec3& po
 
 int MotionTree::nearest(const Vec3& p) const {
   if (nodes_.empty()) return -1;
-  int c[3];
-  coarse_of(p, c);
-  // Rings (Chebyshev shells of coarse cells) around p's cell. A cell in ring r is at least
-  // (r - 1) cells from p, so once that exceeds the best distance nothing nearer remains;
-  // the occupied box bounds how far rings need to go at all.
-  int rmax = 0;
-  for (int i = 0; i < dimension_; ++i)
-    rmax = std::max({rmax, std::abs(coarse_lo_[i] - c[i]), std::abs(coarse_hi_[i] - c[i])});
+  // Squared distances here: nearest_by's cost needs the distance itself, this needs no sqrt
+  // per node (13% of the query, BM_Nearest).
   int best = -1;
   double bd = std::numeric_limits<double>::infinity();
-  auto scan = [&](int x, int y, int z) {
-    auto it = coarse_.find(key(x, y, z));
-    if (it == coarse_.end()) return;
-    for (int i : it->second) {
-      if (failures_[static_cast<std::size_t>(i)] >= kMaxFailures) continue;
-      const double d = (positions_[static_cast<std::size_t>(i)] - p).squaredNorm();
-      if (d < bd) {
-        bd = d;
-        best = i;
-      }
-    }
-  };
-  const bool is3 = dimension_ == 3;
-  for (int r = 0; r <= rmax; ++r) {
-    if (best >= 0 && (r - 1) * coarse_cell_ > std::sqrt(bd)) break;
-    const int zr = is3 ? r : 0;
-    for (int dz = -zr; dz <= zr; ++dz)
-      for (int dy = -r; dy <= r; ++dy) {
-        const bool shell = std::abs(dz) == r || std::abs(dy) == r;
-        if (shell) {
-          for (int dx = -r; dx <= r; ++dx) scan(c[0] + dx, c[1] + dy, c[2] + dz);
-        } else {
-          scan(c[0] - r, c[1] + dy, c[2] + dz);
-          if (r > 0) scan(c[0] + r, c[1] + dy, c[2] + dz);
+  scan_rings(
+      p,
+      [&](int i) {
+        const double d = (positions_[static_cast<std::size_t>(i)] - p).squaredNorm();
+        if (d < bd) {
+          bd = d;
+          best = i;
         }
-      }
-  }
+      },
+      [&](double bound) { return best >= 0 && bound > std::sqrt(bd); });
   return best;
 }
 

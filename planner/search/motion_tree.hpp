@@ -80,6 +80,11 @@ class MotionTree {
   std::uint64_t key(int cx, int cy, int cz) const;
   void cell_of(const Vec3& p, int& cx, int& cy, int& cz) const;
   void coarse_of(const Vec3& p, int c[3]) const;
+  // The selectable nodes in rings (Chebyshev shells of coarse cells) around p's cell, nearest
+  // rings first: visit(i) for each, until stop(bound) is true, where bound is how far (m)
+  // every node of the coming ring is at least. Shared by nearest() and nearest_by().
+  template <class Visit, class Stop>
+  void scan_rings(const Vec3& p, Visit&& visit, Stop&& stop) const;
 
   Direction direction_;
   double inv_cell_;
@@ -120,33 +125,24 @@ void MotionTree::for_each_near(const Vec3& p, int cells, F&& f) const {
   }
 }
 
-template <class Cost>
-int MotionTree::nearest_by(const Vec3& p, Cost&& cost) const {
-  if (nodes_.empty()) return -1;
+template <class Visit, class Stop>
+void MotionTree::scan_rings(const Vec3& p, Visit&& visit, Stop&& stop) const {
   int c[3];
   coarse_of(p, c);
+  // A cell in ring r is at least (r - 1) cells from p; the occupied box bounds how far rings
+  // need to go at all.
   int rmax = 0;
   for (int i = 0; i < dimension_; ++i)
     rmax = std::max({rmax, std::abs(coarse_lo_[i] - c[i]), std::abs(coarse_hi_[i] - c[i])});
-  int best = -1;
-  double bc = std::numeric_limits<double>::infinity();
   auto scan = [&](int x, int y, int z) {
     auto it = coarse_.find(key(x, y, z));
     if (it == coarse_.end()) return;
-    for (int i : it->second) {
-      if (failures_[static_cast<std::size_t>(i)] >= kMaxFailures) continue;
-      const double d = (positions_[static_cast<std::size_t>(i)] - p).norm();
-      if (d >= bc) continue;  // cost >= d: cannot win
-      const double k = cost(i, d);
-      if (k < bc) {
-        bc = k;
-        best = i;
-      }
-    }
+    for (int i : it->second)
+      if (failures_[static_cast<std::size_t>(i)] < kMaxFailures) visit(i);
   };
   const bool is3 = dimension_ == 3;
   for (int r = 0; r <= rmax; ++r) {
-    if (best >= 0 && (r - 1) * coarse_cell_ > bc) break;  // every cost there exceeds bc
+    if (stop((r - 1) * coarse_cell_)) break;
     const int zr = is3 ? r : 0;
     for (int dz = -zr; dz <= zr; ++dz)
       for (int dy = -r; dy <= r; ++dy) {
@@ -159,6 +155,25 @@ int MotionTree::nearest_by(const Vec3& p, Cost&& cost) const {
         }
       }
   }
+}
+
+template <class Cost>
+int MotionTree::nearest_by(const Vec3& p, Cost&& cost) const {
+  if (nodes_.empty()) return -1;
+  int best = -1;
+  double bc = std::numeric_limits<double>::infinity();
+  scan_rings(
+      p,
+      [&](int i) {
+        const double d = (positions_[static_cast<std::size_t>(i)] - p).norm();
+        if (d >= bc) return;  // cost >= d: cannot win
+        const double k = cost(i, d);
+        if (k < bc) {
+          bc = k;
+          best = i;
+        }
+      },
+      [&](double bound) { return best >= 0 && bound > bc; });  // every cost there exceeds bc
   return best;
 }
 

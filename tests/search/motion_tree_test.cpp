@@ -58,16 +58,23 @@ TEST(MotionTree, NeighbourhoodScanIsTheCellBoxNearestRingsFirst) {
   }
 }
 
+// Records `n` window failures on nodes drawn at random; returns each node's count, so a
+// test knows which nodes are retired (kMaxFailures or more).
+std::vector<int> fail_at_random(MotionTree& t, int n, Rng& rng) {
+  std::vector<int> failures(static_cast<std::size_t>(t.size()), 0);
+  for (int i = 0; i < n; ++i) {
+    const int k = rng.below(t.size());
+    t.record_failure(k);
+    ++failures[static_cast<std::size_t>(k)];
+  }
+  return failures;
+}
+
 TEST(MotionTree, NearestIsTheTrueNearestAmongNodesNotRetired) {
   Rng rng(4);
   MotionTree t(Direction::Forward, 0.3, 2);
   fill_random(t, 2000, rng);
-  std::vector<int> failures(static_cast<std::size_t>(t.size()), 0);
-  for (int i = 0; i < 1500; ++i) {
-    const int n = rng.below(t.size());
-    t.record_failure(n);
-    ++failures[static_cast<std::size_t>(n)];
-  }
+  const std::vector<int> failures = fail_at_random(t, 1500, rng);
   int retired = 0;
   for (int f : failures) retired += f >= MotionTree::kMaxFailures;
   ASSERT_GT(retired, 10);  // the case under test occurs
@@ -89,12 +96,7 @@ TEST(MotionTree, NearestByIsTheTrueArgminOfItsCost) {
   Rng rng(5);
   MotionTree t(Direction::Forward, 0.3, 2);
   fill_random(t, 2000, rng);
-  std::vector<int> failures(static_cast<std::size_t>(t.size()), 0);
-  for (int i = 0; i < 1500; ++i) {
-    const int n = rng.below(t.size());
-    t.record_failure(n);
-    ++failures[static_cast<std::size_t>(n)];
-  }
+  const std::vector<int> failures = fail_at_random(t, 1500, rng);
   std::vector<double> extra(static_cast<std::size_t>(t.size()));
   for (auto& e : extra) e = rng.uniform(0.0, 3.0);
   auto cost = [&](int i, double d) { return d + extra[static_cast<std::size_t>(i)]; };
