@@ -7,7 +7,8 @@ import { obstacleAt } from './world_query.js';
 import { blankLayer, decodeRuns, encodeRuns, paintSegment } from './occupancy.js';
 
 const history = { undo: [], redo: [] };
-const r3 = (v) => Math.round(v * 1000) / 1000;
+// Edited geometry and placed poses are kept to the millimetre: short links, round numbers.
+export const r3 = (v) => Math.round(v * 1000) / 1000;
 
 function snapshot() {
   history.undo.push(JSON.stringify(state.scenario.customMap));

@@ -3,7 +3,7 @@
 import { state } from './state.js';
 import { toWorld } from './render.js';
 import { applyGesture, addPolygonPoint, finishPolygon, cancelPolygon, polygonInProgress,
-         beginStroke, strokeTo, endStroke, strokeCells, editableMap } from './editor.js';
+         beginStroke, strokeTo, endStroke, strokeCells, editableMap, r3 } from './editor.js';
 import { blockedReason } from './world_query.js';
 
 // Extra drawing the map needs while the pointer works: the gesture's outline, the polygon
@@ -35,7 +35,6 @@ export function attachMapInput(ui) {
   };
 
   let press = null, last = null;
-  const mm = (v) => Math.round(v * 1000) / 1000;  // placed poses: millimetres, short links
   canvas.addEventListener('mousedown', (ev) => {
     if (!view.bounds) return;
     press = worldAt(ev);
@@ -72,8 +71,8 @@ export function attachMapInput(ui) {
     }
     if (tool !== 'place') return ui.onEdited(applyGesture(tool, from, to));
     const dx = to[0] - from[0], dy = to[1] - from[1], dragged = Math.hypot(dx, dy) > 0.2;
-    from[0] = mm(from[0]);
-    from[1] = mm(from[1]);
+    from[0] = r3(from[0]);
+    from[1] = r3(from[1]);
     if (ev.shiftKey) {
       const radius = dragged ? Math.round(Math.hypot(dx, dy) * 1000) / 1000 : null;
       if (refused('goal', from, robotRadius())) return ui.onEdited(false);
@@ -86,7 +85,7 @@ export function attachMapInput(ui) {
       const old = state.scenario.start ?? [from[0], from[1], 0];
       const start = [from[0], from[1], ...old.slice(2)];
       if (start.length < 3) start.push(0);
-      if (dragged) start[start.length === 4 ? 3 : 2] = mm(Math.atan2(dy, dx));
+      if (dragged) start[start.length === 4 ? 3 : 2] = r3(Math.atan2(dy, dx));
       state.scenario.start = start;
     }
     ui.say(`${ev.shiftKey ? 'goal' : 'start'} placed`);
