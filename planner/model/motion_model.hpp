@@ -87,6 +87,11 @@ class MotionModel {
     return control_from_unit(z);
   }
 
+  // The slowest time constant (s) by which the velocities follow their commands through a
+  // first-order lag; 0 for models whose controls are rates (the bicycle). Bridge solving
+  // sizes its horizons by it (bridge_solver.cpp).
+  virtual double velocity_lag_s() const { return 0.0; }
+
   // The admissible control that best holds s's velocities steady (a seed for bridge solving).
   virtual Control hold_control(const State& s) const = 0;
 

@@ -31,6 +31,7 @@ class Quadrotor final : public MotionModel {
   State step(const State& s, const Control& u) const override;
   std::optional<ReverseStep> reverse_step(const State& s1, const Control& command) const override;
   Control hold_control(const State& s) const override;
+  double velocity_lag_s() const override { return kTauXY; }
   Control control_lower() const override;
   Control control_upper() const override;
   bool control_within_bounds(const Control& u, double tol) const override;

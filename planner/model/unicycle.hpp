@@ -30,6 +30,7 @@ class Unicycle final : public MotionModel {
   State step(const State& s, const Control& u) const override;
   std::optional<ReverseStep> reverse_step(const State& s1, const Control& command) const override;
   Control hold_control(const State& s) const override;
+  double velocity_lag_s() const override { return kTau; }
   Control control_lower() const override;
   Control control_upper() const override;
   std::pair<State, State> velocity_box() const override;

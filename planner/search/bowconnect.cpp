@@ -37,12 +37,13 @@ struct Worker {
   long connection_attempts = 0;
   long gate_rejections = 0;
   long gate_calls = 0;
+  long sight_rejections = 0;  // gated pairs with an obstacle between them: no bridge tried
   long failed_windows = 0;
   long rejected_solutions = 0;  // goal arrivals whose replay failed a check (should stay 0)
   PhaseTimes times;
 
-  Worker(int i, Direction d, const Problem& p, const BowParams& bp, double radius, double cell, Rng r)
-      : id(i), dir(d), tree(d, cell, p.world->dimension()), window(p, bp, d, radius), rng(r) {}
+  Worker(int i, Direction d, const Problem& p, const BowParams& bp, double radius, double cell, double coarse, Rng r)
+      : id(i), dir(d), tree(d, cell, p.world->dimension(), coarse), window(p, bp, d, radius), rng(r) {}
 };
 
 // Everything the workers share.
@@ -54,7 +55,7 @@ struct Search {
   const PlanRequest& request;
   double radius;          // robot radius plus the growth safety margin
   double connect_radius = 0.0;
-  double cell = 0.15;     // the spatial hash's cell: one robot radius
+  double cell = 0.15;     // the spatial hash's cell (see solve())
   std::vector<std::unique_ptr<Worker>> workers;
   std::atomic<bool> stop{false};
   std::mutex solution_mutex;
@@ -244,10 +245,25 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
         });
       }
       std::sort(cands.begin(), cands.end());
-      for (std::size_t c = 0; c < cands.size() && c < (car ? 3u : 2u) && attempts_left > 0; ++c) {
+      int tried = 0;
+      for (std::size_t c = 0; c < cands.size() && tried < (car ? 3 : 2) && attempts_left > 0; ++c) {
+        const int j = cands[c].second;
+        // The hash neighbourhood reaches across walls and floors: on quad-4, 19 of 20 bridges
+        // the solver found between the two floors ran through the slab. A bridge is short
+        // (about the pair's distance), so a pair whose straight segment is blocked is skipped
+        // before the costly solve; the bridge itself is still swept below.
+        Vec3 there;
+        {
+          std::shared_lock lock(o.tree.mutex());
+          there = o.tree.position(j);
+        }
+        if (!s.problem.world->motion_free(pos, there, s.radius)) {
+          ++w.sight_rejections;
+          continue;
+        }
+        ++tried;
         --attempts_left;
         ++w.connection_attempts;
-        const int j = cands[c].second;
         State theirs;
         std::vector<Control> other_controls;
         {
@@ -404,6 +420,7 @@ nlohmann::json worker_stats(const Worker& w) {
           {"collision_checks", w.stats.rollout.collision_checks},
           {"connection_attempts", w.connection_attempts},
           {"gate_rejections", w.gate_rejections},
+          {"sight_rejections", w.sight_rejections},
           {"bridges_solved", w.bridges.solved},
           {"rejected_solutions", w.rejected_solutions},
           {"time_s", {{"sample", w.times.sample_s}, {"window", w.times.window_s}, {"connect", w.times.connect_s}}}};
@@ -428,15 +445,22 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
 
   Search s(p, params, req);
   const double cell = std::max(p.robot_radius, 0.15);
-  s.cell = cell;
   s.connect_radius = params.connect_radius > 0 ? params.connect_radius : std::max(1.0, 3.0 * cell);
+  // The paper hashes one cell per robot radius. A connection query then visits
+  // (2 ceil(r_connect / cell) + 1)^d cells, 1331 of them for a 0.2 m quadrotor, mostly empty:
+  // the lookups alone cost as much as growing the tree (measured on quad-4: connecting took
+  // 0.41 s of 1.48 s with no pair worth a bridge). Half the connection radius per cell visits
+  // 125 (3-D) or 25 (2-D). The bicycle keeps robot-radius cells: its window starts are capped
+  // per cell (car_cell_cap), tuned at that size. nearest()'s coarse cells stay as they were.
+  s.cell = uses_car_bridge(*p.model) ? cell : std::max(cell, 0.5 * s.connect_radius);
+  const double coarse = std::max(1.0, 6.0 * cell);
 
   const int n_forward = n == 1 ? 1 : (n + 1) / 2;
   Rng root_rng = Rng::for_worker(req.seed, 1000);
   const State start = p.start_state();
   for (int i = 0; i < n; ++i) {
     const Direction d = i < n_forward ? Direction::Forward : Direction::Backward;
-    auto w = std::make_unique<Worker>(i, d, p, params, s.radius, cell, Rng::for_worker(req.seed, i));
+    auto w = std::make_unique<Worker>(i, d, p, params, s.radius, s.cell, coarse, Rng::for_worker(req.seed, i));
     if (uses_car_bridge(*p.model) && params.car_cell_cap > 0) w->tree.set_selectable_per_cell(params.car_cell_cap);
     if (d == Direction::Forward) {
       w->tree.add_root(start, p.model->position(start));

@@ -16,6 +16,10 @@ struct BridgeOptions {
   int blocks = 4;            // piecewise-constant control blocks
   int max_iterations = 30;
   double tolerance = 1e-7;   // max-norm of the end-state error (angles modulo 2 pi)
+  // Horizons of at least this many velocity lags (MotionModel::velocity_lag_s) are tried
+  // when the speed-based one is shorter, with settle_blocks control blocks.
+  double settle_lags = 8.0;
+  int settle_blocks = 3;
 };
 
 struct Bridge {
@@ -34,7 +38,8 @@ struct BridgeCounters {
 std::optional<Bridge> solve_bridge(const MotionModel& model, const State& from, const State& to, int steps,
                                    const BridgeOptions& options, BridgeCounters& counters);
 
-// Tries a few durations around the one the states' speeds suggest.
+// Tries a few durations around the one the states' speeds suggest, then (for models whose
+// velocities lag their commands by much) durations long enough for the lag to settle.
 std::optional<Bridge> solve_bridge_auto(const MotionModel& model, const State& from, const State& to,
                                         const BridgeOptions& options, BridgeCounters& counters);
 

@@ -7,11 +7,11 @@
 
 namespace bowc {
 
-MotionTree::MotionTree(Direction direction, double cell_size, int dimension)
+MotionTree::MotionTree(Direction direction, double cell_size, int dimension, double coarse_cell)
     : direction_(direction),
       inv_cell_(1.0 / cell_size),
       dimension_(dimension),
-      coarse_cell_(std::max(1.0, 6.0 * cell_size)),
+      coarse_cell_(coarse_cell > 0.0 ? coarse_cell : std::max(1.0, 6.0 * cell_size)),
       inv_coarse_(1.0 / coarse_cell_) {}
 
 void MotionTree::coarse_of(const Vec3& p, int c[3]) const {

@@ -36,7 +36,8 @@ struct TreeNode {
 
 class MotionTree {
  public:
-  MotionTree(Direction direction, double cell_size, int dimension);
+  // cell_size: the fine hash's cell; coarse_cell: nearest()'s cells (0: max(1 m, 6 cells)).
+  MotionTree(Direction direction, double cell_size, int dimension, double coarse_cell = 0.0);
 
   Direction direction() const { return direction_; }
   int add_root(const State& s, const Vec3& position);

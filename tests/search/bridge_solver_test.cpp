@@ -50,6 +50,45 @@ TEST(BridgeSolver, ReachesReachableTargetsInEveryComponent) {
   }
 }
 
+// Pairs like those the connection gate passes: 0.5-1 m apart, velocities within 0.3 per
+// component, yaw within 1 rad, but not one reachable from the other along a short random
+// motion. The quadrotor's velocities lag their commands by 0.5 s, so a bridge as long as
+// the pair's distance over its speed must match pose and velocity at once and rarely can;
+// the settling horizons (8 lags) join most of them.
+TEST(BridgeSolver, LaggedModelsGetHorizonsLongEnoughToSettle) {
+  auto m = make_model("quadrotor");
+  Rng rng(5);
+  BridgeOptions settling, speed_only;
+  speed_only.settle_lags = 0.0;
+  int with = 0, without = 0;
+  const int n = 30;
+  for (int t = 0; t < n; ++t) {
+    State from = m->rest_state(std::vector<double>{0, 0, 2, rng.uniform(-3, 3)});
+    Control z(m->control_dim());
+    for (int i = 0; i < z.size(); ++i) z[i] = 0.2 + 0.6 * rng.uniform();
+    for (int k = 0; k < 30; ++k) from = m->step(from, m->control_from_unit(z));
+    State to = from;
+    Vec3 dir(rng.normal(), rng.normal(), 0.3 * rng.normal());
+    dir = dir.normalized() * rng.uniform(0.5, 1.0);
+    for (int i = 0; i < 3; ++i) to[i] += dir[i];
+    to[3] += rng.uniform(-1.0, 1.0);
+    for (int i = 4; i < 8; ++i) to[i] += rng.uniform(-0.3, 0.3);
+    if (!m->state_limit_violation(to).empty()) {
+      --t;
+      continue;
+    }
+    BridgeCounters c;
+    if (auto b = solve_bridge_auto(*m, from, to, settling, c)) {
+      ++with;
+      EXPECT_LT(state_distance(*m, b->states.back(), to), 1e-6);
+    }
+    without += solve_bridge_auto(*m, from, to, speed_only, c).has_value();
+  }
+  std::printf("[ bridge ] quadrotor gate-like pairs: %d/%d joined with settling horizons, %d without\n", with, n, without);
+  EXPECT_GE(with, n / 2);
+  EXPECT_GE(with, without + n / 3);  // measured: 29 and 13 of 30
+}
+
 TEST(BridgeSolver, RefusesWhatItCannotReach) {
   auto m = make_model("unicycle");
   const State from = m->rest_state(std::vector<double>{0, 0, 0});
