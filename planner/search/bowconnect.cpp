@@ -249,15 +249,18 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
       for (std::size_t c = 0; c < cands.size() && tried < (car ? 3 : 2) && attempts_left > 0; ++c) {
         const int j = cands[c].second;
         // The hash neighbourhood reaches across walls and floors: on quad-4, 19 of 20 bridges
-        // the solver found between the two floors ran through the slab. A bridge is short
-        // (about the pair's distance), so a pair whose straight segment is blocked is skipped
-        // before the costly solve; the bridge itself is still swept below.
+        // the solver found between the two floors ran through the slab. A shooting bridge is
+        // short (about the pair's distance), so a pair whose straight segment is blocked is
+        // skipped before the costly solve; the bridge itself is still swept below. Not for
+        // the car: its stop-and-go bridges are cheap and curve round corners (measured on
+        // narrow-passage-2 with the bicycle, 7 seeds, deterministic: median 2.2 s with the
+        // test, 1.4 s without).
         Vec3 there;
         {
           std::shared_lock lock(o.tree.mutex());
           there = o.tree.position(j);
         }
-        if (!s.problem.world->motion_free(pos, there, s.radius)) {
+        if (!car && !s.problem.world->motion_free(pos, there, s.radius)) {
           ++w.sight_rejections;
           continue;
         }
