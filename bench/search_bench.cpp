@@ -3,9 +3,11 @@
 // on the same tree.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <vector>
 
 #include "io/problem.hpp"
 #include "search/bow_window.hpp"
@@ -75,6 +77,34 @@ void BM_ConnectionQuery(benchmark::State& st) {
   st.SetItemsProcessed(st.iterations());
 }
 BENCHMARK(BM_ConnectionQuery);
+
+// The connection query of a 0.2 m quadrotor's tree (10k nodes in a 10 x 10 x 6 m world) for
+// a 1 m connection radius, with the paper's robot-radius cells (range(0) = 200 mm: 1331
+// cells visited) and with half-radius cells (500 mm: 125 cells), as bowconnect.cpp uses.
+void BM_ConnectionQuery3D(benchmark::State& st) {
+  const double cell = static_cast<double>(st.range(0)) / 1000.0;
+  MotionTree t(Direction::Backward, cell, 3, 1.2);
+  Rng rng(7);
+  State s = State::Zero(8);
+  t.add_root(s, Vec3(5, 5, 3));
+  for (int i = 1; i < 10000; ++i) {
+    const Vec3 p(rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(0, 6));
+    t.add(rng.below(i), s, Control::Zero(4), p);
+  }
+  const int cells = static_cast<int>(std::ceil(1.0 / cell));
+  std::vector<Vec3> qs;
+  for (int i = 0; i < 1024; ++i) qs.emplace_back(rng.uniform(0, 10), rng.uniform(0, 10), rng.uniform(0, 6));
+  std::size_t i = 0;
+  long found = 0;
+  for (auto _ : st) {
+    t.for_each_near(qs[i++ & 1023], cells, [&](int j) {
+      if ((t.position(j) - qs[(i - 1) & 1023]).squaredNorm() <= 1.0) ++found;
+    });
+  }
+  benchmark::DoNotOptimize(found);
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(BM_ConnectionQuery3D)->Arg(200)->Arg(500);
 
 void BM_Nearest(benchmark::State& st) {
   MotionTree& t = tree_10k();
