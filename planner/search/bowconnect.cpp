@@ -458,7 +458,11 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   s.cell = uses_car_bridge(*p.model) ? cell : std::max(cell, 0.5 * s.connect_radius);
   const double coarse = std::max(1.0, 6.0 * cell);
 
-  const int n_forward = n == 1 ? 1 : (n + 1) / 2;
+  // The paper's split is half and half (backward_share 0.5). On this project's 2 cores a race
+  // of two forward trees is faster on every map measured (docs/MEASUREMENTS.md, "Forward and
+  // backward workers"), but the default stays bidirectional: that is the planner, and where
+  // bridges are cheap (bicycle, quadrotor) the backward tree supplies most answers.
+  const int n_forward = std::max(1, n - static_cast<int>(std::floor(params.backward_share * n + 1e-9)));
   Rng root_rng = Rng::for_worker(req.seed, 1000);
   const State start = p.start_state();
   for (int i = 0; i < n; ++i) {

@@ -20,6 +20,7 @@ const std::vector<ParamSpec>& bow_param_specs() {
       {"goal_bias", "number", d.goal_bias, 0.0, 1.0, "probability of steering at the goal (backward trees: the start)"},
       {"connect_bias", "number", d.connect_bias, 0.0, 1.0, "probability of steering at another tree's node"},
       {"workers", "integer", static_cast<double>(d.workers), 0, 64, "worker trees; 0 = the hardware threads (at least 2); 1 = one forward tree"},
+      {"backward_share", "number", d.backward_share, 0.0, 1.0, "fraction of the workers that grow backward trees from the goal (rounded down; at least one tree grows forward); 0 = every worker grows its own forward tree"},
       {"deterministic", "boolean", d.deterministic ? 1.0 : 0.0, 0, 1, "interleave the workers on one thread so that a seed fixes the result"},
       {"connect_radius", "number", d.connect_radius, 0.0, 10.0, "how near two trees' states must be to try a bridge (m); 0 = max(1 m, three robot radii)"},
       {"car_heading_weight", "number", d.car_heading_weight, 0.0, 10.0, "bicycle only: windows start from the node minimising distance + weight * turning radius * bearing error to the target; 0 = nearest by distance"},
@@ -45,6 +46,7 @@ BowParams parse_bow_params(const nlohmann::json& params, const std::string& fiel
     else if (n == "goal_bias") p.goal_bias = x;
     else if (n == "connect_bias") p.connect_bias = x;
     else if (n == "workers") p.workers = static_cast<int>(x);
+    else if (n == "backward_share") p.backward_share = x;
     else if (n == "deterministic") p.deterministic = x != 0.0;
     else if (n == "connect_radius") p.connect_radius = x;
     else if (n == "car_heading_weight") p.car_heading_weight = x;

@@ -25,6 +25,7 @@ struct BowParams {
   double goal_bias = 0.15;        // probability of steering at the goal (start, backwards)
   double connect_bias = 0.25;     // probability of steering at another tree's node
   int workers = 0;                // 0: the hardware threads, at least 2
+  double backward_share = 0.5;    // fraction of the workers that grow backward (floor; >= 1 forward)
   bool deterministic = false;     // interleave the workers on one thread: same seed, same result
   double connect_radius = 0.0;    // 0: max(1 m, three robot radii)
   double car_heading_weight = 1.0;  // bicycle: nearest node by distance + weight * R_min * bearing error

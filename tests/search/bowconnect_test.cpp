@@ -176,6 +176,25 @@ TEST(BowConnect, AWorkerThatFindsNothingDoesNotStopTheOthers) {
   EXPECT_TRUE(check_feasibility(p, r.trajectory).ok);
 }
 
+// backward_share sets how many workers grow from the goal; at least one grows from the start.
+TEST(BowConnect, BackwardShareSplitsTheWorkers) {
+  const Problem p = test::make_problem({{"goal", {8, 3}}, {"time_limit_s", 10.0}});
+  auto directions = [](const PlanResult& r) {
+    std::vector<std::string> d;
+    for (const auto& w : r.stats.at("workers")) d.push_back(w.at("direction").get<std::string>());
+    return d;
+  };
+  const PlanResult race = run(p, "bowconnect", 2, {{"workers", 2}, {"backward_share", 0.0}, {"deterministic", true}});
+  ASSERT_TRUE(race.solved) << race.message;
+  EXPECT_TRUE(check_feasibility(p, race.trajectory).ok);
+  EXPECT_EQ(directions(race), (std::vector<std::string>{"forward", "forward"}));
+  const PlanResult paper = run(p, "bowconnect", 2, {{"workers", 3}, {"deterministic", true}});
+  EXPECT_EQ(directions(paper), (std::vector<std::string>{"forward", "forward", "backward"}));
+  const PlanResult all = run(p, "bowconnect", 2, {{"workers", 3}, {"backward_share", 1.0}, {"deterministic", true}});
+  EXPECT_EQ(directions(all), (std::vector<std::string>{"forward", "backward", "backward"}));
+  EXPECT_THROW(run(p, "bowconnect", 1, {{"backward_share", 1.5}}), InputError);
+}
+
 TEST(BowConnect, UnknownPlannerAndBadParamsAreInputErrors) {
   const Problem p = test::make_problem({});
   EXPECT_THROW(run(p, "rrt*", 1), InputError);
