@@ -64,13 +64,43 @@ double BasicGaussianProcess<C>::predict_mean(const Control& x) const {
 }
 
 template <int C>
+double BasicGaussianProcess<C>::solved_squared_norm(double* k) const {
+  double s = 0.0;
+  for (int j = 0; j < n_; ++j) {
+    const double* col = chol_.data() + static_cast<std::ptrdiff_t>(j) * chol_.outerStride();
+    const double v = k[j] / col[j];
+    k[j] = v;
+    s += v * v;
+    for (int i = j + 1; i < n_; ++i) k[i] -= col[i] * v;
+  }
+  return s;
+}
+
+template <int C>
 GpPrediction BasicGaussianProcess<C>::predict(const Control& x) const {
   if (n_ == 0) return {prior_mean_, kernel_(x, x)};
-  Vector k(n_);
-  for (int i = 0; i < n_; ++i) k[i] = kernel_(xs_[i], x);
-  const double mean = prior_mean_ + k.dot(alpha_.head(n_));
-  chol_.topLeftCorner(n_, n_).template triangularView<Eigen::Lower>().solveInPlace(k);
-  return {mean, kernel_(x, x) - k.squaredNorm()};
+  double k[kCapacity];
+  double mean = prior_mean_;
+  for (int i = 0; i < n_; ++i) {
+    k[i] = kernel_(xs_[i], x);
+    mean += k[i] * alpha_[i];
+  }
+  return {mean, kernel_(x, x) - solved_squared_norm(k)};
+}
+
+template <int C>
+std::pair<GpPrediction, GpPrediction> BasicGaussianProcess<C>::predict_shared(const BasicGaussianProcess& other,
+                                                                              const Control& x) const {
+  if (other.n_ != n_ || n_ == 0) return {predict(x), other.predict(x)};
+  double k[kCapacity];
+  double m = prior_mean_, mo = other.prior_mean_;
+  for (int i = 0; i < n_; ++i) {
+    k[i] = kernel_(xs_[i], x);
+    m += k[i] * alpha_[i];
+    mo += k[i] * other.alpha_[i];
+  }
+  const double var = kernel_(x, x) - solved_squared_norm(k);
+  return {{m, var}, {mo, var}};
 }
 
 template class BasicGaussianProcess<48>;

@@ -6,6 +6,8 @@
 // Storage is fixed-capacity (Capacity samples of up to kMaxControlDim inputs), inline in
 // the object: adding a sample or querying never touches the heap. BOW's windows need 48;
 // 128 exists for the benchmarks that show how the costs grow (N = 100).
+#include <utility>
+
 #include <Eigen/Core>
 
 #include "util/types.hpp"
@@ -43,6 +45,11 @@ class BasicGaussianProcess {
   bool add(const Control& x, double y);
   GpPrediction predict(const Control& x) const;
   double predict_mean(const Control& x) const;
+  // Predictions of this GP and of `other` at x, for two GPs that hold the same inputs, added
+  // in the same order, with the same kernel and noise (BOW's reward and constraint GPs): their
+  // Cholesky factors are then identical, so one kernel vector and one triangular solve serve
+  // both, half the cost of two predict() calls. Falls back to two calls when the sizes differ.
+  std::pair<GpPrediction, GpPrediction> predict_shared(const BasicGaussianProcess& other, const Control& x) const;
 
   int size() const { return n_; }
   double prior_mean() const { return prior_mean_; }
@@ -50,6 +57,10 @@ class BasicGaussianProcess {
 
  private:
   void refresh_weights();  // alpha = K^-1 (y - m), O(N^2) by two triangular solves
+  // |L^-1 k|^2 by forward substitution, column by column (contiguous in the column-major
+  // factor). Written out because Eigen's general triangular solver costs more than the
+  // arithmetic at these sizes (N <= 48): it was 12% of a quad-4 plan under perf.
+  double solved_squared_norm(double* k) const;
 
   using Matrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, kCapacity, kCapacity>;
   using Vector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, kCapacity, 1>;

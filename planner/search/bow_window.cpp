@@ -29,7 +29,9 @@ Control BowWindow::maximise_acquisition(Rng& rng, const ConstrainedEi& acq, Wind
   Control best(m_), z(m_);
   double best_a = -1.0;
   auto consider = [&](const Control& x) {
-    const double a = acq(reward_gp_.predict(x), constraint_gp_.predict(x));
+    // Both GPs are fed the same controls in the same order (run()), so they share one solve.
+    const auto [pr, pc] = reward_gp_.predict_shared(constraint_gp_, x);
+    const double a = acq(pr, pc);
     stats.gp_evaluations += 2;
     if (a > best_a) {
       best_a = a;
@@ -140,7 +142,7 @@ void BowWindow::fill_grid(WindowEvent& ev, const ConstrainedEi& acq, const Contr
     for (int ix = 0; ix < size; ++ix) {
       z[g.dim_x] = (ix + 0.5) / size;
       if (g.dim_y != g.dim_x) z[g.dim_y] = (iy + 0.5) / size;
-      const auto pr = reward_gp_.predict(z), pc = constraint_gp_.predict(z);
+      const auto [pr, pc] = reward_gp_.predict_shared(constraint_gp_, z);
       stats.gp_evaluations += 2;
       const auto k = static_cast<std::size_t>(iy * size + ix);
       g.reward_mean[k] = static_cast<float>(pr.mean);

@@ -94,6 +94,34 @@ TEST(GaussianProcess, IncrementalFactorMatchesABatchSolve) {
   EXPECT_NEAR(gp.predict(xs[3]).mean, ys[3], 1e-3);
 }
 
+// Two GPs over the same inputs (BOW's reward and constraint GPs) predicted together: the same
+// means and variances as two separate predictions, to rounding.
+TEST(GaussianProcess, SharedInputPredictionsEqualSeparateOnes) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const SeArdKernel kern = SeArdKernel::isotropic(3, 0.35);
+  GaussianProcess a(kern, 1e-6), b(kern, 1e-6);
+  for (int i = 0; i < 12; ++i) {
+    Control x(3);
+    for (int d = 0; d < 3; ++d) x[d] = u(rng);
+    ASSERT_EQ(a.add(x, std::cos(4 * x[0]) - x[2]), b.add(x, x[1] > 0.5 ? 1.0 : -0.4));
+    for (int t = 0; t < 20; ++t) {
+      Control q(3);
+      for (int d = 0; d < 3; ++d) q[d] = u(rng);
+      const auto [pa, pb] = a.predict_shared(b, q);
+      const auto sa = a.predict(q), sb = b.predict(q);
+      EXPECT_NEAR(pa.mean, sa.mean, 1e-12);
+      EXPECT_NEAR(pb.mean, sb.mean, 1e-12);
+      EXPECT_NEAR(pa.variance, sa.variance, 1e-12);
+      EXPECT_NEAR(pb.variance, sb.variance, 1e-12);
+    }
+  }
+  GaussianProcess empty(kern, 1e-6);
+  const auto [pe, pa] = empty.predict_shared(a, Control::Constant(3, 0.5));  // sizes differ
+  EXPECT_DOUBLE_EQ(pe.variance, 1.0);
+  EXPECT_DOUBLE_EQ(pa.mean, a.predict(Control::Constant(3, 0.5)).mean);
+}
+
 TEST(GaussianProcess, RefusesDuplicatesAndOverflow) {
   GaussianProcess gp(SeArdKernel::isotropic(1, 0.5), 0.0);
   ASSERT_TRUE(gp.add(c1(0.5), 1.0));
