@@ -106,6 +106,30 @@ void BM_ConnectionQuery3D(benchmark::State& st) {
 }
 BENCHMARK(BM_ConnectionQuery3D)->Arg(200)->Arg(500);
 
+// nearest() on a tree that has piled up, as trees do along walls (measured on
+// narrow-passage-2: 265k nodes, nearest() 16 of 20 s): range(0) nodes in a 20 m square, 80%
+// of them within ~0.1 m of 40 pile points, queries anywhere.
+void BM_NearestPiledUp(benchmark::State& st) {
+  const int n = static_cast<int>(st.range(0));
+  MotionTree t(Direction::Forward, 0.3, 2);
+  Rng rng(12);
+  State s = State::Zero(5);
+  std::vector<Vec3> piles;
+  for (int i = 0; i < 40; ++i) piles.emplace_back(rng.uniform(0, 20), rng.uniform(0, 20), 0);
+  t.add_root(s, piles[0]);
+  for (int i = 1; i < n; ++i) {
+    Vec3 p(rng.uniform(0, 20), rng.uniform(0, 20), 0);
+    if (rng.uniform() < 0.8) p = piles[static_cast<std::size_t>(rng.below(40))] + Vec3(0.1 * rng.normal(), 0.1 * rng.normal(), 0);
+    t.add(rng.below(i), s, Control::Zero(2), p);
+  }
+  std::vector<Vec3> qs;
+  for (int i = 0; i < 1024; ++i) qs.emplace_back(rng.uniform(-2, 22), rng.uniform(-2, 22), 0);
+  std::size_t i = 0;
+  for (auto _ : st) benchmark::DoNotOptimize(t.nearest(qs[i++ & 1023]));
+  st.SetItemsProcessed(st.iterations());
+}
+BENCHMARK(BM_NearestPiledUp)->Arg(10000)->Arg(100000);
+
 void BM_Nearest(benchmark::State& st) {
   MotionTree& t = tree_10k();
   Rng rng(10);

@@ -57,12 +57,36 @@ int MotionTree::add(int parent, const State& s, const Control& u, const Vec3& po
   auto& fine = hash_[key(cx, cy, cz)];
   fine.push_back(idx);
   if (selectable_per_cell_ <= 0 || idx == 0 || static_cast<int>(fine.size()) <= selectable_per_cell_)
-    coarse_[key(c[0], c[1], c[2])].push_back(idx);
+    add_to_coarse(idx, position, c);
   for (int i = 0; i < 3; ++i) {
     if (idx == 0 || c[i] < coarse_lo_[i]) coarse_lo_[i] = c[i];
     if (idx == 0 || c[i] > coarse_hi_[i]) coarse_hi_[i] = c[i];
   }
   return idx;
+}
+
+int MotionTree::bucket_of(const Vec3& p, const int c[3]) const {
+  const int k = sub_per_axis();
+  int b[3] = {0, 0, 0};
+  for (int a = 0; a < dimension_; ++a)
+    b[a] = std::clamp(static_cast<int>(std::floor((p[a] * inv_coarse_ - c[a]) * k)), 0, k - 1);
+  return (b[2] * k + b[1]) * k + b[0];
+}
+
+void MotionTree::add_to_coarse(int idx, const Vec3& p, const int c[3]) {
+  CoarseCell& cell = coarse_[key(c[0], c[1], c[2])];
+  if (!cell.buckets.empty()) {
+    cell.buckets[static_cast<std::size_t>(bucket_of(p, c))].push_back(idx);
+    return;
+  }
+  cell.nodes.push_back(idx);
+  if (static_cast<int>(cell.nodes.size()) < kSplitAt) return;
+  const int k = sub_per_axis();
+  cell.buckets.resize(static_cast<std::size_t>(dimension_ == 3 ? k * k * k : k * k));
+  for (int i : cell.nodes)
+    cell.buckets[static_cast<std::size_t>(bucket_of(positions_[static_cast<std::size_t>(i)], c))].push_back(i);
+  cell.nodes.clear();
+  cell.nodes.shrink_to_fit();
 }
 
 int MotionTree::nearest(const Vec3& p) const {

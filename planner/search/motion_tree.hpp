@@ -9,7 +9,9 @@
 // Two hashes on position: fine cells of one robot radius (as in the paper) answer "which
 // nodes are near this position" for connection queries in O(1); coarse cells serve
 // nearest(), a ring search that stops once no unvisited ring can hold anything nearer, so
-// tree growth does not scan 100k-node trees linearly. Nodes whose windows keep failing
+// tree growth does not scan 100k-node trees linearly. A coarse cell that fills up (trees
+// pile up along walls) is split into buckets, and buckets that cannot hold anything nearer
+// than the best so far are skipped. Nodes whose windows keep failing
 // (pressed against a wall) are retired from nearest() so that samples stop picking them.
 // Other workers read a tree while its owner grows it: the owner takes the lock exclusively
 // only to append.
@@ -94,7 +96,17 @@ class MotionTree {
   std::vector<Vec3> positions_;
   std::unordered_map<std::uint64_t, std::vector<int>> hash_;
   double coarse_cell_, inv_coarse_;
-  std::unordered_map<std::uint64_t, std::vector<int>> coarse_;
+  // A coarse cell's selectable nodes: a plain list until it holds kSplitAt, then kSub^d
+  // buckets (kSub per axis) of the cell's sub-cells.
+  struct CoarseCell {
+    std::vector<int> nodes;
+    std::vector<std::vector<int>> buckets;
+  };
+  static constexpr int kSplitAt = 96;
+  int sub_per_axis() const { return dimension_ == 3 ? 4 : 8; }
+  int bucket_of(const Vec3& p, const int c[3]) const;
+  void add_to_coarse(int idx, const Vec3& p, const int c[3]);
+  std::unordered_map<std::uint64_t, CoarseCell> coarse_;
   int coarse_lo_[3] = {0, 0, 0}, coarse_hi_[3] = {-1, -1, -1};  // occupied coarse-cell box
   std::vector<std::uint8_t> failures_;
   int selectable_per_cell_ = 0;
@@ -135,11 +147,46 @@ void MotionTree::scan_rings(const Vec3& p, Visit&& visit, Stop&& stop) const {
   int rmax = 0;
   for (int i = 0; i < dimension_; ++i)
     rmax = std::max({rmax, std::abs(coarse_lo_[i] - c[i]), std::abs(coarse_hi_[i] - c[i])});
+  const int k = sub_per_axis();
+  const double sub_cell = coarse_cell_ / k;
+  // The distance from p to a box (0 inside), less a hair for rounding: a box that far or
+  // farther is skipped when stop() says nothing there can beat the best so far.
+  auto box_distance = [&](const double lo[3], double size) {
+    double d2 = 0.0;
+    for (int a = 0; a < dimension_; ++a) {
+      const double g = p[a] < lo[a] ? lo[a] - p[a] : (p[a] > lo[a] + size ? p[a] - lo[a] - size : 0.0);
+      d2 += g * g;
+    }
+    return d2 > 0.0 ? std::sqrt(d2) - 1e-9 : 0.0;
+  };
   auto scan = [&](int x, int y, int z) {
     auto it = coarse_.find(key(x, y, z));
     if (it == coarse_.end()) return;
-    for (int i : it->second)
-      if (failures_[static_cast<std::size_t>(i)] < kMaxFailures) visit(i);
+    const CoarseCell& cell = it->second;
+    const int cc[3] = {x, y, z};
+    const double cell_lo[3] = {x * coarse_cell_, y * coarse_cell_, z * coarse_cell_};
+    if (stop(box_distance(cell_lo, coarse_cell_))) return;
+    if (cell.buckets.empty()) {
+      for (int i : cell.nodes)
+        if (failures_[static_cast<std::size_t>(i)] < kMaxFailures) visit(i);
+      return;
+    }
+    // The bucket p falls in (or nearest it) first, so that the rest can be pruned.
+    const int first = bucket_of(p, cc);
+    const int kz = dimension_ == 3 ? k : 1;
+    for (int pass = 0; pass < 2; ++pass)
+      for (int bz = 0; bz < kz; ++bz)
+        for (int by = 0; by < k; ++by)
+          for (int bx = 0; bx < k; ++bx) {
+            const int bi = (bz * k + by) * k + bx;
+            if ((bi == first) != (pass == 0)) continue;
+            const auto& b = cell.buckets[static_cast<std::size_t>(bi)];
+            if (b.empty()) continue;
+            const double lo[3] = {cell_lo[0] + bx * sub_cell, cell_lo[1] + by * sub_cell, cell_lo[2] + bz * sub_cell};
+            if (stop(box_distance(lo, sub_cell))) continue;
+            for (int i : b)
+              if (failures_[static_cast<std::size_t>(i)] < kMaxFailures) visit(i);
+          }
   };
   const bool is3 = dimension_ == 3;
   for (int r = 0; r <= rmax; ++r) {

@@ -116,6 +116,44 @@ TEST(MotionTree, NearestByIsTheTrueArgminOfItsCost) {
   }
 }
 
+// Trees pile up (along walls), and full coarse cells are split into buckets that nearest()
+// may skip: nearest and nearest_by stay exact there, in 2-D and 3-D, with retired nodes.
+TEST(MotionTree, NearestStaysExactWherePiledUpCellsAreSplit) {
+  for (int dim : {2, 3}) {
+    Rng rng(8 + dim);
+    MotionTree t(Direction::Forward, 0.3, dim);
+    State s = State::Zero(8);
+    std::vector<Vec3> piles;
+    for (int i = 0; i < 6; ++i) piles.emplace_back(rng.uniform(-3, 3), rng.uniform(-3, 3), dim == 3 ? rng.uniform(-1, 1) : 0);
+    t.add_root(s, piles[0]);
+    for (int i = 1; i < 6000; ++i) {
+      const Vec3& c = piles[static_cast<std::size_t>(rng.below(6))];
+      const Vec3 p = c + Vec3(0.4 * rng.normal(), 0.4 * rng.normal(), dim == 3 ? 0.4 * rng.normal() : 0.0);
+      t.add(rng.below(i), s, Control::Zero(2), p);
+    }
+    const std::vector<int> failures = fail_at_random(t, 9000, rng);
+    std::vector<double> extra(static_cast<std::size_t>(t.size()));
+    for (auto& e : extra) e = rng.uniform(0.0, 0.5);
+    auto cost = [&](int i, double d) { return d + extra[static_cast<std::size_t>(i)]; };
+    for (int q = 0; q < 300; ++q) {
+      const Vec3 p(rng.uniform(-5, 5), rng.uniform(-5, 5), dim == 3 ? rng.uniform(-2, 2) : 0);
+      double best = INFINITY, best_cost = INFINITY;
+      for (int i = 0; i < t.size(); ++i)
+        if (failures[static_cast<std::size_t>(i)] < MotionTree::kMaxFailures) {
+          const double d = (t.position(i) - p).norm();
+          best = std::min(best, d);
+          best_cost = std::min(best_cost, cost(i, d));
+        }
+      const int got = t.nearest(p), by = t.nearest_by(p, cost);
+      ASSERT_GE(got, 0);
+      ASSERT_GE(by, 0);
+      EXPECT_LT(failures[static_cast<std::size_t>(got)], MotionTree::kMaxFailures);
+      EXPECT_NEAR((t.position(got) - p).norm(), best, 1e-12) << dim << "-D";
+      EXPECT_NEAR(cost(by, (t.position(by) - p).norm()), best_cost, 1e-12) << dim << "-D";
+    }
+  }
+}
+
 // With a per-cell cap, only the first nodes of each fine cell are window starts, but every
 // node stays in the tree and in neighbourhood scans.
 TEST(MotionTree, SelectableCapLimitsNearestButNotTheTree) {
