@@ -459,9 +459,9 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   const double coarse = std::max(1.0, 6.0 * cell);
 
   // The paper's split is half and half (backward_share 0.5). On this project's 2 cores a race
-  // of two forward trees is faster on every map measured (docs/MEASUREMENTS.md, "Forward and
-  // backward workers"), but the default stays bidirectional: that is the planner, and where
-  // bridges are cheap (bicycle, quadrotor) the backward tree supplies most answers.
+  // of two forward trees is faster on most problems measured (docs/MEASUREMENTS.md, "Forward
+  // and backward workers"), but not robust: it solved narrow-passage-2 with the bicycle 15
+  // times in 20, the bidirectional search 20. So the default stays bidirectional.
   const int n_forward = std::max(1, n - static_cast<int>(std::floor(params.backward_share * n + 1e-9)));
   Rng root_rng = Rng::for_worker(req.seed, 1000);
   const State start = p.start_state();

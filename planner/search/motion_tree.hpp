@@ -96,8 +96,8 @@ class MotionTree {
   std::vector<Vec3> positions_;
   std::unordered_map<std::uint64_t, std::vector<int>> hash_;
   double coarse_cell_, inv_coarse_;
-  // A coarse cell's selectable nodes: a plain list until it holds kSplitAt, then kSub^d
-  // buckets (kSub per axis) of the cell's sub-cells.
+  // A coarse cell's selectable nodes: a plain list until it holds kSplitAt, then one bucket
+  // per sub-cell (sub_per_axis() per axis).
   struct CoarseCell {
     std::vector<int> nodes;
     std::vector<std::vector<int>> buckets;
@@ -171,22 +171,21 @@ void MotionTree::scan_rings(const Vec3& p, Visit&& visit, Stop&& stop) const {
         if (failures_[static_cast<std::size_t>(i)] < kMaxFailures) visit(i);
       return;
     }
-    // The bucket p falls in (or nearest it) first, so that the rest can be pruned.
-    const int first = bucket_of(p, cc);
     const int kz = dimension_ == 3 ? k : 1;
-    for (int pass = 0; pass < 2; ++pass)
-      for (int bz = 0; bz < kz; ++bz)
-        for (int by = 0; by < k; ++by)
-          for (int bx = 0; bx < k; ++bx) {
-            const int bi = (bz * k + by) * k + bx;
-            if ((bi == first) != (pass == 0)) continue;
-            const auto& b = cell.buckets[static_cast<std::size_t>(bi)];
-            if (b.empty()) continue;
-            const double lo[3] = {cell_lo[0] + bx * sub_cell, cell_lo[1] + by * sub_cell, cell_lo[2] + bz * sub_cell};
-            if (stop(box_distance(lo, sub_cell))) continue;
-            for (int i : b)
-              if (failures_[static_cast<std::size_t>(i)] < kMaxFailures) visit(i);
-          }
+    auto visit_bucket = [&](int bi) {
+      const auto& b = cell.buckets[static_cast<std::size_t>(bi)];
+      if (b.empty()) return;
+      const int bx = bi % k, by = (bi / k) % k, bz = bi / (k * k);
+      const double lo[3] = {cell_lo[0] + bx * sub_cell, cell_lo[1] + by * sub_cell, cell_lo[2] + bz * sub_cell};
+      if (stop(box_distance(lo, sub_cell))) return;
+      for (int i : b)
+        if (failures_[static_cast<std::size_t>(i)] < kMaxFailures) visit(i);
+    };
+    // The bucket p falls in (or is nearest to) first, so that the rest can be pruned.
+    const int first = bucket_of(p, cc);
+    visit_bucket(first);
+    for (int bi = 0; bi < k * k * kz; ++bi)
+      if (bi != first) visit_bucket(bi);
   };
   const bool is3 = dimension_ == 3;
   for (int r = 0; r <= rmax; ++r) {
