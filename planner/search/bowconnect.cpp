@@ -225,8 +225,14 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
     for (auto& optr : s.workers) {
       Worker& o = *optr;
       if (o.dir == w.dir) continue;
-      // Collect candidates under the other tree's read lock, then release it.
-      std::vector<std::pair<double, int>> cands;
+      // Collect candidates (score, node, its position) under the other tree's read lock, then
+      // release it.
+      struct Candidate {
+        double score;
+        int node;
+        Vec3 position;
+      };
+      std::vector<Candidate> cands;
       {
         std::shared_lock lock(o.tree.mutex());
         o.tree.for_each_near(pos, cells, [&](int j) {
@@ -238,16 +244,18 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
                                    : kinematic_gate(m, f, b, s.connect_radius);
           ++w.gate_calls;
           if (score >= 0.0)
-            cands.emplace_back(score, j);
+            cands.push_back({score, j, o.tree.position(j)});
           else
             ++w.gate_rejections;
           return --gate_budget > 0;
         });
       }
-      std::sort(cands.begin(), cands.end());
+      std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) {
+        return a.score != b.score ? a.score < b.score : a.node < b.node;
+      });
       int tried = 0;
       for (std::size_t c = 0; c < cands.size() && tried < (car ? 3 : 2) && attempts_left > 0; ++c) {
-        const int j = cands[c].second;
+        const int j = cands[c].node;
         // The hash neighbourhood reaches across walls and floors: on quad-4, 19 of 20 bridges
         // the solver found between the two floors ran through the slab. A shooting bridge is
         // short (about the pair's distance), so a pair whose straight segment is blocked is
@@ -255,12 +263,7 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
         // the car: its stop-and-go bridges are cheap and curve round corners (measured on
         // narrow-passage-2 with the bicycle, 7 seeds, deterministic: median 2.2 s with the
         // test, 1.4 s without).
-        Vec3 there;
-        {
-          std::shared_lock lock(o.tree.mutex());
-          there = o.tree.position(j);
-        }
-        if (!car && !s.problem.world->motion_free(pos, there, s.radius)) {
+        if (!car && !s.problem.world->motion_free(pos, cands[c].position, s.radius)) {
           ++w.sight_rejections;
           continue;
         }
