@@ -9,6 +9,7 @@
 
 #include "search/bow_window.hpp"
 #include "search/bridge_solver.hpp"
+#include "search/car_approach.hpp"
 #include "search/car_bridge.hpp"
 #include "search/motion_tree.hpp"
 #include "search/planner_params.hpp"
@@ -328,20 +329,16 @@ void iterate(Search& s, Worker& w) {
     for (int i = 0; i < s.problem.world->dimension(); ++i) from_here[i] += w.rng.uniform(-1.0, 1.0) * 2.0;
   }
   int near = -1;
-  if (uses_car_bridge(m) && s.params.car_heading_weight > 0.0) {
+  const bool car = uses_car_bridge(m);
+  const bool back = w.dir == Direction::Backward;
+  const int h = m.heading_index();
+  const double car_turn = car ? s.params.car_heading_weight * m.limit("wheelbase") / std::tan(m.limit("delta_max")) : 0.0;
+  if (car && car_turn > 0.0) {
     // A car cannot turn in place: the Euclidean-nearest node often faces away from the
     // target, and its windows circle or hit walls (measured: both trees stuck in their rooms
-    // of office, 150k nodes each). Prefer nodes that face the target: cost = distance +
-    // weight * turning radius * bearing error (a crude Dubins length). Backward trees move
-    // in reverse time, so their nodes should face away from the target.
-    const double turn = s.params.car_heading_weight * m.limit("wheelbase") / std::tan(m.limit("delta_max"));
-    const bool back = w.dir == Direction::Backward;
-    near = w.tree.nearest_by(from_here, [&](int i, double d) {
-      if (d < 1e-9) return d;
-      const State& st = w.tree.node(i).state;
-      const Vec3& q = w.tree.position(i);
-      const double bearing = std::atan2(from_here[1] - q[1], from_here[0] - q[0]);
-      return d + turn * std::abs(wrap(bearing - st[2] - (back ? std::numbers::pi : 0.0)));
+    // of office, 150k nodes each). Prefer nodes that face the target (car_approach_cost).
+    near = w.tree.nearest_by(from_here, [&](int i, double) {
+      return car_approach_cost(w.tree.node(i).state, h, w.tree.position(i), from_here, car_turn, back);
     });
   } else {
     near = w.tree.nearest(from_here);
@@ -394,10 +391,17 @@ void iterate(Search& s, Worker& w) {
   // up there (measured on office: 3114 of 12156 windows from one corner node, both trees
   // stuck in their rooms for 30 s). Retiring it lets the rest of the frontier, the door
   // included, have its turn.
-  else if (uses_car_bridge(m) && s.params.car_retire_no_progress &&
-           (m.position(r.states[static_cast<std::size_t>(res.commit)]) - target).norm() >=
-               (w.tree.position(near) - target).norm() - 0.1 * kDt * res.commit)
-    w.tree.record_failure(near);
+  // Progress is measured the way nodes are chosen (car_approach_cost), so turning toward the
+  // target counts: a car facing away from its target must turn before it can get nearer,
+  // and by distance alone those windows retired the nodes that were turning round
+  // (measured, 8 seeds deterministic: narrow-passage-2 6/8 -> 8/8 solved, office median
+  // 2.0 -> 1.6 s; docs/MEASUREMENTS.md, "Turning counts as progress").
+  else if (car && s.params.car_retire_no_progress) {
+    const State& e = r.states[static_cast<std::size_t>(res.commit)];
+    const double before = car_approach_cost(w.tree.node(near).state, h, w.tree.position(near), target, car_turn, back);
+    const double after = car_approach_cost(e, h, m.position(e), target, car_turn, back);
+    if (after >= before - 0.1 * kDt * res.commit) w.tree.record_failure(near);
+  }
   // Connecting may take at most a third of a worker's time: where the gate passes pairs the
   // bridge solver cannot join, unbounded attempts cost twenty times the growth itself
   // (measured on narrow-passage-2: ~1900 failed bridges in 3300 windows), and a worker that
