@@ -337,8 +337,8 @@ void iterate(Search& s, Worker& w) {
     // A car cannot turn in place: the Euclidean-nearest node often faces away from the
     // target, and its windows circle or hit walls (measured: both trees stuck in their rooms
     // of office, 150k nodes each). Prefer nodes that face the target (car_approach_cost).
-    near = w.tree.nearest_by(from_here, [&](int i, double) {
-      return car_approach_cost(w.tree.node(i).state, h, w.tree.position(i), from_here, car_turn, back);
+    near = w.tree.nearest_by(from_here, [&](int i, double d) {
+      return car_approach_cost(w.tree.node(i).state, h, w.tree.position(i), from_here, d, car_turn, back);
     });
   } else {
     near = w.tree.nearest(from_here);
@@ -398,8 +398,10 @@ void iterate(Search& s, Worker& w) {
   // 2.0 -> 1.6 s; docs/MEASUREMENTS.md, "Turning counts as progress").
   else if (car && s.params.car_retire_no_progress) {
     const State& e = r.states[static_cast<std::size_t>(res.commit)];
-    const double before = car_approach_cost(w.tree.node(near).state, h, w.tree.position(near), target, car_turn, back);
-    const double after = car_approach_cost(e, h, m.position(e), target, car_turn, back);
+    const Vec3& p0 = w.tree.position(near);
+    const Vec3 p1 = m.position(e);
+    const double before = car_approach_cost(w.tree.node(near).state, h, p0, target, (target - p0).norm(), car_turn, back);
+    const double after = car_approach_cost(e, h, p1, target, (target - p1).norm(), car_turn, back);
     if (after >= before - 0.1 * kDt * res.commit) w.tree.record_failure(near);
   }
   // Connecting may take at most a third of a worker's time: where the gate passes pairs the

@@ -12,11 +12,11 @@ namespace bowc {
 
 // distance + turn * bearing error: a crude Dubins length (turn: a length per radian, e.g.
 // a weight times the minimum turning radius; 0 gives the plain distance). state[heading]
-// is the car's heading. A backward tree's nodes move in reverse time, so for them facing
-// away from the point is what costs nothing. Never less than the distance.
-inline double car_approach_cost(const State& state, int heading, const Vec3& position, const Vec3& point,
+// is the car's heading; d is |point - position|, which callers scanning a tree already
+// hold. A backward tree's nodes move in reverse time, so for them facing away from the
+// point is what costs nothing. Never less than d.
+inline double car_approach_cost(const State& state, int heading, const Vec3& position, const Vec3& point, double d,
                                 double turn, bool backward) {
-  const double d = (point - position).norm();
   if (d < 1e-9) return d;
   const double bearing = std::atan2(point[1] - position[1], point[0] - position[0]);
   const double error = std::remainder(bearing - state[heading] - (backward ? std::numbers::pi : 0.0),

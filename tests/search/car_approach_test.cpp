@@ -22,11 +22,11 @@ State car(double x, double y, double heading) {
 TEST(CarApproach, FacingThePointCostsItsDistance) {
   const Vec3 target(3.0, 4.0, 0.0);
   const double toward = std::atan2(4.0, 3.0);
-  EXPECT_NEAR(car_approach_cost(car(0, 0, toward), 2, Vec3::Zero(), target, 0.8, false), 5.0, 1e-12);
+  EXPECT_NEAR(car_approach_cost(car(0, 0, toward), 2, Vec3::Zero(), target, 5.0, 0.8, false), 5.0, 1e-12);
   // Backward trees' nodes move in reverse time: facing away is facing the point.
-  EXPECT_NEAR(car_approach_cost(car(0, 0, toward + std::numbers::pi), 2, Vec3::Zero(), target, 0.8, true), 5.0, 1e-12);
+  EXPECT_NEAR(car_approach_cost(car(0, 0, toward + std::numbers::pi), 2, Vec3::Zero(), target, 5.0, 0.8, true), 5.0, 1e-12);
   // Facing away costs half a turn, measured modulo 2 pi.
-  EXPECT_NEAR(car_approach_cost(car(0, 0, toward + 3.0 * std::numbers::pi), 2, Vec3::Zero(), target, 0.8, false),
+  EXPECT_NEAR(car_approach_cost(car(0, 0, toward + 3.0 * std::numbers::pi), 2, Vec3::Zero(), target, 5.0, 0.8, false),
               5.0 + 0.8 * std::numbers::pi, 1e-9);
 }
 
@@ -43,7 +43,8 @@ TEST(CarApproach, TurningTowardTheTargetIsProgressBeforeGettingNearer) {
   const State half = car(2.0 * radius, 0.0, -std::numbers::pi / 2);
   const Vec3 p0(start[0], start[1], 0.0), p1(half[0], half[1], 0.0);
   EXPECT_GT((p1 - target).norm(), (p0 - target).norm());  // by distance: no progress
-  EXPECT_LT(car_approach_cost(half, h, p1, target, radius, false), car_approach_cost(start, h, p0, target, radius, false));
+  EXPECT_LT(car_approach_cost(half, h, p1, target, (p1 - target).norm(), radius, false),
+            car_approach_cost(start, h, p0, target, (p0 - target).norm(), radius, false));
 }
 
 TEST(CarApproach, NeverLessThanTheDistanceAndPlainDistanceWithoutTurnWeight) {
@@ -53,9 +54,9 @@ TEST(CarApproach, NeverLessThanTheDistanceAndPlainDistanceWithoutTurnWeight) {
     const Vec3 p(s[0], s[1], 0.0), q(rng.uniform(-5, 5), rng.uniform(-5, 5), 0.0);
     const double d = (q - p).norm();
     const bool back = t % 2 == 1;
-    EXPECT_GE(car_approach_cost(s, 2, p, q, rng.uniform(0.0, 2.0), back), d - 1e-12);
-    EXPECT_LE(car_approach_cost(s, 2, p, q, 1.0, back), d + std::numbers::pi + 1e-12);
-    EXPECT_DOUBLE_EQ(car_approach_cost(s, 2, p, q, 0.0, back), d);
+    EXPECT_GE(car_approach_cost(s, 2, p, q, d, rng.uniform(0.0, 2.0), back), d - 1e-12);
+    EXPECT_LE(car_approach_cost(s, 2, p, q, d, 1.0, back), d + std::numbers::pi + 1e-12);
+    EXPECT_DOUBLE_EQ(car_approach_cost(s, 2, p, q, d, 0.0, back), d);
   }
 }
 
