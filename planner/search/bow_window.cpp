@@ -17,7 +17,7 @@ BowWindow::BowWindow(const Problem& problem, const BowParams& params, Direction 
       direction_(direction),
       radius_(radius),
       window_steps_(std::clamp(static_cast<int>(std::lround(params.window_s / kDt)), 1, kMaxWindowSteps)),
-      commit_steps_(std::clamp(static_cast<int>(std::lround(params.commit_s / kDt)), 1, kMaxWindowSteps)),
+      commit_steps_(std::clamp(static_cast<int>(std::lround(params.commit() / kDt)), 1, kMaxWindowSteps)),
       required_steps_(std::min(window_steps_, commit_steps_ + static_cast<int>(std::lround(params.lookahead_s / kDt)))),
       m_(problem.model->control_dim()),
       reward_gp_(kernel_for(problem.model->control_dim(), params.length_scale), 1e-6),

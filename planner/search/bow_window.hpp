@@ -10,9 +10,9 @@
 //      over acquisition_candidates random points plus acquisition_refine local perturbations
 //      of the best (cheap: GP queries, not rollouts);
 //   4. the best collision-free rollout commits up to its state closest to the target, at
-//      least 0.5 s and at most commit_s (or, when it arrives at the target, everything up
+//      least 0.5 s and at most commit() (or, when it arrives at the target, everything up
 //      to that state).
-// A candidate is feasible only if it is collision-free for commit_s + lookahead_s (capped
+// A candidate is feasible only if it is collision-free for commit() + lookahead_s (capped
 // at the window), so what is committed always has a free continuation; requiring the whole
 // 3 s of a constant control to be free (the reference implementation) starves narrow
 // passages, where few constant controls survive that long.
@@ -45,7 +45,7 @@ class BowWindow {
 
   // arrival_radius: when the chosen rollout's closest state is this near the target (the
   // goal region, for a forward tree steering at the goal), everything up to it is committed,
-  // not just commit_s: stopping a second short of the goal would only make the next window
+  // not just commit(): stopping a second short of the goal would only make the next window
   // find it again.
   WindowResult run(const State& from, const Vec3& target, Rng& rng, WindowStats& stats,
                    PlanObserver* observer = nullptr, int worker = 0, double arrival_radius = 0.0);

@@ -8,7 +8,7 @@ const std::vector<ParamSpec>& bow_param_specs() {
   const BowParams d;  // the defaults live in one place: BowParams' initialisers
   static const std::vector<ParamSpec> specs = {
       {"window_s", "number", d.window_s, 0.3, 10.0, "BOW horizon: how long each candidate control is held (s)"},
-      {"commit_s", "number", d.commit_s, 0.1, 5.0, "how much of the best rollout joins the tree per window (s)"},
+      {"commit_s", "number", d.commit_s, 0.0, 5.0, "how much of the best rollout joins the tree per window (s); 0 = a third of window_s"},
       {"lookahead_s", "number", d.lookahead_s, 0.0, 10.0, "collision-free motion a candidate needs beyond the committed part (s)"},
       {"initial_samples", "integer", static_cast<double>(d.initial_samples), 1, 32, "random controls per window before the GP steers"},
       {"bo_samples", "integer", static_cast<double>(d.bo_samples), 0, 32, "acquisition-chosen controls per window"},
@@ -53,7 +53,7 @@ BowParams parse_bow_params(const nlohmann::json& params, const std::string& fiel
     else if (n == "car_cell_cap") p.car_cell_cap = static_cast<int>(x);
     else if (n == "car_retire_no_progress") p.car_retire_no_progress = x != 0.0;
   }
-  if (p.commit_s > p.window_s)
+  if (p.commit() > p.window_s)
     throw InputError(field + ".commit_s", field + ".commit_s must not exceed " + field + ".window_s");
   if (p.initial_samples + p.bo_samples > 48)
     throw InputError(field + ".bo_samples", "initial_samples + bo_samples must be at most 48 (the GP's capacity)");

@@ -13,7 +13,11 @@ namespace bowc {
 
 struct BowParams {
   double window_s = 3.0;          // BOW horizon T: each candidate control is held this long
-  double commit_s = 1.0;          // the first part of the best rollout that joins the tree
+  // The first part of the best rollout that joins the tree; 0: a third of the window (1 s
+  // of the default 3 s, the reference implementation's 0.5-1 s). Measured on intel, whose
+  // problem sets a 5 s window, 30 seeds interleaved: 1 s 0.560 s median, 5/3 s 0.335 s.
+  double commit_s = 0.0;
+  double commit() const { return commit_s > 0.0 ? commit_s : window_s / 3.0; }
   double lookahead_s = 1.0;       // free motion required beyond the committed part
   int initial_samples = 5;        // random controls per window before the GP steers
   int bo_samples = 3;             // acquisition-chosen controls per window

@@ -19,6 +19,13 @@ TEST(PlannerParams, DefaultsComeFromBowParams) {
   }
 }
 
+TEST(PlannerParams, CommitIsAThirdOfTheWindowUnlessSet) {
+  EXPECT_DOUBLE_EQ(parse_bow_params(nlohmann::json::object()).commit(), 1.0);
+  EXPECT_DOUBLE_EQ(parse_bow_params({{"window_s", 5.0}}).commit(), 5.0 / 3.0);
+  EXPECT_DOUBLE_EQ(parse_bow_params({{"window_s", 5.0}, {"commit_s", 0.7}}).commit(), 0.7);
+  EXPECT_DOUBLE_EQ(BowParams{}.commit(), 1.0);  // code that builds BowParams directly agrees
+}
+
 TEST(PlannerParams, RangesTypesAndUnknownKeys) {
   const auto p = parse_bow_params({{"window_s", 5.0}, {"workers", 4}, {"deterministic", true}, {"sst_selection_radius", 2}});
   EXPECT_EQ(p.window_s, 5.0);
