@@ -69,6 +69,12 @@ Control MotionModel::unit_from_control(const Control& u) const {
   return (u - lo).cwiseQuotient(hi - lo);
 }
 
+Control MotionModel::sample_unit(Rng& rng) const {
+  Control z(control_dim());
+  for (int d = 0; d < z.size(); ++d) z[d] = rng.uniform();
+  return z;
+}
+
 State MotionModel::rest_state(std::span<const double> pose) const {
   State s = State::Zero(state_dim());
   for (int i = 0; i < position_dim(); ++i) s[i] = pose[i];

@@ -18,6 +18,7 @@
 
 #include <nlohmann/json_fwd.hpp>
 
+#include "util/rng.hpp"
 #include "util/types.hpp"
 
 namespace bowc {
@@ -104,6 +105,10 @@ class MotionModel {
   virtual Control control_from_unit(const Control& z) const;
   // Inverse of control_from_unit.
   virtual Control unit_from_control(const Control& u) const;
+  // A random point of [0,1]^m for BOW's initial candidates (as OMPL's control spaces allocate
+  // their own control samplers). The default is uniform over the cube; a model whose useful
+  // controls are rare under that draw says so by overriding it.
+  virtual Control sample_unit(Rng& rng) const;
 
   // A box holding every admissible value of each velocity/steering component (the entries
   // of velocity_indices(); pose entries are left 0). Samplers of other planners (OMPL) need

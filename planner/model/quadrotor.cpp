@@ -1,5 +1,8 @@
 #include "model/quadrotor.hpp"
 
+#include <cmath>
+#include <numbers>
+
 namespace bowc {
 
 const std::array<LimitSpec, 5>& Quadrotor::specs() {
@@ -148,6 +151,19 @@ Control Quadrotor::unit_from_control(const Control& u) const {
   Control z(4);
   z << 0.5 * (x + 1.0), 0.5 * (y + 1.0), 0.5 * (u[2] / vz_max_ + 1.0), 0.5 * (u[3] / yaw_rate_max_ + 1.0);
   return z;
+}
+
+Control Quadrotor::sample_unit(Rng& rng) const {
+  // Half the draws uniform over the speed disc, half slow (radius U^2).
+  const bool slow = rng.uniform() < 0.5;
+  const double w = rng.uniform();
+  const double r = vxy_max_ * (slow ? w * w : std::sqrt(w));
+  const double phi = 2.0 * std::numbers::pi * rng.uniform();
+  Control u(4);
+  u << r * std::cos(phi), r * std::sin(phi), vz_max_ * (2.0 * rng.uniform() - 1.0),
+      yaw_rate_max_ * (2.0 * rng.uniform() - 1.0);
+  // The clamp only removes rounding at the square's edges.
+  return unit_from_control(u).cwiseMax(0.0).cwiseMin(1.0);
 }
 
 std::pair<State, State> Quadrotor::velocity_box() const {

@@ -73,8 +73,7 @@ WindowResult BowWindow::run(const State& from, const Vec3& target, Rng& rng, Win
   for (int i = 0; i < total; ++i) {
     Control& z = zs_[static_cast<std::size_t>(i)];
     if (i < params_.initial_samples || reward_gp_.size() == 0) {
-      z = Control(m_);
-      for (int d = 0; d < m_; ++d) z[d] = rng.uniform();
+      z = model.sample_unit(rng);
     } else {
       z = maximise_acquisition(rng, acq, stats);
     }

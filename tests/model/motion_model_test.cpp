@@ -105,6 +105,39 @@ TEST(MotionModel, UnitCubeMapsOntoTheControlSetAndBack) {
   }
 }
 
+// BOW's initial candidates: every model's draws lie in the unit cube and map to admissible
+// controls; the wheeled models draw uniformly (each coordinate's mean near 1/2, a quarter of
+// the draws in [0, 1/4)); the quadrotor draws half its horizontal speeds uniformly over the
+// disc and half as vxy_max * U^2, so P(speed < 0.15 vxy_max) = (0.0225 + sqrt(0.15)) / 2.
+TEST(MotionModel, SampleUnitDrawsTheModelsCandidateDistribution) {
+  for (const auto& name : model_names()) {
+    auto m = make_model(name);
+    Rng rng(11);
+    const int n = 20000;
+    int slow = 0, low_first = 0;
+    double vz_mean = 0.0;
+    for (int t = 0; t < n; ++t) {
+      const Control z = m->sample_unit(rng);
+      ASSERT_EQ(z.size(), m->control_dim()) << name;
+      ASSERT_TRUE((z.array() >= 0.0).all() && (z.array() <= 1.0).all()) << name;
+      const Control u = m->control_from_unit(z);
+      ASSERT_TRUE(m->control_within_bounds(u, 1e-12)) << name;
+      if (name == "quadrotor") {
+        slow += std::hypot(u[0], u[1]) < 0.15 * m->limit("vxy_max");
+        vz_mean += u[2] / n;
+      } else {
+        low_first += z[0] < 0.25;
+      }
+    }
+    if (name == "quadrotor") {
+      EXPECT_NEAR(static_cast<double>(slow) / n, 0.5 * (0.0225 + std::sqrt(0.15)), 0.015);
+      EXPECT_NEAR(vz_mean, 0.0, 0.01);  // climbing and descending alike
+    } else {
+      EXPECT_NEAR(static_cast<double>(low_first) / n, 0.25, 0.015) << name;
+    }
+  }
+}
+
 // step_back inverts one RK4 step by Newton's method: away from saturation switches it
 // recovers the earlier state to 1e-9.
 TEST(MotionModel, StepBackInvertsOneStep) {
