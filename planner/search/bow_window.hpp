@@ -2,7 +2,8 @@
 // BOW, the local planner: constrained Bayesian optimisation over the control cube [0,1]^m
 // for one window.
 //
-//   1. initial_samples random controls are rolled out (rollout.hpp);
+//   1. initial_samples random controls, drawn by the model (MotionModel::sample_unit), are
+//      rolled out (rollout.hpp);
 //   2. a reward GP learns progress toward the local target at the rollout's closest point
 //      (normalised by the window's reach), and a constraint GP learns the window's minimum
 //      clearance margin (a signed distance, capped), which says far more than a 0/1 label;

@@ -20,7 +20,10 @@ struct BowParams {
   double commit() const { return commit_s > 0.0 ? commit_s : window_s / 3.0; }
   double lookahead_s = 1.0;       // free motion required beyond the committed part
   int initial_samples = 5;        // random controls per window before the GP steers
-  int bo_samples = 3;             // acquisition-chosen controls per window
+  // Acquisition-chosen controls per window. Two, not the reference implementation's three:
+  // tuned on 28 problem-model pairs, 20 seeds each (docs/MEASUREMENTS.md, "The sample
+  // budget, tuned"): a cheaper window that still learns wins on 22 of them, all solved.
+  int bo_samples = 2;
   int acquisition_candidates = 48;   // random points the acquisition is maximised over
   int acquisition_refine = 12;    // local perturbations of the best of them
   double length_scale = 0.35;     // SE kernel length-scale in the unit control cube

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "search/planner.hpp"
+#include "search/planner_params.hpp"
 #include "support/problem_builder.hpp"
 
 namespace bowc {
@@ -60,7 +61,8 @@ TEST(PlanObserver, ReceivesEveryKindOfEvent) {
   EXPECT_GT(rec.windows, 0);
   EXPECT_EQ(rec.grids, rec.windows);
   EXPECT_EQ(rec.bad_grids, 0);
-  EXPECT_EQ(rec.candidates, rec.windows * 8);  // 5 initial + 3 acquisition samples
+  const BowParams defaults;  // initial plus acquisition samples, every window
+  EXPECT_EQ(rec.candidates, rec.windows * (defaults.initial_samples + defaults.bo_samples));
   EXPECT_GT(rec.chosen_feasible, 0);
   EXPECT_EQ(rec.solutions, 1);
   EXPECT_EQ(rec.edges, rec.forward_edges + rec.backward_edges);
