@@ -6,8 +6,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <map>
+#include <mutex>
 #include <stdexcept>
 #include <thread>
 
@@ -49,30 +52,71 @@ std::string self_executable() {
 
 void run_pool(const std::vector<ChildTask>& tasks, int jobs,
               const std::function<void(std::size_t, const ChildOutcome&)>& done) {
+  // Each child gets a thread blocked in waitpid, and this loop sleeps until a child exits or
+  // the earliest limit passes. It used to poll waitpid every 5 ms, and those wake-ups cost
+  // the children's multithreaded planners about a third of their speed on the 2-core VM
+  // (quad-4, 30 runs each: median 0.086 s run by `bench --run` alone, 0.132 s under `bench`).
   struct Running {
     std::size_t index;
     Clock::time_point started;
     bool killed = false;
+    std::thread waiter;
   };
+  std::mutex mu;
+  std::condition_variable cv;
+  std::vector<std::pair<pid_t, int>> exited;  // (pid, wait status or -1), guarded by mu
   std::map<pid_t, Running> running;
   std::size_t next = 0;
+  std::unique_lock lock(mu);
   while (next < tasks.size() || !running.empty()) {
     while (next < tasks.size() && static_cast<int>(running.size()) < std::max(1, jobs)) {
-      running[start(tasks[next])] = {next, Clock::now()};
+      pid_t pid = -1;
+      try {
+        pid = start(tasks[next]);
+      } catch (...) {
+        // No orphans and no joinable threads left behind when fork fails.
+        for (auto& [p, r] : running) kill(p, SIGKILL);
+        lock.unlock();
+        for (auto& [p, r] : running) r.waiter.join();
+        throw;
+      }
+      Running& r = running[pid];
+      r.index = next;
+      r.started = Clock::now();
+      r.waiter = std::thread([pid, &mu, &cv, &exited] {
+        int status = 0;
+        const bool ok = waitpid(pid, &status, 0) == pid;
+        std::lock_guard g(mu);
+        exited.emplace_back(pid, ok ? status : -1);
+        cv.notify_all();
+      });
       ++next;
     }
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, WNOHANG);
-    if (pid > 0 && running.count(pid)) {
-      const Running r = running[pid];
-      running.erase(pid);
+    auto deadline = Clock::time_point::max();
+    for (const auto& [p, r] : running)
+      if (!r.killed)
+        deadline = std::min(deadline, r.started + std::chrono::duration_cast<Clock::duration>(
+                                                      std::chrono::duration<double>(tasks[r.index].timeout_s)));
+    if (deadline == Clock::time_point::max())
+      cv.wait(lock, [&] { return !exited.empty(); });
+    else
+      cv.wait_until(lock, deadline, [&] { return !exited.empty(); });
+    std::vector<std::pair<pid_t, int>> now_exited;
+    now_exited.swap(exited);
+    for (const auto& [pid, status] : now_exited) {
+      auto it = running.find(pid);
+      if (it == running.end()) continue;
+      Running r = std::move(it->second);
+      running.erase(it);
+      lock.unlock();
+      r.waiter.join();
       ChildOutcome o;
       o.wall_s = std::chrono::duration<double>(Clock::now() - r.started).count();
       o.timed_out = r.killed;
-      if (WIFEXITED(status)) o.exit_code = WEXITSTATUS(status);
-      if (WIFSIGNALED(status)) o.signal = WTERMSIG(status);
+      if (status != -1 && WIFEXITED(status)) o.exit_code = WEXITSTATUS(status);
+      if (status != -1 && WIFSIGNALED(status)) o.signal = WTERMSIG(status);
       done(r.index, o);
-      continue;
+      lock.lock();
     }
     for (auto& [p, r] : running)
       if (!r.killed &&
@@ -80,7 +124,6 @@ void run_pool(const std::vector<ChildTask>& tasks, int jobs,
         kill(p, SIGKILL);
         r.killed = true;
       }
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
   }
 }
 
