@@ -66,6 +66,9 @@ void run_pool(const std::vector<ChildTask>& tasks, int jobs,
   std::condition_variable cv;
   std::vector<std::pair<pid_t, int>> exited;  // (pid, wait status or -1), guarded by mu
   std::map<pid_t, Running> running;
+  auto limit = [&](const Running& r) {
+    return r.started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(tasks[r.index].timeout_s));
+  };
   std::size_t next = 0;
   std::unique_lock lock(mu);
   while (next < tasks.size() || !running.empty()) {
@@ -94,9 +97,7 @@ void run_pool(const std::vector<ChildTask>& tasks, int jobs,
     }
     auto deadline = Clock::time_point::max();
     for (const auto& [p, r] : running)
-      if (!r.killed)
-        deadline = std::min(deadline, r.started + std::chrono::duration_cast<Clock::duration>(
-                                                      std::chrono::duration<double>(tasks[r.index].timeout_s)));
+      if (!r.killed) deadline = std::min(deadline, limit(r));
     if (deadline == Clock::time_point::max())
       cv.wait(lock, [&] { return !exited.empty(); });
     else
@@ -119,8 +120,7 @@ void run_pool(const std::vector<ChildTask>& tasks, int jobs,
       lock.lock();
     }
     for (auto& [p, r] : running)
-      if (!r.killed &&
-          std::chrono::duration<double>(Clock::now() - r.started).count() > tasks[r.index].timeout_s) {
+      if (!r.killed && Clock::now() >= limit(r)) {
         kill(p, SIGKILL);
         r.killed = true;
       }
