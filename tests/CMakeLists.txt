@@ -2,8 +2,9 @@
 # mirror the planner's layout: tests/model/unicycle_test.cpp tests planner/model/unicycle.*.
 file(GLOB_RECURSE BOWC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(bowc_tests ${BOWC_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/support/server_process.cpp)
-target_include_directories(bowc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  ${CMAKE_CURRENT_SOURCE_DIR}/support/server_process.cpp
+  ${PROJECT_SOURCE_DIR}/cli/run_pool.cpp)  # the bench's process pool, tested directly
+target_include_directories(bowc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/cli)
 target_link_libraries(bowc_tests PRIVATE bowc_planner bowc_server_core GTest::gtest GTest::gtest_main)
 # The API tests run the real server binary.
 add_dependencies(bowc_tests bowconnect-server)
