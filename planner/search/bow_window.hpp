@@ -51,6 +51,8 @@ class BowWindow {
   WindowResult run(const State& from, const Vec3& target, Rng& rng, WindowStats& stats,
                    PlanObserver* observer = nullptr, int worker = 0, double arrival_radius = 0.0);
   const Rollout& rollout(int i) const { return rollouts_[static_cast<std::size_t>(i)]; }
+  int commit_steps() const { return commit_steps_; }
+  int required_steps() const { return required_steps_; }
 
  private:
   Control maximise_acquisition(Rng& rng, const ConstrainedEi& acq, WindowStats& stats) const;

@@ -11,6 +11,7 @@
 #include "search/bridge_solver.hpp"
 #include "search/car_approach.hpp"
 #include "search/car_bridge.hpp"
+#include "search/lattice_frontier.hpp"
 #include "search/motion_tree.hpp"
 #include "search/planner_params.hpp"
 #include "search/solution.hpp"
@@ -41,10 +42,16 @@ struct Worker {
   long sight_rejections = 0;  // gated pairs with an obstacle between them: no bridge tried
   long failed_windows = 0;
   long rejected_solutions = 0;  // goal arrivals whose replay failed a check (should stay 0)
+  long lattice_nodes = 0;       // nodes added by the lattice (lattice_frontier.hpp)
   PhaseTimes times;
+  // A forward car tree's growth once every window start has retired (iterate()).
+  std::optional<LatticeFrontier> lattice;
 
   Worker(int i, Direction d, const Problem& p, const BowParams& bp, double radius, double cell, double coarse, Rng r)
-      : id(i), dir(d), tree(d, cell, p.world->dimension(), coarse), window(p, bp, d, radius), rng(r) {}
+      : id(i), dir(d), tree(d, cell, p.world->dimension(), coarse), window(p, bp, d, radius), rng(r) {
+    if (bp.car_lattice && d == Direction::Forward && uses_car_bridge(*p.model))
+      lattice.emplace(p, d, radius, window.commit_steps(), window.required_steps());
+  }
 };
 
 // Everything the workers share.
@@ -311,6 +318,62 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
   }
 }
 
+// Adds r.states[1..count] under `parent` as one chain and streams it. A forward chain that
+// enters the goal region is offered as a solution once its replay passes every check.
+// Returns false when the search is over (a solution was offered).
+bool add_chain(Search& s, Worker& w, int parent, const Rollout& r, int count) {
+  const MotionModel& m = *s.problem.model;
+  EdgeEvent edges{w.id, w.dir, parent, w.tree.position(parent), {}};
+  for (int k = 1; k <= count; ++k) {
+    const Vec3 p = m.position(r.states[static_cast<std::size_t>(k)]);
+    parent = w.tree.add(parent, r.states[static_cast<std::size_t>(k)], r.controls[static_cast<std::size_t>(k - 1)], p);
+    edges.positions.push_back(p);
+    if (w.dir == Direction::Forward && (p - s.problem.goal).norm() <= s.problem.goal_radius * (1 - 1e-9)) {
+      std::string why;
+      if (auto sol = assemble_solution(s.problem, w.tree.controls_along(parent), &why)) {
+        if (s.request.observer) s.request.observer->on_edges(edges);
+        s.offer(std::move(*sol), "forward");
+        return false;
+      }
+      ++w.rejected_solutions;
+      s.reject(why);
+    }
+  }
+  if (s.request.observer) s.request.observer->on_edges(edges);
+  return true;
+}
+
+// Whether connecting may take more of worker w's time. At most a third: where the gate
+// passes pairs the bridge solver cannot join, unbounded attempts cost twenty times the
+// growth itself (measured on narrow-passage-2: ~1900 failed bridges in 3300 windows), and a
+// worker that stops growing stops finding better pairs too.
+// In deterministic mode the budget counts work, not seconds (a clock would make the plan
+// depend on the machine's load): simulated bridge steps plus gate calls (each about five
+// steps' worth) against rollout steps.
+bool may_connect(const Search& s, const Worker& w) {
+  return s.params.deterministic
+             ? static_cast<double>(w.bridges.steps + 5 * w.gate_calls) <= 0.5 * static_cast<double>(w.stats.rollout.steps)
+             : w.times.connect_s <= 0.5 * (w.times.window_s + w.times.sample_s);
+}
+
+// Grows a forward car tree by one lattice expansion (lattice_frontier.hpp) and looks for
+// connections from what it added. False when the lattice is exhausted.
+bool grow_lattice(Search& s, Worker& w) {
+  auto t = Clock::now();
+  const int first_new = w.tree.size();
+  bool more = w.lattice->expand(w.tree, w.stats.rollout, [&](int parent, const Rollout& r, int count) {
+    const int first = w.tree.size();
+    w.lattice_nodes += count;
+    return add_chain(s, w, parent, r, count) ? first : -1;
+  });
+  w.times.window_s += seconds_since(t);
+  if (!more || s.stop || w.tree.size() == first_new || !may_connect(s, w)) return more;
+  t = Clock::now();
+  try_connections(s, w, first_new, w.tree.size() - 1);
+  w.times.connect_s += seconds_since(t);
+  return true;
+}
+
 // One iteration of worker w: sample, extend by one BOW window, look for the goal and for
 // connections.
 void iterate(Search& s, Worker& w) {
@@ -348,8 +411,11 @@ void iterate(Search& s, Worker& w) {
     // region (the tree may hold several; each branch still ends in the goal region).
     if (auto g = sample_goal_state(s.problem, w.rng, s.radius)) near = w.tree.add_root(*g, m.position(*g));
   }
-  if (near < 0) near = 0;  // every node retired: keep trying from the root
   w.times.sample_s += seconds_since(t);
+  // Every node retired: a forward car tree grows by its lattice until that is exhausted,
+  // then (as any other tree) keeps trying from its root.
+  if (near < 0 && w.lattice && grow_lattice(s, w)) return;
+  if (near < 0) near = 0;
 
   t = Clock::now();
   const WindowResult res =
@@ -361,25 +427,8 @@ void iterate(Search& s, Worker& w) {
     return;
   }
   const Rollout& r = w.window.rollout(res.chosen);
-  int parent = near;
   const int first_new = w.tree.size();
-  EdgeEvent edges{w.id, w.dir, near, w.tree.position(near), {}};
-  for (int k = 1; k <= res.commit; ++k) {
-    const Vec3 p = m.position(r.states[static_cast<std::size_t>(k)]);
-    parent = w.tree.add(parent, r.states[static_cast<std::size_t>(k)], r.controls[static_cast<std::size_t>(k - 1)], p);
-    edges.positions.push_back(p);
-    if (w.dir == Direction::Forward && (p - s.problem.goal).norm() <= s.problem.goal_radius * (1 - 1e-9)) {
-      std::string why;
-      if (auto sol = assemble_solution(s.problem, w.tree.controls_along(parent), &why)) {
-        if (s.request.observer) s.request.observer->on_edges(edges);
-        s.offer(std::move(*sol), "forward");
-        return;
-      }
-      ++w.rejected_solutions;
-      s.reject(why);
-    }
-  }
-  if (s.request.observer) s.request.observer->on_edges(edges);
+  if (!add_chain(s, w, near, r, res.commit)) return;
   // A goal-directed window that did not arrive counts against its node: the node nearest
   // the goal is often one that passes it too fast or at the wrong heading, and choosing it
   // again and again (it stays nearest) starves every other approach.
@@ -404,17 +453,7 @@ void iterate(Search& s, Worker& w) {
     const double after = car_approach_cost(e, h, p1, target, (target - p1).norm(), car_turn, back);
     if (after >= before - 0.1 * kDt * res.commit) w.tree.record_failure(near);
   }
-  // Connecting may take at most a third of a worker's time: where the gate passes pairs the
-  // bridge solver cannot join, unbounded attempts cost twenty times the growth itself
-  // (measured on narrow-passage-2: ~1900 failed bridges in 3300 windows), and a worker that
-  // stops growing stops finding better pairs too.
-  // In deterministic mode the budget counts work, not seconds (a clock would make the plan
-  // depend on the machine's load): simulated bridge steps plus gate calls (each about five
-  // steps' worth) against rollout steps.
-  if (s.params.deterministic
-          ? static_cast<double>(w.bridges.steps + 5 * w.gate_calls) > 0.5 * static_cast<double>(w.stats.rollout.steps)
-          : w.times.connect_s > 0.5 * (w.times.window_s + w.times.sample_s))
-    return;
+  if (!may_connect(s, w)) return;
   t = Clock::now();
   try_connections(s, w, first_new, w.tree.size() - 1);
   w.times.connect_s += seconds_since(t);
@@ -435,6 +474,8 @@ nlohmann::json worker_stats(const Worker& w) {
           {"sight_rejections", w.sight_rejections},
           {"bridges_solved", w.bridges.solved},
           {"rejected_solutions", w.rejected_solutions},
+          {"lattice_expansions", w.lattice ? w.lattice->expansions() : 0},
+          {"lattice_nodes", w.lattice_nodes},
           {"time_s", {{"sample", w.times.sample_s}, {"window", w.times.window_s}, {"connect", w.times.connect_s}}}};
 }
 

@@ -38,6 +38,7 @@ struct BowParams {
   double car_heading_weight = 1.0;  // bicycle: nearest node by distance + weight * R_min * bearing error
   int car_cell_cap = 8;             // bicycle: window starts per robot-radius cell (0: all nodes)
   bool car_retire_no_progress = true;  // bicycle: a window that gets no nearer its target counts against its node
+  bool car_lattice = true;          // bicycle: a stalled forward tree grows by a lattice (lattice_frontier.hpp)
 };
 
 const std::vector<ParamSpec>& bow_param_specs();

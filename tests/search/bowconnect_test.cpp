@@ -176,6 +176,28 @@ TEST(BowConnect, AWorkerThatFindsNothingDoesNotStopTheOthers) {
   EXPECT_TRUE(check_feasibility(p, r.trajectory).ok);
 }
 
+// A car at rest in a dead end facing its closed end (the shape of intel's start pocket):
+// only a half turn at full lock gets it out. BOW's random candidates rarely draw the lock,
+// the forward tree's window starts all retire, and it grows on by its lattice
+// (lattice_frontier.hpp) instead of from its root alone.
+TEST(BowConnect, AStalledCarTreeLeavesADeadEndByItsLattice) {
+  nlohmann::json walls = {{{"type", "rect"}, {"min", {-0.5, -2}}, {"max", {0, 2.5}}},
+                          {{"type", "rect"}, {"min", {2.7, -2}}, {"max", {3.2, 2.5}}},
+                          {{"type", "rect"}, {"min", {-0.5, 2.0}}, {"max", {3.2, 2.5}}}};
+  const Problem p = test::make_problem({{"map", {{"bounds", {{"min", {-5, -10}}, {"max", {8, 5}}}}, {"obstacles", walls}}},
+                                        {"model", "bicycle"},
+                                        {"robot_radius", 0.4},
+                                        {"start", {2.2, 0.0, 1.5707963}},
+                                        {"goal", {1.3, -6}},
+                                        {"goal_radius", 0.5}});
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const PlanResult r = run(p, "bowconnect", seed, {{"deterministic", true}}, 20.0);
+    ASSERT_TRUE(r.solved) << "seed " << seed << ": " << r.message;
+    EXPECT_TRUE(check_feasibility(p, r.trajectory).ok) << seed;
+    EXPECT_GT(r.stats.at("workers").at(0).at("lattice_nodes").get<long>(), 0) << seed;
+  }
+}
+
 // backward_share sets how many workers grow from the goal; at least one grows from the start.
 TEST(BowConnect, BackwardShareSplitsTheWorkers) {
   const Problem p = test::make_problem({{"goal", {8, 3}}, {"time_limit_s", 10.0}});

@@ -1,0 +1,96 @@
+#pragma once
+// Breadth-first growth over a lattice of BOW's own extreme candidates, for a car tree whose
+// every window start has retired.
+//
+// A car cannot turn in place, and where it starts in a pocket barely wider than its turning
+// circle the only ways out are chains of arcs at full steering lock (docs/MEASUREMENTS.md,
+// "Intel with the bicycle"). Random candidates rarely draw the lock (a setpoint within 1% of
+// the cube's face), BO has nothing feasible to learn from, and the windows that are chosen
+// commit stubs into cells already at their cap, until every selectable node has retired and
+// the tree grows only from its root. The lattice replaces that fallback: the setpoints at
+// the corners, edge midpoints and centre of [0,1]^m (for a car: speed 0, half, full x right
+// lock, straight, left lock) are rolled out from frontier nodes in breadth-first order, and
+// a piece joins the tree when it reaches a coarse state bin (position, heading, each velocity
+// component) that no lattice piece has reached before. Those bins are what keep the search
+// small: a breadth-first search over the same setpoints with fine bins (8 cm, 5 degrees)
+// needs 176k states to leave intel's start pocket, with bins of 0.6 robot radii, 15 degrees
+// and about a third of each velocity range 5.6k (docs/experiments/bicycle_reach.cpp).
+//
+// Deterministic (no random numbers) and allocation-free per rollout: one Rollout is reused.
+#include <cstdint>
+#include <deque>
+#include <unordered_set>
+#include <vector>
+
+#include "io/problem.hpp"
+#include "search/direction.hpp"
+#include "search/motion_tree.hpp"
+#include "search/rollout.hpp"
+
+namespace bowc {
+
+class LatticeFrontier {
+ public:
+  // commit_steps: a piece's longest length (children also at 5 and 10 steps when shorter);
+  // required_steps: collision-free steps a primitive needs, as for a BOW candidate.
+  LatticeFrontier(const Problem& problem, Direction direction, double radius, int commit_steps, int required_steps);
+
+  // Expands the next frontier node of `tree` (the root first, on the first call): every
+  // lattice setpoint is rolled out, and each piece reaching a new bin is handed to
+  // add(parent, rollout, length), which must add rollout.states[1..length] under parent and
+  // return the index of the first added node, or -1 to stop (e.g. a solution was found).
+  // Returns false when the frontier is exhausted.
+  template <class Add>
+  bool expand(const MotionTree& tree, RolloutCounters& counters, Add&& add);
+
+  long expansions() const { return expansions_; }
+
+ private:
+  std::uint64_t key(const State& s) const;
+
+  const Problem& problem_;
+  Direction direction_;
+  double radius_;
+  int required_steps_;
+  std::vector<int> child_steps_;      // ascending piece lengths that may become frontier nodes
+  std::vector<Control> setpoints_;    // the lattice in [0,1]^m
+  double inv_position_bin_, inv_heading_bin_;
+  std::vector<double> velocity_lo_, inv_velocity_bin_;
+  std::deque<int> frontier_;
+  std::unordered_set<std::uint64_t> seen_;
+  bool started_ = false;
+  long expansions_ = 0;
+  Rollout rollout_;
+};
+
+template <class Add>
+bool LatticeFrontier::expand(const MotionTree& tree, RolloutCounters& counters, Add&& add) {
+  if (!started_) {
+    started_ = true;
+    frontier_.push_back(0);
+    seen_.insert(key(tree.node(0).state));
+  }
+  if (frontier_.empty()) return false;
+  const int from = frontier_.front();
+  frontier_.pop_front();
+  ++expansions_;
+  const State origin = tree.node(from).state;
+  const Vec3 here = problem_.model->position(origin);
+  for (const Control& z : setpoints_) {
+    roll_out(problem_, direction_, origin, z, required_steps_, required_steps_, radius_, here, rollout_, counters);
+    if (rollout_.collided || rollout_.steps < required_steps_) continue;
+    int last = 0;
+    for (int c : child_steps_)
+      if (!seen_.count(key(rollout_.states[static_cast<std::size_t>(c)]))) last = c;
+    if (last == 0) continue;
+    const int first = add(from, rollout_, last);
+    if (first < 0) return true;
+    for (int c : child_steps_) {
+      if (c > last) break;
+      if (seen_.insert(key(rollout_.states[static_cast<std::size_t>(c)])).second) frontier_.push_back(first + c - 1);
+    }
+  }
+  return true;
+}
+
+}  // namespace bowc

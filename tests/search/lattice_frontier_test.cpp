@@ -1,0 +1,120 @@
+// The lattice a stalled car tree grows by (search/lattice_frontier.hpp): its pieces are the
+// model's own collision-free motion, it finds the full-lock turn out of a pocket, it is
+// deterministic, and in a closed room it runs out instead of growing forever.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "search/bow_window.hpp"
+#include "search/lattice_frontier.hpp"
+#include "search/motion_tree.hpp"
+#include "support/problem_builder.hpp"
+
+namespace bowc {
+namespace {
+
+// A dead end 2.7 m wide, open to the south, the car at rest near its east wall facing the
+// closed north end: it leaves only by a half turn at full left lock (turning circle 1.64 m,
+// disc 0.8 m), passing the west wall with 6 cm to spare.
+nlohmann::json pocket(bool closed) {
+  nlohmann::json walls = {{{"type", "rect"}, {"min", {-0.5, -2}}, {"max", {0, 2.5}}},
+                          {{"type", "rect"}, {"min", {2.7, -2}}, {"max", {3.2, 2.5}}},
+                          {{"type", "rect"}, {"min", {-0.5, 2.0}}, {"max", {3.2, 2.5}}}};
+  if (closed) walls.push_back({{"type", "rect"}, {"min", {-0.5, -2.5}}, {"max", {3.2, -2}}});
+  return {{"map", {{"bounds", {{"min", {-5, -10}}, {"max", {8, 5}}}}, {"obstacles", walls}}},
+          {"model", "bicycle"},
+          {"robot_radius", 0.4},
+          {"start", {2.2, 0.0, std::numbers::pi / 2}},
+          {"goal", {1.3, -6}},
+          {"goal_radius", 0.5}};
+}
+
+struct Grown {
+  MotionTree tree{Direction::Forward, 0.4, 2};
+  long expansions = 0;
+  bool exhausted = false;
+};
+
+// Expands until `done` holds for a node, the lattice is exhausted, or `limit` expansions.
+template <class Done>
+void grow(const Problem& p, int limit, Done&& done, Grown& g) {
+  const BowParams params;
+  const double radius = p.robot_radius + params.safety_margin;
+  const BowWindow window(p, params, Direction::Forward, radius);
+  LatticeFrontier lattice(p, Direction::Forward, radius, window.commit_steps(), window.required_steps());
+  const State start = p.start_state();
+  g.tree.add_root(start, p.model->position(start));
+  RolloutCounters counters;
+  bool found = false;
+  while (!found && g.expansions < limit) {
+    const bool more = lattice.expand(g.tree, counters, [&](int parent, const Rollout& r, int count) {
+      const int first = g.tree.size();
+      for (int k = 1; k <= count; ++k)
+        parent = g.tree.add(parent, r.states[static_cast<std::size_t>(k)], r.controls[static_cast<std::size_t>(k - 1)],
+                            p.model->position(r.states[static_cast<std::size_t>(k)]));
+      for (int i = first; i < g.tree.size() && !found; ++i) found = done(g.tree.node(i).state);
+      return found ? -1 : first;
+    });
+    if (!more) {
+      g.exhausted = true;
+      break;
+    }
+    ++g.expansions;
+  }
+  EXPECT_EQ(lattice.expansions(), g.expansions);
+}
+
+TEST(LatticeFrontier, LeavesAPocketOnlyAFullLockTurnLeaves) {
+  const Problem p = test::make_problem(pocket(false));
+  const MotionModel& m = *p.model;
+  Grown g;
+  grow(p, 5000, [](const State& s) { return s[1] < -2.5; }, g);
+  ASSERT_FALSE(g.exhausted);
+  ASSERT_LT(g.expansions, 5000) << "no way out of the pocket found";
+  // The way out turned the car round: it leaves facing south.
+  int out = g.tree.size() - 1;
+  while (out >= 0 && g.tree.node(out).state[1] >= -2.5) --out;
+  ASSERT_GE(out, 0);
+  EXPECT_LT(std::sin(g.tree.node(out).state[2]), -0.5);
+  double min_steer = 1.0;
+  for (int i = out; i > 0; i = g.tree.node(i).parent) {
+    const TreeNode& n = g.tree.node(i);
+    const TreeNode& parent = g.tree.node(n.parent);
+    // Every piece is the model's own step from its parent, and sweeps no wall.
+    ASSERT_EQ((m.step(parent.state, n.control) - n.state).cwiseAbs().maxCoeff(), 0.0) << i;
+    ASSERT_TRUE(p.world->motion_free(m.position(parent.state), m.position(n.state), p.robot_radius)) << i;
+    min_steer = std::min(min_steer, m.limit("delta_max") - n.state[4]);
+  }
+  EXPECT_LT(min_steer, 0.01) << "the way out runs at full left lock";
+}
+
+TEST(LatticeFrontier, IsDeterministic) {
+  const Problem p = test::make_problem(pocket(false));
+  Grown a, b;
+  grow(p, 300, [](const State&) { return false; }, a);
+  grow(p, 300, [](const State&) { return false; }, b);
+  ASSERT_EQ(a.tree.size(), b.tree.size());
+  ASSERT_GT(a.tree.size(), 1000);
+  for (int i = 0; i < a.tree.size(); ++i) {
+    ASSERT_EQ(a.tree.node(i).parent, b.tree.node(i).parent) << i;
+    ASSERT_EQ((a.tree.node(i).state - b.tree.node(i).state).cwiseAbs().maxCoeff(), 0.0) << i;
+  }
+}
+
+TEST(LatticeFrontier, RunsOutInAClosedRoom) {
+  // The bins are finite in a closed room, so the search ends; its states never leave it.
+  const Problem p = test::make_problem(pocket(true));
+  Grown g;
+  grow(p, 200000, [](const State&) { return false; }, g);
+  EXPECT_TRUE(g.exhausted);
+  EXPECT_GT(g.expansions, 100);
+  for (int i = 0; i < g.tree.size(); ++i) {
+    const State& s = g.tree.node(i).state;
+    EXPECT_TRUE(s[0] > 0.4 && s[0] < 2.3 && s[1] > -1.6 && s[1] < 1.6) << i;
+  }
+}
+
+}  // namespace
+}  // namespace bowc
