@@ -16,7 +16,7 @@
 // needs 176k states to leave intel's start pocket, with bins of 0.6 robot radii, 15 degrees
 // and about a third of each velocity range 5.6k (docs/experiments/bicycle_reach.cpp).
 //
-// Deterministic (no random numbers) and allocation-free per rollout: one Rollout is reused.
+// Deterministic (it draws no random numbers); its rollouts reuse one buffer.
 #include <cstdint>
 #include <deque>
 #include <unordered_set>
