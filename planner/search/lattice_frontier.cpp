@@ -29,6 +29,7 @@ LatticeFrontier::LatticeFrontier(const Problem& problem, Direction direction, do
   const int commit = std::clamp(commit_steps, 1, required_steps_);
   for (int c : {5, 10, commit})
     if (c <= commit && (child_steps_.empty() || c > child_steps_.back())) child_steps_.push_back(c);
+  child_keys_.resize(child_steps_.size());
   // {0, 0.5, 1}^m, in odometer order.
   const int dim = m.control_dim();
   int count = 1;

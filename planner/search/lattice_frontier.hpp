@@ -53,20 +53,19 @@ class LatticeFrontier {
   double radius_;
   int required_steps_;
   std::vector<int> child_steps_;      // ascending piece lengths that may become frontier nodes
+  std::vector<std::uint64_t> child_keys_;  // their bins, for the piece at hand
   std::vector<Control> setpoints_;    // the lattice in [0,1]^m
   double inv_position_bin_, inv_heading_bin_;
   std::vector<double> velocity_lo_, inv_velocity_bin_;
   std::deque<int> frontier_;
   std::unordered_set<std::uint64_t> seen_;
-  bool started_ = false;
   long expansions_ = 0;
   Rollout rollout_;
 };
 
 template <class Add>
 bool LatticeFrontier::expand(const MotionTree& tree, RolloutCounters& counters, Add&& add) {
-  if (!started_) {
-    started_ = true;
+  if (seen_.empty()) {  // the first call: the root is the frontier
     frontier_.push_back(0);
     seen_.insert(key(tree.node(0).state));
   }
@@ -80,15 +79,15 @@ bool LatticeFrontier::expand(const MotionTree& tree, RolloutCounters& counters, 
     roll_out(problem_, direction_, origin, z, required_steps_, required_steps_, radius_, here, rollout_, counters);
     if (rollout_.collided || rollout_.steps < required_steps_) continue;
     int last = 0;
-    for (int c : child_steps_)
-      if (!seen_.count(key(rollout_.states[static_cast<std::size_t>(c)]))) last = c;
+    for (std::size_t j = 0; j < child_steps_.size(); ++j) {
+      child_keys_[j] = key(rollout_.states[static_cast<std::size_t>(child_steps_[j])]);
+      if (!seen_.count(child_keys_[j])) last = child_steps_[j];
+    }
     if (last == 0) continue;
     const int first = add(from, rollout_, last);
     if (first < 0) return true;
-    for (int c : child_steps_) {
-      if (c > last) break;
-      if (seen_.insert(key(rollout_.states[static_cast<std::size_t>(c)])).second) frontier_.push_back(first + c - 1);
-    }
+    for (std::size_t j = 0; j < child_steps_.size() && child_steps_[j] <= last; ++j)
+      if (seen_.insert(child_keys_[j]).second) frontier_.push_back(first + child_steps_[j] - 1);
   }
   return true;
 }

@@ -181,15 +181,7 @@ TEST(BowConnect, AWorkerThatFindsNothingDoesNotStopTheOthers) {
 // the forward tree's window starts all retire, and it grows on by its lattice
 // (lattice_frontier.hpp) instead of from its root alone.
 TEST(BowConnect, AStalledCarTreeLeavesADeadEndByItsLattice) {
-  nlohmann::json walls = {{{"type", "rect"}, {"min", {-0.5, -2}}, {"max", {0, 2.5}}},
-                          {{"type", "rect"}, {"min", {2.7, -2}}, {"max", {3.2, 2.5}}},
-                          {{"type", "rect"}, {"min", {-0.5, 2.0}}, {"max", {3.2, 2.5}}}};
-  const Problem p = test::make_problem({{"map", {{"bounds", {{"min", {-5, -10}}, {"max", {8, 5}}}}, {"obstacles", walls}}},
-                                        {"model", "bicycle"},
-                                        {"robot_radius", 0.4},
-                                        {"start", {2.2, 0.0, 1.5707963}},
-                                        {"goal", {1.3, -6}},
-                                        {"goal_radius", 0.5}});
+  const Problem p = test::make_problem(test::car_dead_end());
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const PlanResult r = run(p, "bowconnect", seed, {{"deterministic", true}}, 20.0);
     ASSERT_TRUE(r.solved) << "seed " << seed << ": " << r.message;

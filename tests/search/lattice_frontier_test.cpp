@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 #include <vector>
 
 #include "search/bow_window.hpp"
@@ -14,22 +13,6 @@
 
 namespace bowc {
 namespace {
-
-// A dead end 2.7 m wide, open to the south, the car at rest near its east wall facing the
-// closed north end: it leaves only by a half turn at full left lock (turning circle 1.64 m,
-// disc 0.8 m), passing the west wall with 6 cm to spare.
-nlohmann::json pocket(bool closed) {
-  nlohmann::json walls = {{{"type", "rect"}, {"min", {-0.5, -2}}, {"max", {0, 2.5}}},
-                          {{"type", "rect"}, {"min", {2.7, -2}}, {"max", {3.2, 2.5}}},
-                          {{"type", "rect"}, {"min", {-0.5, 2.0}}, {"max", {3.2, 2.5}}}};
-  if (closed) walls.push_back({{"type", "rect"}, {"min", {-0.5, -2.5}}, {"max", {3.2, -2}}});
-  return {{"map", {{"bounds", {{"min", {-5, -10}}, {"max", {8, 5}}}}, {"obstacles", walls}}},
-          {"model", "bicycle"},
-          {"robot_radius", 0.4},
-          {"start", {2.2, 0.0, std::numbers::pi / 2}},
-          {"goal", {1.3, -6}},
-          {"goal_radius", 0.5}};
-}
 
 struct Grown {
   MotionTree tree{Direction::Forward, 0.4, 2};
@@ -67,7 +50,7 @@ void grow(const Problem& p, int limit, Done&& done, Grown& g) {
 }
 
 TEST(LatticeFrontier, LeavesAPocketOnlyAFullLockTurnLeaves) {
-  const Problem p = test::make_problem(pocket(false));
+  const Problem p = test::make_problem(test::car_dead_end());
   const MotionModel& m = *p.model;
   Grown g;
   grow(p, 5000, [](const State& s) { return s[1] < -2.5; }, g);
@@ -91,7 +74,7 @@ TEST(LatticeFrontier, LeavesAPocketOnlyAFullLockTurnLeaves) {
 }
 
 TEST(LatticeFrontier, IsDeterministic) {
-  const Problem p = test::make_problem(pocket(false));
+  const Problem p = test::make_problem(test::car_dead_end());
   Grown a, b;
   grow(p, 300, [](const State&) { return false; }, a);
   grow(p, 300, [](const State&) { return false; }, b);
@@ -105,7 +88,7 @@ TEST(LatticeFrontier, IsDeterministic) {
 
 TEST(LatticeFrontier, RunsOutInAClosedRoom) {
   // The bins are finite in a closed room, so the search ends; its states never leave it.
-  const Problem p = test::make_problem(pocket(true));
+  const Problem p = test::make_problem(test::car_dead_end(true));
   Grown g;
   grow(p, 200000, [](const State&) { return false; }, g);
   EXPECT_TRUE(g.exhausted);

@@ -23,4 +23,21 @@ inline Problem make_problem(const nlohmann::json& patch, const std::filesystem::
   return parse_problem(j, base, {}, cache);
 }
 
+// A bicycle at rest in a dead end 2.7 m wide, open to the south, near its east wall and
+// facing the closed north end (the shape of intel's start pocket): it leaves only by a half
+// turn at full left lock (turning circle 1.64 m, disc 0.8 m), passing the west wall with 6 cm
+// to spare. `closed` walls the south end too. The goal lies 6 m south.
+inline nlohmann::json car_dead_end(bool closed = false) {
+  nlohmann::json walls = {{{"type", "rect"}, {"min", {-0.5, -2}}, {"max", {0, 2.5}}},
+                          {{"type", "rect"}, {"min", {2.7, -2}}, {"max", {3.2, 2.5}}},
+                          {{"type", "rect"}, {"min", {-0.5, 2.0}}, {"max", {3.2, 2.5}}}};
+  if (closed) walls.push_back({{"type", "rect"}, {"min", {-0.5, -2.5}}, {"max", {3.2, -2}}});
+  return {{"map", {{"bounds", {{"min", {-5, -10}}, {"max", {8, 5}}}}, {"obstacles", walls}}},
+          {"model", "bicycle"},
+          {"robot_radius", 0.4},
+          {"start", {2.2, 0.0, 1.5707963267948966}},
+          {"goal", {1.3, -6}},
+          {"goal_radius", 0.5}};
+}
+
 }  // namespace bowc::test
