@@ -518,7 +518,8 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   for (int i = 0; i < n; ++i) {
     const Direction d = i < n_forward ? Direction::Forward : Direction::Backward;
     auto w = std::make_unique<Worker>(i, d, p, params, s.radius, s.cell, coarse, Rng::for_worker(req.seed, i));
-    if (uses_car_bridge(*p.model) && params.car_cell_cap > 0) w->tree.set_selectable_per_cell(params.car_cell_cap);
+    if (uses_car_bridge(*p.model) && params.car_cell_cap > 0)
+      w->tree.set_selectable_per_cell(params.car_cell_cap, params.car_cell_cap_per_heading, p.model->heading_index());
     if (d == Direction::Forward) {
       w->tree.add_root(start, p.model->position(start));
     } else {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <numbers>
 
 namespace bowc {
 
@@ -54,10 +55,21 @@ int MotionTree::add(int parent, const State& s, const Control& u, const Vec3& po
   nodes_.push_back(n);
   positions_.push_back(position);
   failures_.push_back(0);
-  auto& fine = hash_[key(cx, cy, cz)];
+  const std::uint64_t cell = key(cx, cy, cz);
+  auto& fine = hash_[cell];
   fine.push_back(idx);
-  if (selectable_per_cell_ <= 0 || idx == 0 || static_cast<int>(fine.size()) <= selectable_per_cell_)
-    add_to_coarse(idx, position, c);
+  bool selectable = selectable_per_cell_ <= 0 || idx == 0 || static_cast<int>(fine.size()) <= selectable_per_cell_;
+  if (!selectable && per_heading_ > 0) {
+    double heading = std::fmod(s[heading_index_], 2.0 * std::numbers::pi);
+    if (heading < 0.0) heading += 2.0 * std::numbers::pi;
+    const int f = std::min(kHeadingFacets - 1, static_cast<int>(heading * (kHeadingFacets / (2.0 * std::numbers::pi))));
+    auto& extra = facet_extra_[cell][static_cast<std::size_t>(f)];  // value-initialised: zeros
+    if (extra < per_heading_) {
+      ++extra;
+      selectable = true;
+    }
+  }
+  if (selectable) add_to_coarse(idx, position, c);
   for (int i = 0; i < 3; ++i) {
     if (idx == 0 || c[i] < coarse_lo_[i]) coarse_lo_[i] = c[i];
     if (idx == 0 || c[i] > coarse_hi_[i]) coarse_hi_[i] = c[i];

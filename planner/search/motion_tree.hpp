@@ -16,6 +16,7 @@
 // Other workers read a tree while its owner grows it: the owner takes the lock exclusively
 // only to append.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -50,7 +51,16 @@ class MotionTree {
   // piles up in a room (a car's, before it finds the door) otherwise makes nearest() scan
   // ten thousand nodes per coarse cell: measured on office with the bicycle, nearest() took
   // 20 of the 30 s.
-  void set_selectable_per_cell(int n) { selectable_per_cell_ = n; }
+  // Beyond those n, a cell admits up to per_heading more per 45-degree facet of the heading
+  // state[heading_index] (0: none). A car's tree fills the cells along a wall with nodes
+  // driving past it; then, without this, no node that later arrives facing the wall's gap
+  // could ever start a window there (measured on narrow-passage-2 with the bicycle:
+  // docs/MEASUREMENTS.md, "Room for other headings").
+  void set_selectable_per_cell(int n, int per_heading = 0, int heading_index = -1) {
+    selectable_per_cell_ = n;
+    per_heading_ = heading_index >= 0 ? per_heading : 0;
+    heading_index_ = heading_index;
+  }
 
   int size() const { return static_cast<int>(nodes_.size()); }
   const TreeNode& node(int i) const { return nodes_[static_cast<std::size_t>(i)]; }
@@ -110,6 +120,10 @@ class MotionTree {
   int coarse_lo_[3] = {0, 0, 0}, coarse_hi_[3] = {-1, -1, -1};  // occupied coarse-cell box
   std::vector<std::uint8_t> failures_;
   int selectable_per_cell_ = 0;
+  int per_heading_ = 0, heading_index_ = -1;
+  static constexpr int kHeadingFacets = 8;
+  // Per fine cell: how many nodes past the cap each heading facet has made selectable.
+  std::unordered_map<std::uint64_t, std::array<std::uint8_t, kHeadingFacets>> facet_extra_;
   mutable std::shared_mutex mutex_;
 };
 

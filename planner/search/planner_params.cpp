@@ -25,6 +25,7 @@ const std::vector<ParamSpec>& bow_param_specs() {
       {"connect_radius", "number", d.connect_radius, 0.0, 10.0, "how near two trees' states must be to try a bridge (m); 0 = max(1 m, three robot radii)"},
       {"car_heading_weight", "number", d.car_heading_weight, 0.0, 10.0, "bicycle only: windows start from the node minimising distance + weight * turning radius * bearing error to the target; 0 = nearest by distance"},
       {"car_cell_cap", "integer", static_cast<double>(d.car_cell_cap), 0, 1000, "bicycle only: at most this many nodes per robot-radius cell are window starts (0 = all)"},
+      {"car_cell_cap_per_heading", "integer", static_cast<double>(d.car_cell_cap_per_heading), 0, 100, "bicycle only: beyond car_cell_cap, this many more window starts per cell for each 45-degree facet of the heading (0 = none)"},
       {"car_retire_no_progress", "boolean", d.car_retire_no_progress ? 1.0 : 0.0, 0, 1, "bicycle only: a window that commits motion but gets no nearer its target counts as a failure of its node"},
       {"car_lattice", "boolean", d.car_lattice ? 1.0 : 0.0, 0, 1, "bicycle only: once every window start of the forward tree has retired, it grows breadth first by the setpoints {0, 0.5, 1}^2 (stop/half/full speed x right lock/straight/left lock) instead of from its root alone"},
   };
@@ -52,6 +53,7 @@ BowParams parse_bow_params(const nlohmann::json& params, const std::string& fiel
     else if (n == "connect_radius") p.connect_radius = x;
     else if (n == "car_heading_weight") p.car_heading_weight = x;
     else if (n == "car_cell_cap") p.car_cell_cap = static_cast<int>(x);
+    else if (n == "car_cell_cap_per_heading") p.car_cell_cap_per_heading = static_cast<int>(x);
     else if (n == "car_retire_no_progress") p.car_retire_no_progress = x != 0.0;
     else if (n == "car_lattice") p.car_lattice = x != 0.0;
   }

@@ -37,6 +37,7 @@ struct BowParams {
   double connect_radius = 0.0;    // 0: max(1 m, three robot radii)
   double car_heading_weight = 1.0;  // bicycle: nearest node by distance + weight * R_min * bearing error
   int car_cell_cap = 8;             // bicycle: window starts per robot-radius cell (0: all nodes)
+  int car_cell_cap_per_heading = 1;  // bicycle: and this many more per 45-degree heading facet
   bool car_retire_no_progress = true;  // bicycle: a window that gets no nearer its target counts against its node
   bool car_lattice = true;          // bicycle: a stalled forward tree grows by a lattice (lattice_frontier.hpp)
 };

@@ -179,14 +179,20 @@ TEST(BowConnect, AWorkerThatFindsNothingDoesNotStopTheOthers) {
 // A car at rest in a dead end facing its closed end (the shape of intel's start pocket):
 // only a half turn at full lock gets it out. BOW's random candidates rarely draw the lock,
 // the forward tree's window starts all retire, and it grows on by its lattice
-// (lattice_frontier.hpp) instead of from its root alone.
+// (lattice_frontier.hpp) instead of from its root alone. The defaults' per-heading room in
+// full cells sometimes lets BOW find the turn before the tree stalls; without that room the
+// tree always stalls, and the lattice must be what leaves.
 TEST(BowConnect, AStalledCarTreeLeavesADeadEndByItsLattice) {
   const Problem p = test::make_problem(test::car_dead_end());
-  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-    const PlanResult r = run(p, "bowconnect", seed, {{"deterministic", true}}, 20.0);
-    ASSERT_TRUE(r.solved) << "seed " << seed << ": " << r.message;
-    EXPECT_TRUE(check_feasibility(p, r.trajectory).ok) << seed;
-    EXPECT_GT(r.stats.at("workers").at(0).at("lattice_nodes").get<long>(), 0) << seed;
+  for (const nlohmann::json& extra : {nlohmann::json::object(), nlohmann::json{{"car_cell_cap_per_heading", 0}}}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      nlohmann::json params = {{"deterministic", true}};
+      params.update(extra);
+      const PlanResult r = run(p, "bowconnect", seed, params, 20.0);
+      ASSERT_TRUE(r.solved) << "seed " << seed << " " << extra.dump() << ": " << r.message;
+      EXPECT_TRUE(check_feasibility(p, r.trajectory).ok) << seed;
+      if (!extra.empty()) EXPECT_GT(r.stats.at("workers").at(0).at("lattice_nodes").get<long>(), 0) << seed;
+    }
   }
 }
 

@@ -174,6 +174,50 @@ TEST(MotionTree, SelectableCapLimitsNearestButNotTheTree) {
   EXPECT_EQ(u.nearest(Vec3(0.6, 0.5, 0)), 9);  // uncapped: the true nearest
 }
 
+// Past the cap, each 45-degree heading facet of a cell admits its own few: a cell full of
+// nodes driving east still takes a node facing north as a window start, but not a third
+// east-facing one nor a second north-facing one.
+TEST(MotionTree, PerHeadingRoomPastTheCap) {
+  MotionTree t(Direction::Forward, 1.0, 2);
+  t.set_selectable_per_cell(2, 1, 2);
+  auto car = [](double heading) {
+    State s = State::Zero(5);
+    s[2] = heading;
+    return s;
+  };
+  // Each new node lies nearer the query point (1, 0.5) than every earlier one.
+  int n = 0;
+  auto add = [&](double heading) {
+    const Vec3 p(0.1 + 0.05 * n, 0.5, 0);
+    const int i = n == 0 ? t.add_root(car(heading), p) : t.add(n - 1, car(heading), Control::Constant(2, 0), p);
+    ++n;
+    return i;
+  };
+  const Vec3 q(1.0, 0.5, 0);
+  add(0.0);
+  add(0.0);
+  EXPECT_EQ(t.nearest(q), 1);
+  add(0.1);                       // east again, past the cap: its facet's one extra
+  EXPECT_EQ(t.nearest(q), 2);
+  add(-0.1 + 2.0 * M_PI);         // also east (mod 2 pi) but in the facet below: its own extra
+  EXPECT_EQ(t.nearest(q), 3);
+  add(0.2);                       // east's facet is used up
+  EXPECT_EQ(t.nearest(q), 3);
+  const int north = add(M_PI / 2);
+  EXPECT_EQ(t.nearest(q), north);
+  add(M_PI / 2 + 0.1);            // north's facet is used up too
+  EXPECT_EQ(t.nearest(q), north);
+  const int west = add(-M_PI);    // negative headings wrap
+  EXPECT_EQ(t.nearest(q), west);
+  // Without per-heading room the cap alone holds.
+  MotionTree u(Direction::Forward, 1.0, 2);
+  u.set_selectable_per_cell(2);
+  u.add_root(car(0.0), Vec3(0.1, 0.5, 0));
+  u.add(0, car(0.0), Control::Constant(2, 0), Vec3(0.15, 0.5, 0));
+  u.add(1, car(M_PI / 2), Control::Constant(2, 0), Vec3(0.2, 0.5, 0));
+  EXPECT_EQ(u.nearest(q), 1);
+}
+
 TEST(MotionTree, ControlsAlongAPathComeInTimeOrder) {
   MotionTree fwd(Direction::Forward, 0.3, 2), bwd(Direction::Backward, 0.3, 2);
   State s = State::Zero(5);
