@@ -191,7 +191,9 @@ TEST(BowConnect, AStalledCarTreeLeavesADeadEndByItsLattice) {
       const PlanResult r = run(p, "bowconnect", seed, params, 20.0);
       ASSERT_TRUE(r.solved) << "seed " << seed << " " << extra.dump() << ": " << r.message;
       EXPECT_TRUE(check_feasibility(p, r.trajectory).ok) << seed;
-      if (!extra.empty()) EXPECT_GT(r.stats.at("workers").at(0).at("lattice_nodes").get<long>(), 0) << seed;
+      if (!extra.empty()) {
+        EXPECT_GT(r.stats.at("workers").at(0).at("lattice_nodes").get<long>(), 0) << seed;
+      }
     }
   }
 }
