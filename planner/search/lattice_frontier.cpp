@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "util/heading_bin.hpp"
 
 namespace bowc {
 
@@ -23,8 +24,7 @@ LatticeFrontier::LatticeFrontier(const Problem& problem, Direction direction, do
       direction_(direction),
       radius_(radius),
       required_steps_(std::clamp(required_steps, 1, kMaxWindowSteps)),
-      inv_position_bin_(1.0 / (kPositionBinRadii * problem.robot_radius)),
-      inv_heading_bin_(kHeadingBins / (2.0 * std::numbers::pi)) {
+      inv_position_bin_(1.0 / (kPositionBinRadii * problem.robot_radius)) {
   const MotionModel& m = *problem.model;
   const int commit = std::clamp(commit_steps, 1, required_steps_);
   for (int c : {5, 10, commit})
@@ -54,9 +54,7 @@ std::uint64_t LatticeFrontier::key(const State& s) const {
     h *= 1099511628211ull;
   };
   for (int i = 0; i < m.position_dim(); ++i) mix(std::llround(std::floor(s[i] * inv_position_bin_)));
-  double heading = std::fmod(s[m.heading_index()], 2.0 * std::numbers::pi);
-  if (heading < 0) heading += 2.0 * std::numbers::pi;
-  mix(static_cast<long long>(std::floor(heading * inv_heading_bin_)) % kHeadingBins);
+  mix(heading_bin(s[m.heading_index()], kHeadingBins));
   const auto v = m.velocity_indices();
   for (std::size_t k = 0; k < v.size(); ++k)
     mix(std::llround(std::floor((s[v[k]] - velocity_lo_[k]) * inv_velocity_bin_[k])));

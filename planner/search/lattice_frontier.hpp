@@ -55,7 +55,7 @@ class LatticeFrontier {
   std::vector<int> child_steps_;      // ascending piece lengths that may become frontier nodes
   std::vector<std::uint64_t> child_keys_;  // their bins, for the piece at hand
   std::vector<Control> setpoints_;    // the lattice in [0,1]^m
-  double inv_position_bin_, inv_heading_bin_;
+  double inv_position_bin_;
   std::vector<double> velocity_lo_, inv_velocity_bin_;
   std::deque<int> frontier_;
   std::unordered_set<std::uint64_t> seen_;

@@ -4,7 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
-#include <numbers>
+
+#include "util/heading_bin.hpp"
 
 namespace bowc {
 
@@ -60,9 +61,7 @@ int MotionTree::add(int parent, const State& s, const Control& u, const Vec3& po
   fine.push_back(idx);
   bool selectable = selectable_per_cell_ <= 0 || idx == 0 || static_cast<int>(fine.size()) <= selectable_per_cell_;
   if (!selectable && per_heading_ > 0) {
-    double heading = std::fmod(s[heading_index_], 2.0 * std::numbers::pi);
-    if (heading < 0.0) heading += 2.0 * std::numbers::pi;
-    const int f = std::min(kHeadingFacets - 1, static_cast<int>(heading * (kHeadingFacets / (2.0 * std::numbers::pi))));
+    const int f = heading_bin(s[heading_index_], kHeadingFacets);
     auto& extra = facet_extra_[cell][static_cast<std::size_t>(f)];  // value-initialised: zeros
     if (extra < per_heading_) {
       ++extra;
