@@ -7,6 +7,7 @@
 #include <regex>
 
 #include "api_error.hpp"
+#include "io/json_text.hpp"
 #include "map_library.hpp"
 #include "metrics/trajectory_metrics.hpp"
 #include "model/model_registry.hpp"
@@ -14,6 +15,8 @@
 #include "run_registry.hpp"
 #include "search/planner.hpp"
 #include "stream_server.hpp"
+#include "util/input_error.hpp"
+#include "util/utf8.hpp"
 
 // Last: httplib pulls in <resolv.h>, whose `_res` macro breaks Eigen's headers.
 #include <httplib.h>
@@ -24,10 +27,12 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 thread_local Clock::time_point request_started;
+thread_local std::size_t request_body_bytes;  // read through a content reader, for the log
 
+// dump_json: paths and messages may echo bytes a client sent that are not UTF-8.
 void send_json(httplib::Response& res, const nlohmann::json& j, int status = 200) {
   res.status = status;
-  res.set_content(j.dump(), "application/json");
+  res.set_content(dump_json(j), "application/json");
 }
 
 void send_error(httplib::Response& res, const ApiError& e) {
@@ -35,26 +40,52 @@ void send_error(httplib::Response& res, const ApiError& e) {
   send_json(res, e.body(), e.status);
 }
 
-// Every handler runs inside this: ApiErrors become their status, anything else a 500 that
-// says so (bad input never reaches here as anything but an ApiError).
+// What an exception that escaped a handler means to the client. Validation throws ApiError or
+// InputError; a JSON access of the wrong type that validation missed is still the request's
+// shape (400); running out of memory is capacity (503); anything else is refused as this
+// request's (422) and logged, so that no request can earn a 500 or take the server down.
+ApiError as_api_error(std::exception_ptr ep) {
+  try {
+    std::rethrow_exception(ep);
+  } catch (const ApiError& e) {
+    return e;
+  } catch (const InputError& e) {
+    return ApiError(e.wrong_type() ? 400 : 422, e.wrong_type() ? "bad_request" : "invalid_value", e.what(), e.field());
+  } catch (const nlohmann::json::exception& e) {
+    return ApiError(400, "bad_request", std::string("a value in the request has the wrong type: ") + e.what());
+  } catch (const std::bad_alloc&) {
+    return ApiError(503, "out_of_memory", "the server ran out of memory for this request; retry shortly", "", 5);
+  } catch (const std::exception& e) {
+    std::cerr << dump_json({{"event", "unexpected_error"}, {"what", e.what()}}) << std::endl;
+    return ApiError(422, "unprocessable", std::string("the request could not be processed: ") + e.what());
+  } catch (...) {
+    std::cerr << dump_json({{"event", "unexpected_error"}}) << std::endl;
+    return ApiError(422, "unprocessable", "the request could not be processed");
+  }
+}
+
+// Every handler runs inside this: whatever it throws becomes an error answer.
+template <class F>
+void answer(httplib::Response& res, F&& f) {
+  try {
+    f();
+  } catch (...) {
+    send_error(res, as_api_error(std::current_exception()));
+  }
+}
+
 template <class F>
 httplib::Server::Handler guarded(F f) {
-  return [f](const httplib::Request& req, httplib::Response& res) {
-    try {
-      f(req, res);
-    } catch (const ApiError& e) {
-      send_error(res, e);
-    } catch (const std::exception& e) {
-      send_error(res, ApiError(500, "internal", std::string("internal error: ") + e.what()));
-    }
-  };
+  return [f](const httplib::Request& req, httplib::Response& res) { answer(res, [&] { f(req, res); }); };
 }
 
 std::string iso_now() {
   const auto t = std::chrono::system_clock::now();
   const std::time_t tt = std::chrono::system_clock::to_time_t(t);
   char b[40];
-  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%S", std::gmtime(&tt));
+  std::tm utc{};
+  gmtime_r(&tt, &utc);  // std::gmtime shares one buffer between the HTTP threads
+  std::strftime(b, sizeof b, "%Y-%m-%dT%H:%M:%S", &utc);
   const auto ms = std::chrono::duration_cast<std::chrono::milliseconds>(t.time_since_epoch()).count() % 1000;
   char out[48];
   std::snprintf(out, sizeof out, "%s.%03dZ", b, static_cast<int>(ms));
@@ -138,57 +169,120 @@ ApiServer::~ApiServer() { stop(); }
 int ApiServer::ws_port() const { return streams_->port(); }
 
 void ApiServer::routes() {
+  install_limits_and_logging();
+  install_information_routes();
+  install_map_routes();
+  install_planning_routes();
+  install_run_routes();
+  // The studio. httplib's mount point refuses paths that leave the folder (../).
+  if (std::filesystem::is_directory(config_.web_dir)) http_->set_mount_point("/", config_.web_dir);
+}
+
+// Thread pool, framing checks, the request log, and the answers for errors httplib itself
+// finds (404, 413, 400 on a broken request).
+void ApiServer::install_limits_and_logging() {
   httplib::Server& s = *http_;
   const int threads = config_.http_threads;
   s.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
   s.set_payload_max_length(config_.max_body_bytes);
-  s.set_pre_routing_handler([](const httplib::Request&, httplib::Response&) {
+  s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
     request_started = Clock::now();
-    return httplib::Server::HandlerResponse::Unhandled;
+    request_body_bytes = 0;
+    bool handled = false;
+    answer(res, [&] { handled = pre_route(req, res); });
+    return handled || res.status >= 400 ? httplib::Server::HandlerResponse::Handled : httplib::Server::HandlerResponse::Unhandled;
   });
   if (!config_.quiet)
     s.set_logger([](const httplib::Request& req, const httplib::Response& res) {
       const double ms = std::chrono::duration<double, std::milli>(Clock::now() - request_started).count();
-      const nlohmann::json line = {{"time", iso_now()},       {"method", req.method},
-                                   {"path", req.path},        {"status", res.status},
-                                   {"ms", std::round(ms * 100) / 100}, {"bytes_in", req.body.size()},
+      const nlohmann::json line = {{"time", iso_now()},       {"method", clip_utf8(req.method, 16)},
+                                   {"path", clip_utf8(req.path, 512)}, {"status", res.status},
+                                   {"ms", std::round(ms * 100) / 100}, {"bytes_in", req.body.size() + request_body_bytes},
                                    {"bytes_out", res.body.size()}, {"remote", req.remote_addr}};
-      std::cout << line.dump() + "\n" << std::flush;
+      std::cout << dump_json(line) + "\n" << std::flush;
     });
   s.set_error_handler([this](const httplib::Request& req, httplib::Response& res) {
     if (!res.body.empty()) return;  // a handler already answered
     if (res.status == 413)
       send_error(res, ApiError(413, "too_large", "the request body exceeds " + std::to_string(config_.max_body_bytes) + " bytes"));
     else if (res.status == 404)
-      send_error(res, ApiError(404, "not_found", "no such endpoint or file: " + req.method + " " + req.path));
+      send_error(res, ApiError(404, "not_found", "no such endpoint or file: " + clip_utf8(req.method, 16) + " " + clip_utf8(req.path, 200)));
     else if (res.status >= 400)
       send_error(res, ApiError(res.status, "http_error", "the request could not be handled (HTTP " + std::to_string(res.status) + ")"));
   });
   s.set_exception_handler([](const httplib::Request&, httplib::Response& res, std::exception_ptr ep) {
-    try {
-      std::rethrow_exception(ep);
-    } catch (const std::exception& e) {
-      send_error(res, ApiError(500, "internal", std::string("internal error: ") + e.what()));
-    } catch (...) {
-      send_error(res, ApiError(500, "internal", "internal error"));
-    }
+    send_error(res, as_api_error(ep));
   });
+}
 
+// Before httplib reads a body: refuses ambiguous framing (two lengths, or a length beside
+// chunking: the way requests are smuggled past proxies) and oversized headers, and answers
+// a POST or DELETE that has no body at all, which cpp-httplib 0.11 would otherwise wait for
+// until its read timeout (RFC 9112: no Content-Length and no Transfer-Encoding is an empty
+// body). Returns whether it answered.
+bool ApiServer::pre_route(const httplib::Request& req, httplib::Response& res) {
+  const std::size_t lengths = req.get_header_value_count("Content-Length");
+  const bool chunked = req.has_header("Transfer-Encoding");
+  if (lengths > 1 || (lengths == 1 && chunked)) {
+    res.set_header("Connection", "close");
+    throw ApiError(400, "bad_framing", "the request has more than one body length (Content-Length twice, or beside Transfer-Encoding)");
+  }
+  std::size_t header_bytes = req.method.size() + req.target.size();
+  for (const auto& [k, v] : req.headers) header_bytes += k.size() + v.size() + 4;
+  if (header_bytes > config_.max_header_bytes) {
+    res.set_header("Connection", "close");
+    throw ApiError(431, "headers_too_large", "the request's headers take " + std::to_string(header_bytes) +
+                                                  " bytes; this server takes at most " + std::to_string(config_.max_header_bytes));
+  }
+  if ((req.method != "POST" && req.method != "DELETE") || lengths > 0 || chunked) return false;
+  for (const auto& r : body_routes_) {
+    std::smatch m;
+    if (r.method != req.method || !std::regex_match(req.path, m, r.pattern)) continue;
+    r.handle(std::vector<std::string>(m.begin(), m.end()), std::string(), res);
+    return true;
+  }
+  throw ApiError(404, "not_found", "no such endpoint: " + req.method + " " + clip_utf8(req.path, 200));
+}
+
+// A route that takes a body, registered with httplib through its content reader so that the
+// byte cap applies to what arrives after de-chunking and inflation (cpp-httplib 0.11 applies
+// its own only to a Content-Length), and kept for pre_route's body-less requests.
+void ApiServer::body_route(const std::string& method, const std::string& pattern, BodyHandler handle) {
+  body_routes_.push_back({method, std::regex(pattern), handle});
+  const std::size_t cap = config_.max_body_bytes;
+  auto with_reader = [handle, cap](const httplib::Request& req, httplib::Response& res, const httplib::ContentReader& reader) {
+    answer(res, [&] {
+      std::string body;
+      bool over = false;
+      const bool ok = reader([&](const char* data, std::size_t n) {
+        if (body.size() + n > cap) return !(over = true);
+        body.append(data, n);
+        request_body_bytes = body.size();
+        return true;
+      });
+      if (over || res.status == 413) {
+        res.set_header("Connection", "close");
+        throw ApiError(413, "too_large", "the request body exceeds " + std::to_string(cap) + " bytes (after decompression)");
+      }
+      if (!ok) {
+        res.set_header("Connection", "close");
+        throw ApiError(400, "unreadable_body", "the request body could not be read (cut short, or a broken chunked or gzip encoding)");
+      }
+      handle(std::vector<std::string>(req.matches.begin(), req.matches.end()), body, res);
+    });
+  };
+  if (method == "POST") http_->Post(pattern, with_reader);
+  else http_->Delete(pattern, with_reader);
+}
+
+void ApiServer::install_information_routes() {
+  httplib::Server& s = *http_;
   s.Get("/api/health", guarded([this](const httplib::Request&, httplib::Response& res) {
     send_json(res, {{"status", "ok"}, {"active_runs", runs_->active()}, {"plans_in_flight", plans_in_flight_.load()}});
   }));
 
   s.Get("/api/config", guarded([this](const httplib::Request& req, httplib::Response& res) {
-    std::string ws = config_.public_ws_url;
-    if (ws.empty()) {
-      // The host the browser used to reach us, with the stream port.
-      std::string host = req.get_header_value("Host");
-      if (host.empty()) host = config_.host;
-      if (host.front() == '[') host = host.substr(0, host.find(']') + 1);
-      else if (auto c = host.rfind(':'); c != std::string::npos) host = host.substr(0, c);
-      ws = "ws://" + host + ":" + std::to_string(ws_port());
-    }
-    send_json(res, {{"ws_url", ws},
+    send_json(res, {{"ws_url", stream_url(req.get_header_value("Host"))},
                     {"stream_path_template", "/runs/{id}"},
                     {"limits",
                      {{"max_body_bytes", config_.max_body_bytes},
@@ -199,7 +293,26 @@ void ApiServer::routes() {
                       {"max_concurrent_plans", config_.max_concurrent_plans},
                       {"run_ttl_s", config_.run_ttl_s}}}});
   }));
+  s.Get("/api/models", guarded([](const httplib::Request&, httplib::Response& res) { send_json(res, models_json()); }));
+  s.Get("/api/planners", guarded([](const httplib::Request&, httplib::Response& res) { send_json(res, planners_json()); }));
+  s.Get("/api/openapi.json", guarded([](const httplib::Request&, httplib::Response& res) {
+    res.set_content(openapi_text(), "application/json");
+  }));
+}
 
+// The stream URL for a browser that reached us as `host`: that host with the stream port.
+// A Host header that is not a plain host name or address is not echoed back.
+std::string ApiServer::stream_url(std::string host) const {
+  if (!config_.public_ws_url.empty()) return config_.public_ws_url;
+  static const std::regex plain_host(R"((\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9.-]{1,253})(:[0-9]{1,5})?)");
+  if (!std::regex_match(host, plain_host)) host = config_.host;
+  if (host.front() == '[') host = host.substr(0, host.find(']') + 1);
+  else if (auto c = host.rfind(':'); c != std::string::npos) host = host.substr(0, c);
+  return "ws://" + host + ":" + std::to_string(ws_port());
+}
+
+void ApiServer::install_map_routes() {
+  httplib::Server& s = *http_;
   s.Get("/api/maps", guarded([this](const httplib::Request&, httplib::Response& res) {
     nlohmann::json a = nlohmann::json::array();
     for (const auto& n : maps_->names()) a.push_back(maps_->summary(n));
@@ -207,7 +320,8 @@ void ApiServer::routes() {
   }));
   auto map_name = [this](const httplib::Request& req) {
     const std::string name = req.matches[1];
-    if (!maps_->map_file(name)) throw ApiError(404, "unknown_map", "there is no built-in map '" + name + "'", "name");
+    if (!maps_->map_file(name))
+      throw ApiError(404, "unknown_map", "there is no built-in map '" + clip_utf8(name, 100) + "'", "name");
     return name;
   };
   s.Get(R"(/api/maps/([^/]+)/image\.png)", guarded([this, map_name](const httplib::Request& req, httplib::Response& res) {
@@ -229,12 +343,12 @@ void ApiServer::routes() {
   s.Get(R"(/api/maps/([^/]+))", guarded([this, map_name](const httplib::Request& req, httplib::Response& res) {
     send_json(res, maps_->details(map_name(req)));
   }));
-  s.Get("/api/models", guarded([](const httplib::Request&, httplib::Response& res) { send_json(res, models_json()); }));
-  s.Get("/api/planners", guarded([](const httplib::Request&, httplib::Response& res) { send_json(res, planners_json()); }));
+}
 
-  s.Post("/api/plan", guarded([this](const httplib::Request& req, httplib::Response& res) {
+void ApiServer::install_planning_routes() {
+  body_route("POST", "/api/plan", [this](const Captures&, const std::string& body, httplib::Response& res) {
     if (stopping_) throw ApiError(503, "shutting_down", "the server is shutting down", "", 5);
-    PlanJob job = parse_plan_request(req.body, config_, *maps_, false);
+    PlanJob job = parse_plan_request(body, config_, *maps_, false);
     PlanSlot slot(plans_in_flight_, config_.max_concurrent_plans);
     PlanRequest pr;
     pr.problem = job.problem.get();
@@ -252,10 +366,12 @@ void ApiServer::routes() {
       out["message"] = r.message;
     }
     send_json(res, out);
-  }));
+  });
+}
 
-  s.Post("/api/runs", guarded([this](const httplib::Request& req, httplib::Response& res) {
-    PlanJob job = parse_plan_request(req.body, config_, *maps_, true);
+void ApiServer::install_run_routes() {
+  body_route("POST", "/api/runs", [this](const Captures&, const std::string& body, httplib::Response& res) {
+    PlanJob job = parse_plan_request(body, config_, *maps_, true);
     if (job.start_paused && !make_planner(job.planner)->supports_gate())
       throw ApiError(422, "cannot_pause", "planner '" + job.planner + "' cannot be paused or stepped (bow and bowconnect can)",
                      "paused");
@@ -264,23 +380,24 @@ void ApiServer::routes() {
     j["status_url"] = "/api/runs/" + run->id();
     res.set_header("Location", "/api/runs/" + run->id());
     send_json(res, j, 201);
-  }));
-  auto find_run = [this](const httplib::Request& req) {
-    auto run = runs_->find(req.matches[1]);
-    if (!run) throw ApiError(404, "unknown_run", "there is no run '" + std::string(req.matches[1]) + "' (it may have expired)", "id");
+  });
+  auto find_run = [this](const std::string& id) {
+    auto run = runs_->find(id);
+    if (!run) throw ApiError(404, "unknown_run", "there is no run '" + id + "' (it may have expired)", "id");
     return run;
   };
-  s.Get(R"(/api/runs/([0-9a-f]+))", guarded([find_run](const httplib::Request& req, httplib::Response& res) {
-    send_json(res, find_run(req)->status_json());
+  httplib::Server& s = *http_;
+  s.Get(R"(/api/runs/([0-9a-f]{1,32}))", guarded([find_run](const httplib::Request& req, httplib::Response& res) {
+    send_json(res, find_run(req.matches[1])->status_json());
   }));
-  s.Delete(R"(/api/runs/([0-9a-f]+))", guarded([find_run](const httplib::Request& req, httplib::Response& res) {
-    auto run = find_run(req);
+  body_route("DELETE", R"(/api/runs/([0-9a-f]{1,32}))", [find_run](const Captures& m, const std::string&, httplib::Response& res) {
+    auto run = find_run(m[1]);
     run->cancel();
     send_json(res, run->status_json());
-  }));
-  s.Post(R"(/api/runs/([0-9a-f]+)/(pause|resume|step))", guarded([find_run](const httplib::Request& req, httplib::Response& res) {
-    auto run = find_run(req);
-    const std::string action = req.matches[2];
+  });
+  body_route("POST", R"(/api/runs/([0-9a-f]{1,32})/(pause|resume|step))", [find_run](const Captures& m, const std::string&, httplib::Response& res) {
+    auto run = find_run(m[1]);
+    const std::string& action = m[2];
     if (run->finished()) throw ApiError(409, "finished", "run " + run->id() + " has finished (" + run->state() + ")");
     if (!make_planner(run->job().planner)->supports_gate())
       throw ApiError(422, "cannot_pause", "planner '" + run->job().planner + "' cannot be paused or stepped");
@@ -291,17 +408,11 @@ void ApiServer::routes() {
       run->step();
     }
     send_json(res, run->status_json());
-  }));
-  s.Get(R"(/api/runs/([0-9a-f]+)/tree)", guarded([find_run](const httplib::Request& req, httplib::Response& res) {
-    auto run = find_run(req);
+  });
+  s.Get(R"(/api/runs/([0-9a-f]{1,32})/tree)", guarded([find_run](const httplib::Request& req, httplib::Response& res) {
+    auto run = find_run(req.matches[1]);
     send_json(res, {{"id", run->id()}, {"status", run->state()}, {"workers", run->tree()}});
   }));
-  s.Get("/api/openapi.json", guarded([](const httplib::Request&, httplib::Response& res) {
-    res.set_content(openapi_text(), "application/json");
-  }));
-
-  // The studio. httplib's mount point refuses paths that leave the folder (../).
-  if (std::filesystem::is_directory(config_.web_dir)) s.set_mount_point("/", config_.web_dir);
 }
 
 void ApiServer::bind() {

@@ -2,7 +2,9 @@
 // The planning server: REST on cpp-httplib (routes stay thin: parse, validate, call the
 // planner library, answer), WebSocket streams on websocketpp, static files from --web.
 #include <atomic>
+#include <functional>
 #include <memory>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -10,6 +12,8 @@
 
 namespace httplib {
 class Server;
+struct Request;
+struct Response;
 }
 
 namespace bowc::server {
@@ -38,13 +42,30 @@ class ApiServer {
   int ws_port() const;
 
  private:
+  using Captures = std::vector<std::string>;  // the path's regex groups, [0] the whole path
+  using BodyHandler = std::function<void(const Captures&, const std::string& body, httplib::Response&)>;
+  struct BodyRoute {
+    std::string method;
+    std::regex pattern;
+    BodyHandler handle;
+  };
+
   void routes();
+  void install_limits_and_logging();
+  void install_information_routes();
+  void install_map_routes();
+  void install_planning_routes();
+  void install_run_routes();
+  void body_route(const std::string& method, const std::string& pattern, BodyHandler handle);
+  bool pre_route(const httplib::Request& req, httplib::Response& res);
+  std::string stream_url(std::string host) const;
 
   ServerConfig config_;
   std::unique_ptr<httplib::Server> http_;
   std::unique_ptr<MapLibrary> maps_;
   std::unique_ptr<RunRegistry> runs_;
   std::unique_ptr<StreamServer> streams_;
+  std::vector<BodyRoute> body_routes_;
   std::atomic<bool> stopping_{false};
   std::atomic<int> plans_in_flight_{0};
   int http_port_ = 0;

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api_server.hpp"
+#include "io/json_text.hpp"
 
 int main(int argc, char** argv) {
   std::vector<std::string> args(argv + 1, argv + argc);
@@ -36,12 +37,11 @@ int main(int argc, char** argv) {
   try {
     bowc::server::ApiServer server(config);
     server.bind();
-    std::cerr << nlohmann::json({{"event", "listening"},
+    std::cerr << bowc::dump_json(nlohmann::json({{"event", "listening"},
                                  {"http", "http://" + config.host + ":" + std::to_string(server.http_port())},
                                  {"ws", "ws://" + config.host + ":" + std::to_string(server.ws_port())},
                                  {"maps", config.maps_dir},
-                                 {"web", config.web_dir}})
-                     .dump()
+                                 {"web", config.web_dir}}))
               << std::endl;
     std::thread waiter([&] {
       int sig = 0;

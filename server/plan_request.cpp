@@ -9,6 +9,7 @@
 #include "io/json_text.hpp"
 #include "search/planner.hpp"
 #include "util/input_error.hpp"
+#include "util/utf8.hpp"
 #include "world/map_limits.hpp"
 
 namespace bowc::server {
@@ -35,7 +36,7 @@ void check_inline_map(const nlohmann::json& map, const ServerConfig& cfg) {
   if (map.contains("obstacles") && map["obstacles"].is_array())
     for (std::size_t i = 0; i < map["obstacles"].size(); ++i) {
       const auto& o = map["obstacles"][i];
-      if (o.is_object() && o.value("type", "") == "mesh")
+      if (o.is_object() && o.contains("type") && o["type"] == "mesh")
         throw ApiError(422, "inline_mesh", "map.obstacles[" + std::to_string(i) +
                                                "]: inline maps cannot use mesh files; put the map in the server's maps folder",
                        "map.obstacles[" + std::to_string(i) + "]");
@@ -47,7 +48,7 @@ void check_inline_map(const nlohmann::json& map, const ServerConfig& cfg) {
                    "inline maps cannot name occupancy files; send the cells inline ({resolution, origin, width, "
                    "height, runs}) or use a built-in map",
                    "map.occupancy");
-  const int dim = map.value("dimension", 2) == 3 ? 3 : 2;
+  const int dim = map.contains("dimension") && map["dimension"] == 3 ? 3 : 2;
   const auto number = [](const nlohmann::json& o, const char* k) {
     return o.is_object() && o.contains(k) && o[k].is_number() ? o[k].get<double>() : 0.0;
   };
@@ -77,6 +78,8 @@ void rethrow_input_error(const std::exception& e) {
   if (auto* ie = dynamic_cast<const InputError*>(&e))
     throw ApiError(ie->wrong_type() ? 400 : 422, ie->wrong_type() ? "bad_request" : "invalid_value", ie->what(),
                    ie->field());
+  if (dynamic_cast<const nlohmann::json::exception*>(&e))
+    throw ApiError(400, "bad_request", std::string("a value in the request has the wrong type: ") + e.what());
   throw ApiError(422, "invalid_value", e.what());
 }
 
@@ -85,7 +88,7 @@ PlanJob parse_plan_request(const std::string& body, const ServerConfig& cfg, Map
   try {
     j = parse_json_text(body, "the request body");
   } catch (const InputError& e) {
-    throw ApiError(400, "malformed_json", e.what());
+    throw ApiError(400, "malformed_json", e.what(), e.field());
   }
   if (!j.is_object()) throw ApiError(400, "bad_request", "the request body must be a JSON object (a problem)");
   PlanJob job;
@@ -100,8 +103,8 @@ PlanJob parse_plan_request(const std::string& body, const ServerConfig& cfg, Map
       if (!s.is_object()) throw ApiError(400, "bad_request", "stream must be an object", "stream");
       for (const auto& [k, v] : s.items()) {
         if (k == "windows" && v.is_boolean()) job.stream.windows = v.get<bool>();
-        else if (k == "grid_size" && v.is_number_integer() && v.get<int>() >= 0 && v.get<int>() <= 32)
-          job.stream.grid_size = v.get<int>();
+        else if (k == "grid_size" && v.is_number_integer() && v.get<std::int64_t>() >= 0 && v.get<std::int64_t>() <= 32)
+          job.stream.grid_size = static_cast<int>(v.get<std::int64_t>());
         else
           throw ApiError(422, "invalid_value", "stream." + k + " is not an option here (windows: true/false, grid_size: 0 to 32)",
                          "stream." + k);
@@ -116,15 +119,14 @@ PlanJob parse_plan_request(const std::string& body, const ServerConfig& cfg, Map
   if (j.contains("map") && j["map"].is_string()) {
     const std::string name = j["map"].get<std::string>();
     const auto file = maps.map_file(name);
-    if (!file) throw ApiError(404, "unknown_map", "there is no built-in map '" + name + "' (GET /api/maps lists them)", "map");
+    if (!file) throw ApiError(404, "unknown_map", "there is no built-in map '" + clip_utf8(name, 100) + "' (GET /api/maps lists them)", "map");
     j["map"] = file->filename().string();
-  } else if (j.contains("map")) {
-    check_inline_map(j["map"], cfg);
   }
 
   ProblemOptions po;
   po.max_time_limit_s = cfg.max_time_limit_s;
   try {
+    if (j.contains("map") && !j["map"].is_string()) check_inline_map(j["map"], cfg);
     job.problem = std::make_shared<Problem>(parse_problem(j, base, po, maps.cache()));
     job.planner = job.problem->planner;
     const auto planner = make_planner(job.planner);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "io/json_text.hpp"
+
 namespace bowc::server {
 
 namespace {
@@ -21,7 +23,7 @@ nlohmann::json RunRecorder::point(const Vec3& p) const {
 
 void RunRecorder::emit(nlohmann::json m) {
   m["t"] = std::round(elapsed() * 1e6) / 1e6;
-  log_.append(m.dump());
+  log_.append(dump_json(m));
 }
 
 void RunRecorder::flush_locked() {

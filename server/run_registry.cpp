@@ -85,7 +85,8 @@ Run::~Run() {
 
 std::string Run::state() const {
   std::lock_guard lock(mutex_);
-  if (state_ == "running" && gate_.paused()) return "paused";
+  // Created paused, a run is paused from the start, before its thread has begun.
+  if ((state_ == "running" || state_ == "queued") && gate_.paused()) return "paused";
   return state_;
 }
 

@@ -52,6 +52,7 @@ const std::map<std::string, Flag>& flags() {
       {"--maps", {"folder of built-in maps (maps)", [](ServerConfig& c, const std::string& v) { c.maps_dir = v; }}},
       {"--web", {"folder of the static front-end (web)", [](ServerConfig& c, const std::string& v) { c.web_dir = v; }}},
       {"--max-body-bytes", {"largest request body (8 MiB); 413 past it", [](ServerConfig& c, const std::string& v) { c.max_body_bytes = static_cast<std::size_t>(to_long("--max-body-bytes", v, 1024, 1L << 30)); }}},
+      {"--max-header-bytes", {"largest request line and headers together (64 KiB); 431 past it", [](ServerConfig& c, const std::string& v) { c.max_header_bytes = static_cast<std::size_t>(to_long("--max-header-bytes", v, 1024, 1L << 24)); }}},
       {"--max-workers", {"most workers per request (16); 422 past it", [](ServerConfig& c, const std::string& v) { c.max_workers = static_cast<int>(to_long("--max-workers", v, 1, 64)); }}},
       {"--max-time-limit", {"longest time limit per request in s (120); 422 past it", [](ServerConfig& c, const std::string& v) { c.max_time_limit_s = to_double("--max-time-limit", v, 0.01, 3600); }}},
       {"--max-map-cells", {"most distance-grid cells of an inline map (8e6); 422 past it", [](ServerConfig& c, const std::string& v) { c.max_map_cells = static_cast<std::size_t>(to_long("--max-map-cells", v, 1000, 50'000'000)); }}},

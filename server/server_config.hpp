@@ -14,7 +14,8 @@ struct ServerConfig {
   std::string maps_dir = "maps";
   std::string web_dir = "web";
   // Per request (422 past them).
-  std::size_t max_body_bytes = 8 * 1024 * 1024;
+  std::size_t max_body_bytes = 8 * 1024 * 1024;  // after de-chunking and inflation
+  std::size_t max_header_bytes = 64 * 1024;
   int max_workers = 16;
   double max_time_limit_s = 120.0;
   std::size_t max_map_cells = 8'000'000;

@@ -82,7 +82,9 @@ struct StreamServer::Impl {
       if (ec) return;
       c.cursor += events.size();
     }
-    if (complete) {
+    // Close only once everything queued has gone out: websocketpp's close handshake timer
+    // would otherwise drop what a slow reader has not taken yet.
+    if (complete && con->get_buffered_amount() == 0) {
       c.closing = true;
       ws.close(h, websocketpp::close::status::normal, "run finished", ec);
     }

@@ -4,6 +4,7 @@
 
 #include "io/json_text.hpp"
 #include "util/input_error.hpp"
+#include "util/utf8.hpp"
 
 namespace bowc {
 
@@ -11,9 +12,7 @@ std::string describe(const nlohmann::json& j) {
   if (auto nf = nonfinite_literal(j); !nf.empty()) return nf;
   if (j.is_object()) return "an object";
   if (j.is_array()) return "an array of " + std::to_string(j.size());
-  std::string s = j.dump();
-  if (s.size() > 40) s = s.substr(0, 37) + "...";
-  return s;
+  return clip_utf8(dump_json(j));
 }
 
 double require_finite(const nlohmann::json& j, const std::string& field) {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "util/input_error.hpp"
+#include "util/utf8.hpp"
 
 namespace bowc::map_fields {
 
@@ -23,8 +24,7 @@ std::string show(const nlohmann::json& j) {
   if (j.is_array()) return j.size() <= 4 ? j.dump() : "an array of " + std::to_string(j.size());
   if (j.is_object()) return "an object";
   if (j.is_null()) return "null";
-  std::string s = j.dump();
-  return s.size() > 40 ? s.substr(0, 37) + "..." : s;
+  return clip_utf8(j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 const nlohmann::json& require(const nlohmann::json& object, const std::string& key,

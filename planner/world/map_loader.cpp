@@ -1,8 +1,8 @@
 #include "world/map_loader.hpp"
 
 #include <cctype>
-#include <fstream>
 
+#include "io/json_text.hpp"
 #include "util/input_error.hpp"
 #include "world/occupancy_map.hpp"
 #include "world/vector_map.hpp"
@@ -21,13 +21,11 @@ World load_map_file(const std::filesystem::path& path, const std::string& field_
     throw InputError(field, "map file '" + path.filename().string() +
                                 "' has an unknown extension: expected .yaml or .yml (ROS occupancy map) "
                                 "or .json (vector map)");
-  std::ifstream in(path);
-  if (!in) throw InputError(field, "map file '" + path.string() + "' cannot be read");
   nlohmann::json j;
   try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(field, "map file '" + path.filename().string() + "' is not valid JSON: " + e.what());
+    j = read_json_file(path, field);
+  } catch (const InputError& e) {
+    throw InputError(e.field().empty() ? field : field + "." + e.field(), e.what());
   }
   return load_vector_map(j, path.parent_path(), field_prefix, path.stem().string());
 }

@@ -44,6 +44,10 @@ mk good '[1, 1, 0]' '[9, 9]'
 if "$bin" check "$tmp/good.json" >/dev/null 2>&1; then ok; else bad "a valid problem was rejected"; fi
 printf '{"map": "map.json", "start": [1, 1,\n' >"$tmp/malformed.json"
 expect_reject "malformed JSON" "$tmp/malformed.json" "malformed JSON"
+# Nesting a million deep (in a field nobody reads) is refused before anything recursive
+# touches it: it used to overflow the stack (exit 139).
+python3 -c "import sys; sys.stdout.write('{\"map\": \"map.json\", \"note\": ' + '[' * 1000000 + ']' * 1000000 + '}')" >"$tmp/deep.json"
+expect_reject "deep nesting" "$tmp/deep.json" "note[0][0][0][0][0]: JSON nested deeper than 64 levels"
 mk nan '[1, 1, NaN]' '[9, 9]'
 expect_reject "NaN" "$tmp/nan.json" "start[2] must be a finite number"
 mk collide '[5, 5, 0]' '[9, 9]'

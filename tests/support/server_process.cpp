@@ -116,28 +116,22 @@ int connect_loopback(int port) {
 }
 }  // namespace
 
-// HTTP/1.1 with Connection: close, over a plain socket: what any client does, nothing more.
-HttpReply http(int port, const std::string& method, const std::string& path, const std::string& body) {
+HttpReply raw_http(int port, const std::string& req, double timeout_s) {
   HttpReply out;
   const int fd = connect_loopback(port);
   if (fd < 0) {
     out.body = "no reply: cannot connect";
     return out;
   }
-  std::string req = method + " " + path + " HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) +
-                    "\r\nConnection: close\r\n";
-  if (method == "POST") req += "Content-Type: application/json\r\nContent-Length: " + std::to_string(body.size()) + "\r\n";
-  req += "\r\n";
-  if (method == "POST") req += body;
   std::size_t sent = 0;
   while (sent < req.size()) {
-    const ssize_t n = write(fd, req.data() + sent, req.size() - sent);
+    const ssize_t n = send(fd, req.data() + sent, req.size() - sent, MSG_NOSIGNAL);
     if (n <= 0) break;  // the server may answer (413) before reading everything
     sent += static_cast<std::size_t>(n);
   }
   std::string resp;
   const auto t0 = Clock::now();
-  while (since(t0) < 180.0) {
+  while (since(t0) < timeout_s) {
     pollfd p{fd, POLLIN, 0};
     if (poll(&p, 1, 200) <= 0) continue;
     char buf[65536];
@@ -169,7 +163,17 @@ HttpReply http(int port, const std::string& method, const std::string& path, con
   return out;
 }
 
-StreamRead read_stream(int port, const std::string& path, double timeout_s) {
+// HTTP/1.1 with Connection: close, over a plain socket: what any client does, nothing more.
+HttpReply http(int port, const std::string& method, const std::string& path, const std::string& body) {
+  std::string req = method + " " + path + " HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) +
+                    "\r\nConnection: close\r\n";
+  if (method == "POST") req += "Content-Type: application/json\r\nContent-Length: " + std::to_string(body.size()) + "\r\n";
+  req += "\r\n";
+  if (method == "POST") req += body;
+  return raw_http(port, req, 180.0);
+}
+
+StreamRead read_stream(int port, const std::string& path, double timeout_s, double bytes_per_s) {
   StreamRead out;
   const int fd = connect_loopback(port);
   if (fd < 0) return out;
@@ -187,9 +191,11 @@ StreamRead read_stream(int port, const std::string& path, double timeout_s) {
       pollfd p{fd, POLLIN, 0};
       if (poll(&p, 1, 100) <= 0) continue;
       char tmp[65536];
-      const ssize_t n = read(fd, tmp, sizeof tmp);
+      const std::size_t want = bytes_per_s > 0 ? 8192 : sizeof tmp;
+      const ssize_t n = read(fd, tmp, want);
       if (n <= 0) return false;
       buf.append(tmp, static_cast<std::size_t>(n));
+      if (bytes_per_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(static_cast<double>(n) / bytes_per_s));
     }
     return buf.size() >= need;
   };

@@ -40,6 +40,9 @@ struct HttpReply {
 };
 
 HttpReply http(int port, const std::string& method, const std::string& path, const std::string& body = "");
+// Sends `request` as it is (any bytes, any framing) and parses whatever comes back; status 0
+// when the server closed without answering or sent no HTTP reply within timeout_s.
+HttpReply raw_http(int port, const std::string& request, double timeout_s = 30.0);
 
 // Reads a stream until the server closes it (or timeout_s passes); returns the messages of
 // every batch frame, in order, and the close code.
@@ -49,6 +52,7 @@ struct StreamRead {
   int close_code = 0;
   bool upgraded = false;
 };
-StreamRead read_stream(int port, const std::string& path, double timeout_s = 30.0);
+// bytes_per_s > 0: a slow reader, taking at most that many bytes a second.
+StreamRead read_stream(int port, const std::string& path, double timeout_s = 30.0, double bytes_per_s = 0.0);
 
 }  // namespace bowc::test

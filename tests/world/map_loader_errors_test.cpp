@@ -80,7 +80,10 @@ TEST(MapLoaderErrors, FilesAndPrefixes) {
   test::write_text(dir / "m.txt", "{}");
   EXPECT_MAP_ERROR(load_map_file(dir / "m.txt"), "map", "expected .yaml or .yml");
   test::write_text(dir / "m.json", "{\"bounds\": ");
-  EXPECT_MAP_ERROR(load_map_file(dir / "m.json"), "map", "is not valid JSON");
+  EXPECT_MAP_ERROR(load_map_file(dir / "m.json"), "map", "malformed JSON in m.json");
+  // Nesting past the limit is refused before parsing, naming where it went too deep.
+  test::write_text(dir / "deep.json", "{\"bounds\": {}, \"obstacles\": [" + std::string(100000, '[') + "]}");
+  EXPECT_MAP_ERROR(load_map_file(dir / "deep.json"), "map.obstacles[0][0][0][0][0]", "nested deeper than 64 levels");
   EXPECT_MAP_ERROR(load_map_json(json{{"bounds", 3}}, dir, "problems[2].map"), "problems[2].map.bounds",
                    "problems[2].map.bounds must be an object");
   EXPECT_MAP_ERROR(load_map_json(json::array(), dir), "map", "must be a vector map object");
