@@ -19,19 +19,6 @@ namespace bowc {
 
 namespace {
 
-Problem load_job_problem(const BenchJob& job) {
-  ProblemOptions o;
-  o.model = job.model;
-  if (job.problem_index < 0) return load_problems(job.problem_file, o).problems.front();
-  const nlohmann::json j = read_json_file(job.problem_file);
-  if (!j.contains("problems") || !j["problems"].is_array() || job.problem_index >= static_cast<int>(j["problems"].size()))
-    throw InputError("job.problem_index", "job.problem_index " + std::to_string(job.problem_index) + " is not a problem of " +
-                                              job.problem_file.string());
-  WorldCache cache;
-  return parse_problem(j["problems"][job.problem_index], job.problem_file.parent_path(), o, cache,
-                       "problems[" + std::to_string(job.problem_index) + "]");
-}
-
 nlohmann::json base_record(const BenchJob& job) {
   return {{"id", job.id},         {"environment", job.environment}, {"planner", job.planner},
           {"model", job.model},   {"seed", job.seed},               {"time_limit_s", job.time_limit_s},
@@ -65,6 +52,19 @@ int run_verifier(const std::string& verifier, const std::filesystem::path& probl
 }
 
 }  // namespace
+
+Problem load_job_problem(const BenchJob& job) {
+  ProblemOptions o;
+  o.model = job.model;
+  if (job.problem_index < 0) return load_problems(job.problem_file, o).problems.front();
+  const nlohmann::json j = read_json_file(job.problem_file);
+  if (!j.contains("problems") || !j["problems"].is_array() || job.problem_index >= static_cast<int>(j["problems"].size()))
+    throw InputError("job.problem_index", "job.problem_index " + std::to_string(job.problem_index) + " is not a problem of " +
+                                              job.problem_file.string());
+  WorldCache cache;
+  return parse_problem(j["problems"][job.problem_index], job.problem_file.parent_path(), o, cache,
+                       "problems[" + std::to_string(job.problem_index) + "]");
+}
 
 std::string safe_file_name(const std::string& id) {
   std::string s;

@@ -23,6 +23,10 @@ struct RunOptions {
   std::optional<std::string> verifier;
 };
 
+// The job's problem with its model (throws InputError when the file or index is wrong).
+struct Problem;
+Problem load_job_problem(const BenchJob& job);
+
 nlohmann::json run_job(const BenchJob& job, const RunOptions& options = {});
 
 // The record of a run that never reported: it crashed or was killed.
