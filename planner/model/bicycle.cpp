@@ -20,6 +20,7 @@ Bicycle::Bicycle(const std::map<std::string, double>& overrides) : limits_(specs
   a_max_ = limits_.get("a_max");
   delta_max_ = limits_.get("delta_max");
   delta_rate_max_ = limits_.get("delta_rate_max");
+  steering_.emplace(*this, StopAndGoSteering::Car{wheelbase_, a_max_, delta_max_, delta_rate_max_, v_max_});
 }
 
 std::span<const int> Bicycle::velocity_indices() const {

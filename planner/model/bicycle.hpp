@@ -3,8 +3,10 @@
 // [a, delta_rate]. The control is limited at the start of each step so that v and delta end
 // the step within their limits; the returned control is the one given.
 #include <map>
+#include <optional>
 
 #include "model/model_base.hpp"
+#include "model/stop_and_go_steering.hpp"
 
 namespace bowc {
 
@@ -15,6 +17,8 @@ class Bicycle final : public MotionModel {
   static const std::array<LimitSpec, 5>& specs();
 
   explicit Bicycle(const std::map<std::string, double>& overrides = {});
+  Bicycle(const Bicycle&) = delete;  // its steering function refers to it
+  Bicycle& operator=(const Bicycle&) = delete;
 
   std::string_view name() const override { return "bicycle"; }
   int state_dim() const override { return kStateDim; }
@@ -26,6 +30,12 @@ class Bicycle final : public MotionModel {
   std::span<const std::string> control_names() const override;
   std::span<const LimitSpec> limit_specs() const override { return specs(); }
   double limit(std::string_view n) const override { return limits_.get(n); }
+  // A car: no turning in place, forward only, and its control limiting stops it exactly.
+  ModelCapabilities capabilities() const override {
+    return {.turns_in_place = false, .min_turning_radius_m = wheelbase_ / std::tan(delta_max_), .reverses = false,
+            .rests_exactly = true, .max_speed = v_max_};
+  }
+  const SteeringFunction* steering() const override { return &*steering_; }
 
   State step(const State& s, const Control& u) const override;
   std::optional<ReverseStep> reverse_step(const State& s1, const Control& command) const override;
@@ -42,6 +52,7 @@ class Bicycle final : public MotionModel {
  private:
   LimitTable<5> limits_;
   double wheelbase_, v_max_, a_max_, delta_max_, delta_rate_max_;
+  std::optional<StopAndGoSteering> steering_;  // made once the limits are known
 };
 
 }  // namespace bowc

@@ -25,6 +25,23 @@ namespace bowc {
 
 inline constexpr double kDt = 0.1;  // the control period of MODELS.md; fixed by the spec
 
+class SteeringFunction;  // model/steering.hpp
+
+// What a model can do, declared by the model (as OMPL's canPropagateBackward()): planners
+// choose their strategies from these, never from a model's name.
+struct ModelCapabilities {
+  // Can it change heading without moving? A car cannot: its trees choose window starts by
+  // heading as well as distance, keep room per heading in a crowded cell, and leave a pocket
+  // by a lattice of full-lock arcs (search/lattice_frontier.hpp).
+  bool turns_in_place = true;
+  double min_turning_radius_m = 0.0;  // at full steering; 0 for models that turn in place
+  bool reverses = false;              // can it drive backwards (a negative speed)?
+  // Does it come to rest exactly within a step (the bicycle's control limiting does)? A
+  // velocity lag only approaches rest, so a tree rooted at rest could never grow.
+  bool rests_exactly = false;
+  double max_speed = 0.0;             // top horizontal speed (m/s): how far a window reaches
+};
+
 // One named, overridable limit ("v_max", "wheelbase", ...).
 struct LimitSpec {
   std::string name;
@@ -55,6 +72,11 @@ class MotionModel {
 
   // The value of a limit after overrides.
   virtual double limit(std::string_view name) const = 0;
+
+  virtual ModelCapabilities capabilities() const = 0;
+  // An exact steering function between two states (OMPL's steer()), or nullptr: planners
+  // then bridge with the generic shooting solver (search/bridge_solver.hpp).
+  virtual const SteeringFunction* steering() const { return nullptr; }
 
   virtual State step(const State& s, const Control& u) const = 0;
 

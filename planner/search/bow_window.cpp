@@ -20,6 +20,7 @@ BowWindow::BowWindow(const Problem& problem, const BowParams& params, Direction 
       commit_steps_(std::clamp(static_cast<int>(std::lround(params.commit() / kDt)), 1, kMaxWindowSteps)),
       required_steps_(std::min(window_steps_, commit_steps_ + static_cast<int>(std::lround(params.lookahead_s / kDt)))),
       m_(problem.model->control_dim()),
+      reach_speed_(problem.model->capabilities().max_speed),
       reward_gp_(kernel_for(problem.model->control_dim(), params.length_scale), 1e-6),
       constraint_gp_(kernel_for(problem.model->control_dim(), params.length_scale), 1e-6),
       rollouts_(static_cast<std::size_t>(params.initial_samples + params.bo_samples)),
@@ -63,7 +64,7 @@ WindowResult BowWindow::run(const State& from, const Vec3& target, Rng& rng, Win
   const double d0 = (origin - target).norm();
   // Rewards are progress toward the target over the window's reach, so they sit in [-1, 1]
   // whatever the map's scale, and the unit signal variance of the kernel fits them.
-  const double reach = std::max(0.05, model.limit(model.position_dim() == 3 ? "vxy_max" : "v_max") * params_.window_s);
+  const double reach = std::max(0.05, reach_speed_ * params_.window_s);
   ConstrainedEi acq;
   WindowResult res;
   double best_reward = -1e300;

@@ -64,6 +64,7 @@ class BowWindow {
   double radius_;
   int window_steps_, commit_steps_, required_steps_;
   int m_;
+  double reach_speed_;  // the model's top speed: rewards are progress over speed x window
   GaussianProcess reward_gp_, constraint_gp_;
   std::vector<Rollout> rollouts_;  // one per candidate, allocated once
   std::vector<Control> zs_;

@@ -10,7 +10,6 @@
 #include "search/bow_window.hpp"
 #include "search/bridge_solver.hpp"
 #include "search/car_approach.hpp"
-#include "search/car_bridge.hpp"
 #include "search/lattice_frontier.hpp"
 #include "search/motion_tree.hpp"
 #include "search/planner_params.hpp"
@@ -23,6 +22,22 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// How this model's trees grow and join, chosen once at set-up from what the model declares
+// (MotionModel::capabilities(), steering()), never from its name.
+struct GrowthPolicy {
+  GrowthPolicy(const MotionModel& m, const BowParams& bp)
+      : steering(m.steering()), heading_aware(!m.capabilities().turns_in_place), rest_roots(m.capabilities().rests_exactly),
+        approach_turn(heading_aware ? bp.car_heading_weight * m.capabilities().min_turning_radius_m : 0.0) {}
+  // Exact bridges by the model's steering function; nullptr: the shooting solver.
+  const SteeringFunction* steering;
+  // A model that cannot turn in place chooses window starts by distance and heading, caps
+  // them per cell (and per heading facet), retires nodes whose windows make no progress,
+  // restarts a backward tree whose nodes all retired, and leaves pockets by a lattice.
+  bool heading_aware;
+  bool rest_roots;       // backward roots at rest (the model reaches rest exactly)
+  double approach_turn;  // car_approach_cost's length per radian of bearing error
+};
 
 struct PhaseTimes {
   double sample_s = 0, window_s = 0, connect_s = 0;
@@ -47,9 +62,10 @@ struct Worker {
   // A forward car tree's growth once every window start has retired (iterate()).
   std::optional<LatticeFrontier> lattice;
 
-  Worker(int i, Direction d, const Problem& p, const BowParams& bp, double radius, double cell, double coarse, Rng r)
+  Worker(int i, Direction d, const Problem& p, const BowParams& bp, const GrowthPolicy& policy, double radius,
+         double cell, double coarse, Rng r)
       : id(i), dir(d), tree(d, cell, p.world->dimension(), coarse), window(p, bp, d, radius), rng(r) {
-    if (bp.car_lattice && d == Direction::Forward && uses_car_bridge(*p.model))
+    if (bp.car_lattice && d == Direction::Forward && policy.heading_aware)
       lattice.emplace(p, d, radius, window.commit_steps(), window.required_steps());
   }
 };
@@ -57,10 +73,12 @@ struct Worker {
 // Everything the workers share.
 struct Search {
   Search(const Problem& p, const BowParams& bp, const PlanRequest& r)
-      : problem(p), params(bp), request(r), radius(p.robot_radius + bp.safety_margin), t0(Clock::now()) {}
+      : problem(p), params(bp), request(r), policy(*p.model, bp), radius(p.robot_radius + bp.safety_margin),
+        t0(Clock::now()) {}
   const Problem& problem;
   const BowParams& params;
   const PlanRequest& request;
+  const GrowthPolicy policy;
   double radius;          // robot radius plus the growth safety margin
   double connect_radius = 0.0;
   double cell = 0.15;     // the spatial hash's cell (see solve())
@@ -108,7 +126,7 @@ double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 // rooted there could never grow. The root instead moves at a cruise velocity reached by a
 // short random manoeuvre (so it is within every limit), carried to the sampled position
 // (the dynamics are translation invariant). The goal leaves speed free.
-std::optional<State> sample_goal_state(const Problem& p, Rng& rng, double radius) {
+std::optional<State> sample_goal_state(const Problem& p, const GrowthPolicy& policy, Rng& rng, double radius) {
   const int d = p.world->dimension();
   for (int tries = 0; tries < 200; ++tries) {
     Vec3 q = p.goal;
@@ -120,14 +138,14 @@ std::optional<State> sample_goal_state(const Problem& p, Rng& rng, double radius
     if (!p.world->motion_free(q, q, radius)) continue;
     std::vector<double> pose(q.data(), q.data() + d);
     pose.push_back(rng.uniform(-std::numbers::pi, std::numbers::pi));
-    if (uses_car_bridge(*p.model)) {
-      // The bicycle reaches rest exactly (its control limiting stops it within a step), so
-      // its backward roots are at rest: the trajectory then ends standing. A backward tree
-      // grows behind its root's heading, so of a few random headings the one with the most
-      // room 1 m behind is kept (measured on narrow-passage-2: a root backing into a corner
-      // grew 360k nodes there in 20 s).
+    if (policy.rest_roots) {
+      // A model that reaches rest exactly (the bicycle's control limiting stops it within a
+      // step) roots its backward trees at rest: the trajectory then ends standing. One that
+      // cannot turn in place grows a backward tree behind its root's heading, so of a few
+      // random headings the one with the most room 1 m behind is kept (a root backing into a
+      // corner grew 360k nodes there: docs/MEASUREMENTS.md).
       double best = -1e300;
-      for (int k = 0; k < 8; ++k) {
+      for (int k = 0; policy.heading_aware && k < 8; ++k) {
         const double h = k == 0 ? pose.back() : rng.uniform(-std::numbers::pi, std::numbers::pi);
         const Vec3 behind = q - Vec3(std::cos(h), std::sin(h), 0.0);
         const double room = std::min(p.world->clearance(behind), p.world->clearance(0.5 * (q + behind)));
@@ -211,14 +229,14 @@ Vec3 sample_target(Search& s, Worker& w, double& arrival) {
 void try_connections(Search& s, Worker& w, int first_new, int last_new) {
   const MotionModel& m = *s.problem.model;
   BridgeOptions bo;
-  // The bicycle gets the stop-and-go steering function (car_bridge.hpp): the shooting solver
+  // A model with an exact steering function (the bicycle: stop-and-go, model/stop_and_go_steering.hpp) bridges by it: the shooting solver
   // joins none of the pairs two bicycle trees offer (measured on bugtrap: 0 of 600 nearby
   // pairs, at speed and steering both), while the steering function joins every pair whose
   // Dubins path is short enough, and only collisions refuse it. Its attempts are cheap (a
   // few hundred steps, no Jacobians), so a window gets more of them.
-  const bool car = uses_car_bridge(m);
-  const CarBridgeOptions co;
-  int attempts_left = car ? 6 : 3;  // bridges are costly; a window's worth of states gets a few
+  const SteeringFunction* steering = s.policy.steering;
+  const bool exact = steering != nullptr;
+  int attempts_left = exact ? 6 : 3;  // bridges are costly; a window's worth of states gets a few
   // Gate evaluations are cheap one by one but not by the thousand: where trees overlap, a
   // metre's neighbourhood holds thousands of nodes, and scanning all of them for every new
   // state cost twenty times the window itself (measured: ~9000 gate calls per window on
@@ -247,9 +265,9 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
           const State& theirs = o.tree.node(j).state;
           const State& f = w.dir == Direction::Forward ? mine : theirs;
           const State& b = w.dir == Direction::Forward ? theirs : mine;
-          const double score = car ? ((m.position(f) - m.position(b)).norm() <= s.connect_radius
-                                          ? car_bridge_score(m, f, b, co) : -1.0)
-                                   : kinematic_gate(m, f, b, s.connect_radius);
+          const double score = exact ? ((m.position(f) - m.position(b)).norm() <= s.connect_radius
+                                            ? steering->score(f, b) : -1.0)
+                                     : kinematic_gate(m, f, b, s.connect_radius);
           ++w.gate_calls;
           if (score >= 0.0)
             cands.push_back({score, j, o.tree.position(j)});
@@ -262,7 +280,7 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
         return a.score != b.score ? a.score < b.score : a.node < b.node;
       });
       int tried = 0;
-      for (std::size_t c = 0; c < cands.size() && tried < (car ? 3 : 2) && attempts_left > 0; ++c) {
+      for (std::size_t c = 0; c < cands.size() && tried < (exact ? 3 : 2) && attempts_left > 0; ++c) {
         const int j = cands[c].node;
         // The hash neighbourhood reaches across walls and floors: on quad-4, 19 of 20 bridges
         // the solver found between the two floors ran through the slab. A shooting bridge is
@@ -271,7 +289,7 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
         // the car: its stop-and-go bridges are cheap and curve round corners (measured on
         // narrow-passage-2 with the bicycle, 7 seeds, deterministic: median 2.2 s with the
         // test, 1.4 s without).
-        if (!car && !s.problem.world->motion_free(pos, cands[c].position, s.radius)) {
+        if (!exact && !s.problem.world->motion_free(pos, cands[c].position, s.radius)) {
           ++w.sight_rejections;
           continue;
         }
@@ -288,7 +306,7 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
         const bool fwd = w.dir == Direction::Forward;
         const State& f = fwd ? mine : theirs;
         const State& b = fwd ? theirs : mine;
-        auto bridge = car ? solve_car_bridge(m, f, b, co, w.bridges) : solve_bridge_auto(m, f, b, bo, w.bridges);
+        auto bridge = exact ? steering->steer(f, b, w.bridges) : solve_bridge_auto(m, f, b, bo, w.bridges);
         ConnectionEvent ev{fwd ? w.id : o.id, fwd ? o.id : w.id, m.position(f), m.position(b), false, -1.0, {}};
         if (bridge) {
           ev.bridge_error = bridge->error;
@@ -392,10 +410,10 @@ void iterate(Search& s, Worker& w) {
     for (int i = 0; i < s.problem.world->dimension(); ++i) from_here[i] += w.rng.uniform(-1.0, 1.0) * 2.0;
   }
   int near = -1;
-  const bool car = uses_car_bridge(m);
+  const bool car = s.policy.heading_aware;
   const bool back = w.dir == Direction::Backward;
   const int h = m.heading_index();
-  const double car_turn = car ? s.params.car_heading_weight * m.limit("wheelbase") / std::tan(m.limit("delta_max")) : 0.0;
+  const double car_turn = s.policy.approach_turn;
   if (car && car_turn > 0.0) {
     // A car cannot turn in place: the Euclidean-nearest node often faces away from the
     // target, and its windows circle or hit walls (measured: both trees stuck in their rooms
@@ -406,10 +424,10 @@ void iterate(Search& s, Worker& w) {
   } else {
     near = w.tree.nearest(from_here);
   }
-  if (near < 0 && w.dir == Direction::Backward && uses_car_bridge(m)) {
+  if (near < 0 && w.dir == Direction::Backward && car) {
     // Every node retired: a car's backward tree starts over from a new root in the goal
     // region (the tree may hold several; each branch still ends in the goal region).
-    if (auto g = sample_goal_state(s.problem, w.rng, s.radius)) near = w.tree.add_root(*g, m.position(*g));
+    if (auto g = sample_goal_state(s.problem, s.policy, w.rng, s.radius)) near = w.tree.add_root(*g, m.position(*g));
   }
   w.times.sample_s += seconds_since(t);
   // Every node retired: a forward car tree grows by its lattice until that is exhausted,
@@ -505,7 +523,7 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   // 0.41 s of 1.48 s with no pair worth a bridge). Half the connection radius per cell visits
   // 125 (3-D) or 25 (2-D). The bicycle keeps robot-radius cells: its window starts are capped
   // per cell (car_cell_cap), tuned at that size. nearest()'s coarse cells stay as they were.
-  s.cell = uses_car_bridge(*p.model) ? cell : std::max(cell, 0.5 * s.connect_radius);
+  s.cell = s.policy.heading_aware ? cell : std::max(cell, 0.5 * s.connect_radius);
   const double coarse = std::max(1.0, 6.0 * cell);
 
   // The paper's split is half and half (backward_share 0.5). On this project's 2 cores a race
@@ -517,13 +535,13 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   const State start = p.start_state();
   for (int i = 0; i < n; ++i) {
     const Direction d = i < n_forward ? Direction::Forward : Direction::Backward;
-    auto w = std::make_unique<Worker>(i, d, p, params, s.radius, s.cell, coarse, Rng::for_worker(req.seed, i));
-    if (uses_car_bridge(*p.model) && params.car_cell_cap > 0)
+    auto w = std::make_unique<Worker>(i, d, p, params, s.policy, s.radius, s.cell, coarse, Rng::for_worker(req.seed, i));
+    if (s.policy.heading_aware && params.car_cell_cap > 0)
       w->tree.set_selectable_per_cell(params.car_cell_cap, params.car_cell_cap_per_heading, p.model->heading_index());
     if (d == Direction::Forward) {
       w->tree.add_root(start, p.model->position(start));
     } else {
-      auto g = sample_goal_state(p, root_rng, s.radius);
+      auto g = sample_goal_state(p, s.policy, root_rng, s.radius);
       if (!g) continue;  // no free rest state found near the goal: this worker sits out
       w->tree.add_root(*g, p.model->position(*g));
     }

@@ -45,12 +45,6 @@ struct Shooter {
 
 }  // namespace
 
-double state_distance(const MotionModel& model, const State& a, const State& b) {
-  State d = (a - b).cwiseAbs();
-  d[model.heading_index()] = std::abs(wrap(a[model.heading_index()] - b[model.heading_index()]));
-  return d.maxCoeff();
-}
-
 std::optional<Bridge> solve_bridge(const MotionModel& model, const State& from, const State& to, int steps,
                                    const BridgeOptions& opt, BridgeCounters& counters) {
   ++counters.attempts;

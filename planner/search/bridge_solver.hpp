@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "model/motion_model.hpp"
+#include "model/steering.hpp"
 
 namespace bowc {
 
@@ -22,18 +23,6 @@ struct BridgeOptions {
   int settle_blocks = 3;
 };
 
-struct Bridge {
-  std::vector<Control> controls;  // one per 0.1 s step
-  std::vector<State> states;      // states[0] = from, states.back() ~= to
-  double error = 0.0;             // the achieved max-norm end error
-};
-
-struct BridgeCounters {
-  long attempts = 0;
-  long solved = 0;
-  long steps = 0;
-};
-
 // Solves with `steps` control steps; nullopt when it does not converge to tolerance.
 std::optional<Bridge> solve_bridge(const MotionModel& model, const State& from, const State& to, int steps,
                                    const BridgeOptions& options, BridgeCounters& counters);
@@ -42,8 +31,5 @@ std::optional<Bridge> solve_bridge(const MotionModel& model, const State& from, 
 // velocities lag their commands by much) durations long enough for the lag to settle.
 std::optional<Bridge> solve_bridge_auto(const MotionModel& model, const State& from, const State& to,
                                         const BridgeOptions& options, BridgeCounters& counters);
-
-// The max-norm distance between two states, headings compared modulo 2 pi.
-double state_distance(const MotionModel& model, const State& a, const State& b);
 
 }  // namespace bowc

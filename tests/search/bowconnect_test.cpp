@@ -106,7 +106,7 @@ TEST(BowConnect, DeterministicModeReproducesBitForBit) {
   EXPECT_FALSE(same) << "a different seed should give a different plan";
 }
 
-// The bicycle's trees are joined by the stop-and-go bridge (search/car_bridge.hpp): before
+// The bicycle's trees are joined by the stop-and-go steering function (model/stop_and_go_steering.hpp): before
 // it, no bicycle bridge had ever succeeded (0 of thousands of attempts on bugtrap). On our
 // bugtrap, where the start is inside the trap and the backward tree fills the outside,
 // bridges must succeed and the answers stay feasible; deterministic mode stays bit-for-bit.

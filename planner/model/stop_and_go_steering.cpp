@@ -1,4 +1,4 @@
-#include "search/car_bridge.hpp"
+#include "model/stop_and_go_steering.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -36,15 +36,7 @@ Vec3 rest_pose_estimate(const Vec3& pose, double v, double delta, double wheelba
   return e;
 }
 
-struct CarParams {
-  double wheelbase, a_max, delta_max, rate_max, v_max;
-  explicit CarParams(const MotionModel& m)
-      : wheelbase(m.limit("wheelbase")),
-        a_max(m.limit("a_max")),
-        delta_max(m.limit("delta_max")),
-        rate_max(m.limit("delta_rate_max")),
-        v_max(m.limit("v_max")) {}
-};
+using CarParams = StopAndGoSteering::Car;
 
 // Steering at rest from delta0 to delta1, in whole steps within the rate limit.
 void steer_at_rest(const CarParams& c, double delta0, double delta1, std::vector<Control>& out) {
@@ -164,10 +156,9 @@ std::optional<DubinsPath> dubins_shortest(const Vec3& q0, const Vec3& q1, double
   return best;
 }
 
-bool uses_car_bridge(const MotionModel& model) { return model.name() == "bicycle"; }
-
-double car_bridge_score(const MotionModel& model, const State& from, const State& to, const CarBridgeOptions& opt) {
-  const CarParams c(model);
+double StopAndGoSteering::score(const State& from, const State& to) const {
+  const CarParams& c = c_;
+  const StopAndGoOptions& opt = opt_;
   const double radius = c.wheelbase / std::tan(opt.steer_fraction * c.delta_max);
   const Vec3 p = rest_pose_estimate(pose_of(from), from[3], from[4], c.wheelbase, c.a_max, 1.0);
   const Vec3 q = rest_pose_estimate(pose_of(to), to[3], to[4], c.wheelbase, c.a_max, -1.0);
@@ -176,10 +167,11 @@ double car_bridge_score(const MotionModel& model, const State& from, const State
   return path->total;
 }
 
-std::optional<Bridge> solve_car_bridge(const MotionModel& model, const State& from, const State& to,
-                                       const CarBridgeOptions& opt, BridgeCounters& counters) {
+std::optional<Bridge> StopAndGoSteering::steer(const State& from, const State& to, BridgeCounters& counters) const {
   ++counters.attempts;
-  const CarParams c(model);
+  const CarParams& c = c_;
+  const StopAndGoOptions& opt = opt_;
+  const MotionModel& model = model_;
   const double radius = c.wheelbase / std::tan(opt.steer_fraction * c.delta_max);
   // 1. Brake to rest, wheels held.
   std::vector<Control> head;

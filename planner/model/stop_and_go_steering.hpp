@@ -1,6 +1,6 @@
 #pragma once
-// The bicycle's bridge: a stop-and-go steering function that solves the two-point boundary
-// value problem exactly where the generic shooting solver (bridge_solver.hpp) cannot.
+// The bicycle's steering function: stop-and-go, solving the two-point boundary value problem
+// exactly where the generic shooting solver (search/bridge_solver.hpp) cannot.
 //
 // Why: the bicycle's state carries v and the steering angle delta, and delta changes only
 // at 0.7 rad/s. Between two trees' states at speed, a 1-2 s bridge must match pose,
@@ -22,7 +22,7 @@
 #include <optional>
 
 #include "model/motion_model.hpp"
-#include "search/bridge_solver.hpp"
+#include "model/steering.hpp"
 
 namespace bowc {
 
@@ -37,24 +37,32 @@ std::optional<DubinsPath> dubins_shortest(const Vec3& from_pose, const Vec3& to_
 // The exact end pose of a Dubins path (geometry, no integration).
 Vec3 dubins_end(const Vec3& from_pose, const DubinsPath& path, double radius);
 
-struct CarBridgeOptions {
+struct StopAndGoOptions {
   double max_path = 6.0;        // longest Dubins path (m) worth trying
   double steer_fraction = 0.95; // arcs use this fraction of delta_max (keeps off the clamp)
   double tolerance = 1e-7;      // max-norm end error, angles modulo 2 pi
 };
 
-// True for models this bridge serves (the kinematic bicycle).
-bool uses_car_bridge(const MotionModel& model);
+// For a kinematic car: state [x, y, theta, v, delta], control [a, delta_rate] (bicycle.hpp).
+class StopAndGoSteering final : public SteeringFunction {
+ public:
+  struct Car {
+    double wheelbase, a_max, delta_max, rate_max, v_max;
+  };
+  StopAndGoSteering(const MotionModel& car, Car limits, StopAndGoOptions options = {})
+      : model_(car), c_(limits), opt_(options) {}
 
-// The stop-and-go bridge from `from` to `to` (both within limits); nullopt when it does not
-// reach `to` within tolerance or is longer than options.max_path.
-std::optional<Bridge> solve_car_bridge(const MotionModel& model, const State& from, const State& to,
-                                       const CarBridgeOptions& options, BridgeCounters& counters);
+  // The Dubins length between the poses where `from` comes to rest and where `to`'s approach
+  // starts from rest (both estimated as arcs); negative when over max_path.
+  double score(const State& from, const State& to) const override;
+  // The stop-and-go bridge (both states within limits); nullopt when it does not reach `to`
+  // within tolerance or is longer than max_path.
+  std::optional<Bridge> steer(const State& from, const State& to, BridgeCounters& counters) const override;
 
-// A cheap score for a (forward, backward) pair: the Dubins length between the poses where
-// `from` comes to rest and where `to`'s approach starts from rest (both estimated as arcs).
-// Negative when over max_path.
-double car_bridge_score(const MotionModel& model, const State& from, const State& to,
-                        const CarBridgeOptions& options);
+ private:
+  const MotionModel& model_;
+  Car c_;
+  StopAndGoOptions opt_;
+};
 
 }  // namespace bowc

@@ -1,4 +1,4 @@
-// The bicycle's stop-and-go bridge (search/car_bridge.hpp): Dubins paths end where they
+// The bicycle's steering function (model/stop_and_go_steering.hpp): Dubins paths end where they
 // should, and the bridge joins pairs at speed and steering that the shooting solver cannot,
 // as the model's own integration of in-bounds controls, ending on the target in every
 // component (v and delta included).
@@ -11,11 +11,17 @@
 
 #include "model/model_registry.hpp"
 #include "search/bridge_solver.hpp"
-#include "search/car_bridge.hpp"
+#include "model/stop_and_go_steering.hpp"
 #include "util/rng.hpp"
 
 namespace bowc {
 namespace {
+
+// The steering function of a bicycle with these options (the model's own uses the defaults).
+StopAndGoSteering steering_of(const MotionModel& m, StopAndGoOptions o = {}) {
+  return StopAndGoSteering(m, {m.limit("wheelbase"), m.limit("a_max"), m.limit("delta_max"), m.limit("delta_rate_max"),
+                               m.limit("v_max")}, o);
+}
 
 TEST(Dubins, ShortestPathsEndAtTheGoalPose) {
   Rng rng(3);
@@ -85,18 +91,19 @@ void expect_exact_bridge(const MotionModel& m, const State& f, const State& b, c
   EXPECT_LE(std::abs(s[4] - b[4]), 1e-7);
 }
 
-TEST(CarBridge, JoinsPairsAtSpeedInEveryComponent) {
+TEST(StopAndGoSteering, JoinsPairsAtSpeedInEveryComponent) {
   for (double wheelbase : {0.5, 0.69, 1.0}) {
     auto m = make_model("bicycle", nlohmann::json{{"wheelbase", wheelbase}});
-    ASSERT_TRUE(uses_car_bridge(*m));
+    ASSERT_NE(m->steering(), nullptr);
     Rng rng(11);
-    CarBridgeOptions o;
+    StopAndGoOptions o;
     o.max_path = 12.0;  // loops included: a 1 m wheelbase turns on a 1.3 m radius
+    const StopAndGoSteering st = steering_of(*m, o);
     int scored = 0, solved = 0;
     for (const auto& pr : random_pairs(*m, rng, 300)) {
-      const double score = car_bridge_score(*m, pr.f, pr.b, o);
+      const double score = st.score(pr.f, pr.b);
       BridgeCounters c;
-      const auto br = solve_car_bridge(*m, pr.f, pr.b, o, c);
+      const auto br = st.steer(pr.f, pr.b, c);
       if (score >= 0) ++scored;
       if (!br) continue;
       ++solved;
@@ -112,7 +119,7 @@ TEST(CarBridge, JoinsPairsAtSpeedInEveryComponent) {
 
 // The reason for the steering function: the generic shooting solver joins (almost) none of
 // the pairs above, because pose, speed and steering must all match within ~1-4 s.
-TEST(CarBridge, TheShootingSolverCannotJoinTheseBicyclePairs) {
+TEST(StopAndGoSteering, TheShootingSolverCannotJoinTheseBicyclePairs) {
   auto m = make_model("bicycle");
   Rng rng(11);
   int shooting = 0, car = 0;
@@ -120,28 +127,29 @@ TEST(CarBridge, TheShootingSolverCannotJoinTheseBicyclePairs) {
   for (const auto& pr : pairs) {
     BridgeCounters c;
     shooting += solve_bridge_auto(*m, pr.f, pr.b, BridgeOptions{}, c).has_value();
-    car += solve_car_bridge(*m, pr.f, pr.b, CarBridgeOptions{}, c).has_value();
+    car += m->steering()->steer(pr.f, pr.b, c).has_value();
   }
   std::printf("[ car bridge ] shooting %d, stop-and-go %d of %zu\n", shooting, car, pairs.size());
   EXPECT_LE(shooting, 6);
   EXPECT_GE(car, 3 * shooting + 10);
 }
 
-TEST(CarBridge, RefusesPathsLongerThanItsLimitAndOtherModels) {
+TEST(StopAndGoSteering, RefusesPathsLongerThanItsLimitAndOtherModels) {
   auto m = make_model("bicycle");
   State f = m->rest_state(std::vector<double>{0, 0, 0});
   State b = m->rest_state(std::vector<double>{-1, 0, 0});  // behind: needs a loop of > 2 pi R
-  CarBridgeOptions o;
+  StopAndGoOptions o;
   o.max_path = 3.0;
   BridgeCounters c;
-  EXPECT_FALSE(solve_car_bridge(*m, f, b, o, c).has_value());
-  EXPECT_LT(car_bridge_score(*m, f, b, o), 0.0);
+  EXPECT_FALSE(steering_of(*m, o).steer(f, b, c).has_value());
+  EXPECT_LT(steering_of(*m, o).score(f, b), 0.0);
   o.max_path = 12.0;
-  const auto br = solve_car_bridge(*m, f, b, o, c);
+  const auto br = steering_of(*m, o).steer(f, b, c);
   ASSERT_TRUE(br.has_value());
   expect_exact_bridge(*m, f, b, *br);
-  EXPECT_FALSE(uses_car_bridge(*make_model("unicycle")));
-  EXPECT_FALSE(uses_car_bridge(*make_model("quadrotor")));
+  // Models that turn in place declare no exact steering: they bridge by shooting.
+  EXPECT_EQ(make_model("unicycle")->steering(), nullptr);
+  EXPECT_EQ(make_model("quadrotor")->steering(), nullptr);
 }
 
 }  // namespace

@@ -1,0 +1,39 @@
+#pragma once
+// Exact steering between two states: the controls that drive a model from one state to
+// another, every component of the end state matched (OMPL's steer()). Trees of a
+// bidirectional planner are joined by it; a model that has one declares it
+// (MotionModel::steering()), and planners fall back to generic shooting otherwise.
+#include <optional>
+#include <vector>
+
+#include "model/motion_model.hpp"
+
+namespace bowc {
+
+struct Bridge {
+  std::vector<Control> controls;  // one per 0.1 s step
+  std::vector<State> states;      // states[0] = from, states.back() ~= to
+  double error = 0.0;             // the achieved max-norm end error
+};
+
+struct BridgeCounters {
+  long attempts = 0;
+  long solved = 0;
+  long steps = 0;  // model steps simulated
+};
+
+// The max-norm distance between two states, headings compared modulo 2 pi.
+double state_distance(const MotionModel& model, const State& a, const State& b);
+
+class SteeringFunction {
+ public:
+  virtual ~SteeringFunction() = default;
+  // A cheap estimate of the steering's length from `from` to `to` (lower: easier to join),
+  // or a negative value when steer() would not try the pair.
+  virtual double score(const State& from, const State& to) const = 0;
+  // The bridge, whose controls replay from `from` to within a tight tolerance of `to` in
+  // every component, or nullopt.
+  virtual std::optional<Bridge> steer(const State& from, const State& to, BridgeCounters& counters) const = 0;
+};
+
+}  // namespace bowc
