@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "world/map_loader.hpp"
+#include "io/map_loader.hpp"
 
 namespace bowc {
 namespace {

@@ -25,7 +25,7 @@
 #include "args.hpp"
 #include "benchmark/bench_job.hpp"
 #include "benchmark/bench_run.hpp"
-#include "benchmark/planner_arena_log.hpp"
+#include "baselines/planner_arena_log.hpp"
 #include "benchmark/results_plot.hpp"
 #include "benchmark/results_summary.hpp"
 #include "commands.hpp"

@@ -4,12 +4,12 @@
 #include <iostream>
 
 #include "args.hpp"
-#include "baselines/ompl_planner.hpp"
 #include "commands.hpp"
-#include "param_flags.hpp"
+#include "io/plan_json.hpp"
 #include "io/problem.hpp"
-#include "metrics/trajectory_metrics.hpp"
-#include "search/planner.hpp"
+#include "param_flags.hpp"
+#include "planners/plan_setup.hpp"
+#include "planners/planner_catalog.hpp"
 
 namespace bowc::cli {
 
@@ -23,37 +23,29 @@ int plan_command(const std::vector<std::string>& argv) {
   if (loaded.is_set) throw UsageError("plan takes one problem, not a problem set (use bowconnect bench for sets)");
   Problem& p = loaded.problems.front();
 
-  const std::string planner = args.value("--planner").value_or(p.planner);
-  make_planner(planner);  // an unknown name fails here, before any work
-  PlanRequest req;
-  req.problem = &p;
-  req.seed = p.seed.value_or(1);
+  PlanOverrides o;
+  o.planner = args.value("--planner");
   if (args.has("--seed")) {
     const long seed = args.integer("--seed", 1);
     if (seed < 0) throw UsageError("--seed must be a non-negative integer");
-    req.seed = static_cast<std::uint64_t>(seed);
+    o.seed = static_cast<std::uint64_t>(seed);
   }
-  // The paper gave its baselines their own, longer budgets (problems.json carries them).
-  req.time_limit_s = is_ompl_planner(planner) && p.baseline_time_limit_s ? *p.baseline_time_limit_s : p.time_limit_s;
   if (args.has("--time-limit")) {
-    req.time_limit_s = args.number("--time-limit", req.time_limit_s);
-    if (!(req.time_limit_s > 0 && req.time_limit_s <= 3600))
+    o.time_limit_s = args.number("--time-limit", p.time_limit_s);
+    if (!(*o.time_limit_s > 0 && *o.time_limit_s <= 3600))
       throw UsageError("--time-limit must be between 0 and 3600 seconds");
   }
-  req.params = p.params;
   if (args.has("--workers")) {
     const long k = args.integer("--workers", 0);
     if (k < 1 || k > 64) throw UsageError("--workers must be between 1 and 64");
-    req.params["workers"] = k;
+    o.params["workers"] = param_number(static_cast<double>(k), std::to_string(k));
   }
-  if (args.has("--deterministic")) req.params["deterministic"] = true;
-  const nlohmann::json extra = param_flags(args);
-  for (auto& [k, v] : extra.items()) req.params[k] = v;
+  if (args.has("--deterministic")) o.params["deterministic"] = param_flag(true);
+  for (const auto& [k, v] : params_from_json(param_flags(args), "params")) o.params[k] = v;
+  PlanSetup setup = prepare_plan(p, o);  // an unknown planner or parameter fails here, before any work
 
-  const PlanResult r = plan(planner, req);
-  nlohmann::json out = to_json(r.trajectory);
-  if (r.solved) out["metrics"] = to_json(compute_metrics(r.trajectory, *p.model, *p.world, p.robot_radius));
-  out["seed"] = req.seed;
+  const PlanResult r = plan(*setup.info, *setup.planner, setup.request(p));
+  const nlohmann::json out = plan_result_json(r, p, setup.seed);
   const std::string text = out.dump(1);
   if (auto path = args.value("--out")) {
     std::ofstream f(*path);

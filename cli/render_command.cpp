@@ -7,11 +7,12 @@
 #include "commands.hpp"
 #include "io/json_text.hpp"
 #include "io/problem.hpp"
-#include "io/trajectory.hpp"
+#include "core/trajectory.hpp"
+#include "io/trajectory_json.hpp"
 #include "model/model_registry.hpp"
 #include "render/map_render.hpp"
 #include "util/input_error.hpp"
-#include "world/map_loader.hpp"
+#include "io/map_loader.hpp"
 
 namespace bowc::cli {
 

@@ -9,11 +9,11 @@
 #include "api_error.hpp"
 #include "io/json_text.hpp"
 #include "map_library.hpp"
-#include "metrics/trajectory_metrics.hpp"
+#include "io/plan_json.hpp"
 #include "model/model_registry.hpp"
 #include "plan_request.hpp"
+#include "planners/planner_catalog.hpp"
 #include "run_registry.hpp"
-#include "search/planner.hpp"
 #include "stream_server.hpp"
 #include "util/input_error.hpp"
 #include "util/utf8.hpp"
@@ -113,13 +113,7 @@ nlohmann::json models_json() {
 
 nlohmann::json planners_json() {
   nlohmann::json a = nlohmann::json::array();
-  for (const auto& name : planner_names()) {
-    const auto p = make_planner(name);
-    a.push_back({{"name", name},
-                 {"description", p->description()},
-                 {"supports_pause", p->supports_gate()},
-                 {"params", to_json(p->param_specs())}});
-  }
+  for (const auto& info : planner_catalog()) a.push_back(planner_info_json(info));
   return a;
 }
 
@@ -350,30 +344,18 @@ void ApiServer::install_planning_routes() {
     if (stopping_) throw ApiError(503, "shutting_down", "the server is shutting down", "", 5);
     PlanJob job = parse_plan_request(body, config_, *maps_, false);
     PlanSlot slot(plans_in_flight_, config_.max_concurrent_plans);
-    PlanRequest pr;
-    pr.problem = job.problem.get();
-    pr.seed = job.seed;
-    pr.time_limit_s = job.time_limit_s;
-    pr.params = job.params;
+    PlanRequest pr = job.setup.request(*job.problem);
     pr.cancel = &stopping_;
-    const PlanResult r = plan(job.planner, pr);
-    nlohmann::json out = to_json(r.trajectory);
-    out["seed"] = job.seed;
-    if (r.solved) {
-      const Problem& p = *job.problem;
-      out["metrics"] = to_json(compute_metrics(r.trajectory, *p.model, *p.world, p.robot_radius));
-    } else {
-      out["message"] = r.message;
-    }
-    send_json(res, out);
+    const PlanResult r = plan(*job.setup.info, *job.setup.planner, pr);
+    send_json(res, plan_result_json(r, *job.problem, job.setup.seed));
   });
 }
 
 void ApiServer::install_run_routes() {
   body_route("POST", "/api/runs", [this](const Captures&, const std::string& body, httplib::Response& res) {
     PlanJob job = parse_plan_request(body, config_, *maps_, true);
-    if (job.start_paused && !make_planner(job.planner)->supports_gate())
-      throw ApiError(422, "cannot_pause", "planner '" + job.planner + "' cannot be paused or stepped (bow and bowconnect can)",
+    if (job.start_paused && !job.setup.info->supports_gate)
+      throw ApiError(422, "cannot_pause", "planner '" + job.planner() + "' cannot be paused or stepped (bow and bowconnect can)",
                      "paused");
     auto run = runs_->create(std::move(job));
     nlohmann::json j = run->status_json();
@@ -399,8 +381,8 @@ void ApiServer::install_run_routes() {
     auto run = find_run(m[1]);
     const std::string& action = m[2];
     if (run->finished()) throw ApiError(409, "finished", "run " + run->id() + " has finished (" + run->state() + ")");
-    if (!make_planner(run->job().planner)->supports_gate())
-      throw ApiError(422, "cannot_pause", "planner '" + run->job().planner + "' cannot be paused or stepped");
+    if (!run->job().setup.info->supports_gate)
+      throw ApiError(422, "cannot_pause", "planner '" + run->job().planner() + "' cannot be paused or stepped");
     if (action == "pause") run->pause();
     else if (action == "resume") run->resume();
     else {

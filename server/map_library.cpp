@@ -5,7 +5,7 @@
 
 #include "io/json_text.hpp"
 #include "render/map_render.hpp"
-#include "world/inline_occupancy.hpp"
+#include "io/inline_occupancy.hpp"
 #include "world/mesh_io.hpp"
 #include "world/occupancy_map.hpp"
 #include "util/input_error.hpp"

@@ -2,12 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 #include "api_error.hpp"
 #include "io/json_fields.hpp"
 #include "io/json_text.hpp"
-#include "search/planner.hpp"
 #include "util/input_error.hpp"
 #include "util/utf8.hpp"
 #include "world/map_limits.hpp"
@@ -128,22 +126,14 @@ PlanJob parse_plan_request(const std::string& body, const ServerConfig& cfg, Map
   try {
     if (j.contains("map") && !j["map"].is_string()) check_inline_map(j["map"], cfg);
     job.problem = std::make_shared<Problem>(parse_problem(j, base, po, maps.cache()));
-    job.planner = job.problem->planner;
-    const auto planner = make_planner(job.planner);
-    job.params = job.problem->params.is_object() ? job.problem->params : nlohmann::json::object();
-    planner->check_params(job.params);  // types and ranges first, then this server's caps
-    if (job.params.contains("workers") && job.params["workers"].get<double>() > cfg.max_workers)
-      throw ApiError(422, "over_cap", "params.workers must be at most " + std::to_string(cfg.max_workers) + " on this server",
-                     "params.workers");
-    if (job.planner == "bowconnect" && (!job.params.contains("workers") || job.params["workers"].get<double>() == 0))
-      job.params["workers"] = std::min<int>(cfg.max_workers, std::max(2u, std::thread::hardware_concurrency()));
+    PlanOverrides o;
+    o.max_workers = cfg.max_workers;
+    job.setup = prepare_plan(*job.problem, o);
   } catch (const ApiError&) {
     throw;
   } catch (const std::exception& e) {
     rethrow_input_error(e);
   }
-  job.seed = job.problem->seed.value_or(1);
-  job.time_limit_s = job.problem->time_limit_s;
   return job;
 }
 

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/problem.hpp"
+#include "planners/plan_setup.hpp"
 #include "map_library.hpp"
 #include "server_config.hpp"
 
@@ -22,13 +23,12 @@ struct StreamOptions {
 
 struct PlanJob {
   std::shared_ptr<Problem> problem;
-  std::string planner;
-  std::uint64_t seed = 1;
-  double time_limit_s = 5.0;
-  nlohmann::json params = nlohmann::json::object();
+  PlanSetup setup;              // the planner (made from its parameters), seed and time limit
   nlohmann::json problem_json;  // the request's problem, as the run's first event shows it
   bool start_paused = false;    // runs only
   StreamOptions stream;         // runs only
+
+  const std::string& planner() const { return setup.info->name; }
 };
 
 // `run`: the body is for POST /api/runs (which also takes "paused" and "stream").

@@ -12,7 +12,7 @@
 
 #include "event_log.hpp"
 #include "plan_request.hpp"
-#include "search/observer.hpp"
+#include "plan/observer.hpp"
 
 namespace bowc::server {
 

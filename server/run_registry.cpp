@@ -3,9 +3,9 @@
 #include <random>
 
 #include "api_error.hpp"
-#include "metrics/trajectory_metrics.hpp"
+#include "io/plan_json.hpp"
 #include "model/motion_model.hpp"
-#include "search/planner.hpp"
+#include "planners/planner_catalog.hpp"
 
 namespace bowc::server {
 
@@ -98,9 +98,9 @@ bool Run::finished() const {
 nlohmann::json Run::status_json() const {
   nlohmann::json j = {{"id", id_},
                       {"status", state()},
-                      {"planner", job_.planner},
+                      {"planner", job_.planner()},
                       {"model", std::string(job_.problem->model->name())},
-                      {"seed", job_.seed},
+                      {"seed", job_.setup.seed},
                       {"stream_path", "/runs/" + id_},
                       {"events", log_->size()},
                       {"age_s", std::chrono::duration<double>(Clock::now() - created_).count()}};
@@ -124,31 +124,23 @@ void Run::execute() {
   const Problem& p = *job_.problem;
   recorder_.emit({{"type", "run"},
                   {"id", id_},
-                  {"planner", job_.planner},
+                  {"planner", job_.planner()},
                   {"model", std::string(p.model->name())},
-                  {"seed", job_.seed},
-                  {"time_limit_s", job_.time_limit_s},
+                  {"seed", job_.setup.seed},
+                  {"time_limit_s", job_.setup.time_limit_s},
                   {"paused", job_.start_paused},
                   {"problem", job_.problem_json}});
   std::string status = "failed";
   nlohmann::json done = {{"type", "done"}};
   try {
-    PlanRequest req;
-    req.problem = &p;
-    req.seed = job_.seed;
-    req.time_limit_s = job_.time_limit_s;
-    req.params = job_.params;
+    PlanRequest req = job_.setup.request(p);
     req.cancel = &cancel_;
-    req.observer = &recorder_;
-    const auto planner = make_planner(job_.planner);
-    if (planner->supports_gate()) req.gate = &gate_;
-    const PlanResult r = plan(job_.planner, req);
+    if (job_.setup.info->observable) req.observer = &recorder_;
+    if (job_.setup.info->supports_gate) req.gate = &gate_;
+    const PlanResult r = plan(*job_.setup.info, *job_.setup.planner, req);
     recorder_.flush();
     nlohmann::json traj;
-    if (r.solved) {
-      traj = to_json(r.trajectory);
-      traj["metrics"] = to_json(compute_metrics(r.trajectory, *p.model, *p.world, p.robot_radius));
-    }
+    if (r.solved) traj = plan_result_json(r, p, job_.setup.seed);
     status = cancel_ ? "cancelled" : "done";
     std::lock_guard lock(mutex_);
     result_ = traj;
@@ -158,7 +150,7 @@ void Run::execute() {
     done["message"] = message_;
     done["planning_time_s"] = planning_time_s_;
     done["trajectory"] = r.solved ? traj : nlohmann::json(nullptr);
-    done["stats"] = r.trajectory.stats;
+    done["stats"] = r.stats;
   } catch (const std::exception& e) {
     recorder_.emit({{"type", "error"}, {"message", std::string("the run failed: ") + e.what()}});
     std::lock_guard lock(mutex_);

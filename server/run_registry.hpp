@@ -18,7 +18,7 @@
 #include "event_log.hpp"
 #include "plan_request.hpp"
 #include "run_recorder.hpp"
-#include "search/run_gate.hpp"
+#include "plan/run_gate.hpp"
 #include "server_config.hpp"
 
 namespace bowc::server {

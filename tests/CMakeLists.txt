@@ -7,7 +7,9 @@ add_executable(bowc_tests ${BOWC_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/suppo
 target_include_directories(bowc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/cli)
 # zlib: the hostile-request tests send a gzip bomb.
 find_package(ZLIB REQUIRED)
-target_link_libraries(bowc_tests PRIVATE bowc_planner bowc_server_core GTest::gtest GTest::gtest_main ZLIB::ZLIB)
+# The tests reach into every layer (search/motion_tree.hpp, baselines/ompl_space.hpp...).
+target_link_libraries(bowc_tests PRIVATE bowc_planner bowc_search bowc_baselines bowc_gp bowc_server_core
+  GTest::gtest GTest::gtest_main ZLIB::ZLIB)
 # The API tests run the real server binary.
 add_dependencies(bowc_tests bowconnect-server)
 target_compile_definitions(bowc_tests PRIVATE

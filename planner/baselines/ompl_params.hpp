@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "search/param_spec.hpp"
+#include "plan/param_table.hpp"
 
 namespace bowc {
 
@@ -28,8 +28,8 @@ struct OmplParams {
   double heading_weight = 0.5;
 };
 
-const std::vector<ParamSpec>& ompl_param_specs();
-OmplParams parse_ompl_params(const nlohmann::json& params, const std::string& field = "params");
-nlohmann::json to_json(const OmplParams& p);
+const ParamTable<OmplParams>& ompl_param_table();
+OmplParams parse_ompl_params(const ParamValues& params, const std::string& field = "params");
+nlohmann::json to_json(const OmplParams& p);  // for the stats
 
 }  // namespace bowc

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <mutex>
 #include <type_traits>
 
@@ -15,7 +16,7 @@
 #include <ompl/util/Console.h>
 
 #include "baselines/ompl_space.hpp"
-#include "search/solution.hpp"
+#include "plan/solution.hpp"
 
 namespace bowc {
 
@@ -50,32 +51,35 @@ Made wrap(std::shared_ptr<Seeded<P>> p) {
   return {p, [raw] { return raw->has_solution(); }};
 }
 
-Made make(const std::string& kind, const oc::SpaceInformationPtr& si, const OmplParams& prm, std::uint32_t seed) {
-  if (kind == "rrt") {
-    auto p = std::make_shared<Seeded<oc::RRT>>(si, seed);
-    p->setGoalBias(prm.goal_bias);
-    return wrap(p);
-  }
-  if (kind == "sst") {
-    auto p = std::make_shared<Seeded<oc::SST>>(si, seed);
-    p->setGoalBias(prm.goal_bias);
-    p->setSelectionRadius(prm.sst_selection_radius);
-    p->setPruningRadius(prm.sst_pruning_radius);
-    return wrap(p);
-  }
-  if (kind == "est") {
-    auto p = std::make_shared<Seeded<oc::EST>>(si, seed);
-    p->setGoalBias(prm.goal_bias);
-    return wrap(p);
-  }
-  if (kind == "kpiece") {
-    auto p = std::make_shared<Seeded<oc::KPIECE1>>(si, seed);
-    p->setGoalBias(prm.goal_bias);
-    return wrap(p);
-  }
-  auto p = std::make_shared<Seeded<oc::PDST>>(si, seed);
+// Each baseline: its name, what it is, and how it is built with our settings.
+struct OmplKind {
+  std::string name, description;
+  std::function<Made(const oc::SpaceInformationPtr&, const OmplParams&, std::uint32_t)> make;
+};
+
+template <class P>
+Made with_goal_bias(const oc::SpaceInformationPtr& si, const OmplParams& prm, std::uint32_t seed) {
+  auto p = std::make_shared<Seeded<P>>(si, seed);
   p->setGoalBias(prm.goal_bias);
   return wrap(p);
+}
+
+const std::vector<OmplKind>& kinds() {
+  static const std::vector<OmplKind> k = {
+      {"rrt", "OMPL 1.5 control::RRT (baseline)", with_goal_bias<oc::RRT>},
+      {"sst", "OMPL 1.5 control::SST, runs to its time limit (baseline)",
+       [](const oc::SpaceInformationPtr& si, const OmplParams& prm, std::uint32_t seed) {
+         auto p = std::make_shared<Seeded<oc::SST>>(si, seed);
+         p->setGoalBias(prm.goal_bias);
+         p->setSelectionRadius(prm.sst_selection_radius);
+         p->setPruningRadius(prm.sst_pruning_radius);
+         return wrap(p);
+       }},
+      {"est", "OMPL 1.5 control::EST (baseline)", with_goal_bias<oc::EST>},
+      {"kpiece", "OMPL 1.5 control::KPIECE1 on the position projection (baseline)", with_goal_bias<oc::KPIECE1>},
+      {"pdst", "OMPL 1.5 control::PDST on the position projection (baseline)", with_goal_bias<oc::PDST>},
+  };
+  return k;
 }
 
 void quiet_ompl() {
@@ -85,36 +89,30 @@ void quiet_ompl() {
 
 }  // namespace
 
-const std::vector<std::string>& ompl_planner_names() {
-  static const std::vector<std::string> names = {"rrt", "sst", "est", "kpiece", "pdst"};
-  return names;
+std::vector<PlannerInfo> ompl_planner_infos() {
+  std::vector<PlannerInfo> out;
+  for (std::size_t k = 0; k < kinds().size(); ++k) {
+    PlannerInfo i;
+    i.name = kinds()[k].name;
+    i.description = kinds()[k].description;
+    i.baseline = true;
+    i.params = ompl_param_table().specs();
+    i.make = [k](const ParamValues& values, const std::string& field) -> std::unique_ptr<Planner> {
+      return std::make_unique<OmplPlanner>(k, parse_ompl_params(values, field));
+    };
+    out.push_back(std::move(i));
+  }
+  return out;
 }
 
-bool is_ompl_planner(const std::string& name) {
-  const auto& n = ompl_planner_names();
-  return std::find(n.begin(), n.end(), name) != n.end();
-}
-
-OmplPlanner::OmplPlanner(std::string kind) : kind_(std::move(kind)) {}
-
-std::string OmplPlanner::description() const {
-  if (kind_ == "rrt") return "OMPL 1.5 control::RRT (baseline)";
-  if (kind_ == "sst") return "OMPL 1.5 control::SST, runs to its time limit (baseline)";
-  if (kind_ == "est") return "OMPL 1.5 control::EST (baseline)";
-  if (kind_ == "kpiece") return "OMPL 1.5 control::KPIECE1 on the position projection (baseline)";
-  return "OMPL 1.5 control::PDST on the position projection (baseline)";
-}
-
-const std::vector<ParamSpec>& OmplPlanner::param_specs() const { return ompl_param_specs(); }
-
-void OmplPlanner::check_params(const nlohmann::json& params) const { parse_ompl_params(params); }
+OmplPlanner::OmplPlanner(std::size_t kind, const OmplParams& params) : kind_(kind), params_(params) {}
 
 PlanResult OmplPlanner::solve(const PlanRequest& req) {
   quiet_ompl();
   const Problem& problem = *req.problem;
-  const OmplParams prm = parse_ompl_params(req.params);
+  const OmplParams& prm = params_;
   OmplProblem op = make_ompl_problem(problem, prm, req.seed);
-  Made made = make(kind_, op.si, prm, static_cast<std::uint32_t>(req.seed * 2654435761u + 17u));
+  Made made = kinds()[kind_].make(op.si, prm, static_cast<std::uint32_t>(req.seed * 2654435761u + 17u));
   made.planner->setProblemDefinition(op.pdef);
   made.planner->setup();
 
@@ -132,7 +130,7 @@ PlanResult OmplPlanner::solve(const PlanRequest& req) {
   // OMPL's own benchmarking times solve() alone; so do we. Tearing down a large tree (up to
   // a second for EST's) is left out, as is PlannerData, which costs more than the search.
   r.solve_time_s = total;
-  r.stats = {{"planner", kind_},
+  r.stats = {{"planner", kinds()[kind_].name},
              {"ompl_settings", to_json(prm)},
              {"propagation_steps", op.counters->propagation_steps.load()},
              {"collision_checks", op.counters->validity_checks.load()},

@@ -4,24 +4,22 @@
 #include <string>
 #include <vector>
 
-#include "search/planner.hpp"
+#include "baselines/ompl_params.hpp"
+#include "plan/planner.hpp"
 
 namespace bowc {
 
 class OmplPlanner final : public Planner {
  public:
-  explicit OmplPlanner(std::string kind);  // one of ompl_planner_names()
-  std::string name() const override { return kind_; }
-  std::string description() const override;
-  const std::vector<ParamSpec>& param_specs() const override;
-  void check_params(const nlohmann::json& params) const override;
+  OmplPlanner(std::size_t kind, const OmplParams& params);  // kind: an index of ompl_planner_infos()
   PlanResult solve(const PlanRequest& request) override;
 
  private:
-  std::string kind_;
+  std::size_t kind_;
+  OmplParams params_;
 };
 
-const std::vector<std::string>& ompl_planner_names();
-bool is_ompl_planner(const std::string& name);
+// rrt, sst, est, kpiece, pdst as the catalog lists them.
+std::vector<PlannerInfo> ompl_planner_infos();
 
 }  // namespace bowc

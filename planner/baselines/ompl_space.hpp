@@ -20,7 +20,7 @@
 #include <ompl/control/SpaceInformation.h>
 
 #include "baselines/ompl_params.hpp"
-#include "io/problem.hpp"
+#include "core/problem.hpp"
 
 namespace bowc {
 

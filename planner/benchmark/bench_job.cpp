@@ -4,11 +4,10 @@
 #include <map>
 #include <set>
 
-#include "baselines/ompl_planner.hpp"
 #include "io/json_fields.hpp"
 #include "io/problem.hpp"
 #include "model/model_registry.hpp"
-#include "search/planner.hpp"
+#include "planners/planner_catalog.hpp"
 #include "util/input_error.hpp"
 
 namespace bowc {
@@ -57,7 +56,7 @@ struct Env {
 EnumeratedJobs enumerate_jobs(const BenchSweep& sweep) {
   EnumeratedJobs out;
   if (sweep.planners.empty()) throw InputError("planner", "give at least one --planner");
-  for (const auto& p : sweep.planners) make_planner(p);  // unknown names fail here
+  for (const auto& p : sweep.planners) planner_info(p, "--planner");  // unknown names fail here
   for (const auto& m : sweep.models) make_model(m);
   if (sweep.trials < 1 || sweep.trials > 10000) throw InputError("trials", "--trials must be between 1 and 10000");
 
@@ -118,7 +117,7 @@ EnumeratedJobs enumerate_jobs(const BenchSweep& sweep) {
           b.planner = planner;
           b.seed = static_cast<std::uint64_t>(t);
           b.time_limit_s = sweep.time_limit_s ? *sweep.time_limit_s
-                           : is_ompl_planner(planner) && e.baseline_time_limit_s ? *e.baseline_time_limit_s
+                           : planner_info(planner).baseline && e.baseline_time_limit_s ? *e.baseline_time_limit_s
                                                                                  : e.time_limit_s;
           b.params = sweep.params;
           b.id = e.name + "|" + m + "|" + planner + "|" + std::to_string(t);

@@ -6,11 +6,13 @@
 #include <fstream>
 #include <spawn.h>
 
+#include "benchmark/build_info.hpp"
 #include "io/json_text.hpp"
+#include "io/plan_json.hpp"
 #include "io/problem.hpp"
 #include "metrics/feasibility.hpp"
 #include "metrics/trajectory_metrics.hpp"
-#include "search/planner.hpp"
+#include "planners/plan_setup.hpp"
 #include "util/input_error.hpp"
 
 extern char** environ;
@@ -24,16 +26,14 @@ nlohmann::json base_record(const BenchJob& job) {
           {"model", job.model},   {"seed", job.seed},               {"time_limit_s", job.time_limit_s},
           {"solved", false},      {"time_s", nullptr},              {"first_solution_time_s", nullptr},
           {"length_m", nullptr},  {"duration_s", nullptr},          {"avg_speed", nullptr},
-          {"avg_jerk", nullptr},  {"min_clearance_m", nullptr},     {"verified_feasible", false}};
+          {"avg_jerk", nullptr},  {"min_clearance_m", nullptr},     {"verified_feasible", false},
+          {"build", build_record()}};
 }
 
-// The problem as a single self-contained file: map paths made absolute.
-nlohmann::json standalone_problem(const Problem& p) {
-  nlohmann::json j = p.raw;
-  if (j.contains("map") && j["map"].is_string()) j["map"] = (p.base_dir / j["map"].get<std::string>()).string();
-  j.erase("models");
-  j["model"] = std::string(p.model->name());
-  return j;
+// The job's problem object as written in its file.
+nlohmann::json job_problem_json(const BenchJob& job) {
+  const nlohmann::json j = read_json_file(job.problem_file);
+  return job.problem_index < 0 ? j : j["problems"][job.problem_index];
 }
 
 int run_verifier(const std::string& verifier, const std::filesystem::path& problem, const std::filesystem::path& traj) {
@@ -81,17 +81,16 @@ nlohmann::json failed_run_record(const BenchJob& job, const std::string& error) 
 nlohmann::json run_job(const BenchJob& job, const RunOptions& options) {
   nlohmann::json rec = base_record(job);
   const Problem p = load_job_problem(job);
-  PlanRequest req;
-  req.problem = &p;
-  req.seed = job.seed;
-  req.time_limit_s = job.time_limit_s;
-  req.params = p.params.is_object() ? p.params : nlohmann::json::object();
-  for (auto& [k, v] : job.params.items()) req.params[k] = v;
-  const PlanResult r = plan(job.planner, req);
+  PlanOverrides o;
+  o.planner = job.planner;
+  o.seed = job.seed;
+  o.time_limit_s = job.time_limit_s;
+  o.params = params_from_json(job.params, "job.params");
+  const PlanResult r = plan_problem(p, o);
 
   rec["solved"] = r.solved;
   rec["time_s"] = r.trajectory.planning_time_s;
-  rec["stats"] = r.trajectory.stats;
+  rec["stats"] = r.stats;
   if (!r.solved) {
     rec["message"] = r.message;
     return rec;
@@ -110,10 +109,10 @@ nlohmann::json run_job(const BenchJob& job, const RunOptions& options) {
     std::filesystem::create_directories(*options.trajectory_dir);
     const auto base = *options.trajectory_dir / safe_file_name(job.id);
     const auto traj_path = base.string() + ".traj.json", prob_path = base.string() + ".problem.json";
-    nlohmann::json t = to_json(r.trajectory);
-    t["metrics"] = to_json(m);
-    std::ofstream(traj_path) << t.dump() << "\n";
-    std::ofstream(prob_path) << standalone_problem(p).dump(1) << "\n";
+    std::ofstream(traj_path) << plan_result_json(r, p, job.seed).dump() << "\n";
+    std::ofstream(prob_path) << standalone_problem_json(job_problem_json(job), job.problem_file.parent_path(),
+                                                        std::string(p.model->name())).dump(1)
+                             << "\n";
     rec["trajectory_file"] = traj_path;
     if (options.verifier) {
       const int code = run_verifier(*options.verifier, prob_path, traj_path);

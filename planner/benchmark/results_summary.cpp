@@ -5,11 +5,18 @@
 #include <cstdio>
 #include <map>
 
-#include "baselines/ompl_planner.hpp"
+#include "planners/planner_catalog.hpp"
 
 namespace bowc {
 
 namespace {
+
+// A record may name a planner this build does not have (records gathered from elsewhere).
+bool is_baseline(const std::string& planner) {
+  for (const auto& i : planner_catalog())
+    if (i.name == planner) return i.baseline;
+  return false;
+}
 
 MeanStd mean_std(const std::vector<double>& v) {
   MeanStd m;
@@ -143,7 +150,7 @@ std::string markdown_speedup(const std::vector<EnvironmentSummary>& all, const s
     const PlannerSummary* best = nullptr;
     for (const auto& p : e.planners) {
       if (p.planner == ours) us = &p;
-      if (is_ompl_planner(p.planner) && (!best || p.censored_median_time < best->censored_median_time)) best = &p;
+      if (is_baseline(p.planner) && (!best || p.censored_median_time < best->censored_median_time)) best = &p;
     }
     if (!us || !best) continue;
     const double ratio = us->censored_median_time > 0 ? best->censored_median_time / us->censored_median_time : 0.0;

@@ -7,11 +7,26 @@
 #include "io/json_text.hpp"
 #include "model/model_registry.hpp"
 #include "util/input_error.hpp"
-#include "world/map_loader.hpp"
+#include "io/map_loader.hpp"
 
 namespace bowc {
 
 namespace {
+
+// "a, b or c"
+std::string listing(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? (i + 1 == names.size() ? " or " : ", ") : "") + names[i];
+  return out;
+}
+
+// The models that move in `dim` dimensions.
+std::vector<std::string> models_of_dimension(int dim) {
+  std::vector<std::string> out;
+  for (const auto& name : model_names())
+    if (make_model(name)->position_dim() == dim) out.push_back(name);
+  return out;
+}
 
 std::string join(const std::string& prefix, const std::string& key) {
   return prefix.empty() ? key : prefix + "." + key;
@@ -95,9 +110,7 @@ std::vector<std::string> candidate_models(const nlohmann::json& problem, int map
       if (m.is_string()) out.push_back(m.get<std::string>());
     if (!out.empty()) return out;
   }
-  for (const auto& name : model_names())
-    if (make_model(name)->position_dim() == map_dimension) out.push_back(name);
-  return out;
+  return models_of_dimension(map_dimension);
 }
 
 Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base_dir,
@@ -107,8 +120,6 @@ Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base
                                  " must be a JSON object (got " + describe(j) + ")", true);
   reject_unknown_keys(j, prefix);
   Problem p;
-  p.raw = j;
-  p.base_dir = base_dir;
   if (j.contains("name")) p.name = require_string(j["name"], join(prefix, "name"));
 
   // Map: a path relative to the problem file, or an inline map object.
@@ -131,9 +142,9 @@ Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base
   } else if (j.contains("model")) {
     model_name = require_string(j["model"], model_field);
   } else {
-    throw InputError(model_field, model_field + " is missing: name one of unicycle, bicycle or quadrotor (or pass --model)");
+    throw InputError(model_field, model_field + " is missing: name one of " + listing(model_names()) + " (or pass --model)");
   }
-  nlohmann::json limits;
+  std::map<std::string, double> limits;
   const std::string limits_field = join(prefix, "limits");
   if (j.contains("limits")) {
     if (!j["limits"].is_object())
@@ -143,16 +154,21 @@ Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base
       (void)v;
       if (std::find(names.begin(), names.end(), key) == names.end())
         throw InputError(limits_field + "." + key, "unknown model '" + key + "' in " + limits_field +
-                                                       ": expected unicycle, bicycle or quadrotor");
+                                                       ": expected " + listing(names));
     }
-    if (j["limits"].contains(model_name)) limits = j["limits"][model_name];
+    if (j["limits"].contains(model_name)) {
+      const std::string own = limits_field + "." + model_name;
+      const auto& l = j["limits"][model_name];
+      if (!l.is_object()) throw InputError(own, own + " must be an object of limit names to numbers");
+      for (const auto& [key, value] : l.items()) limits[key] = require_finite(value, own + "." + key);
+    }
   }
   p.model = make_model(model_name, limits, options.model ? "model" : model_field,
                        limits_field + "." + model_name);
   if (p.model->position_dim() != dim)
     throw InputError(model_field, "model '" + model_name + "' moves in " + std::to_string(p.model->position_dim()) +
                                       "-D but the map is " + std::to_string(dim) + "-D: use " +
-                                      (dim == 3 ? "quadrotor" : "unicycle or bicycle"));
+                                      listing(models_of_dimension(dim)));
 
   const std::string rr = join(prefix, "robot_radius");
   if (!j.contains("robot_radius")) throw InputError(rr, rr + " is missing: the robot's disc/sphere radius in metres");
@@ -177,11 +193,7 @@ Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base
     p.baseline_time_limit_s = require_positive(j["baseline_time_limit_s"], join(prefix, "baseline_time_limit_s"));
   if (j.contains("planner")) p.planner = require_string(j["planner"], join(prefix, "planner"));
   if (j.contains("seed")) p.seed = require_seed(j["seed"], join(prefix, "seed"));
-  if (j.contains("params")) {
-    if (!j["params"].is_object())
-      throw InputError(join(prefix, "params"), join(prefix, "params") + " must be an object (got " + describe(j["params"]) + ")");
-    p.params = j["params"];
-  }
+  if (j.contains("params")) p.params = params_from_json(j["params"], join(prefix, "params"));
 
   Vec3 start_pos = Vec3::Zero();
   for (int i = 0; i < dim; ++i) start_pos[i] = p.start[i];
@@ -200,6 +212,7 @@ LoadedProblems load_problems(const std::filesystem::path& path, const ProblemOpt
     if (options.model || !expand || (pj.is_object() && pj.contains("model"))) {
       out.problems.push_back(parse_problem(pj, base, options, cache, f));
       out.set_index.push_back(index);
+      out.json.push_back(pj);
       return;
     }
     int dim = 2;
@@ -213,6 +226,7 @@ LoadedProblems load_problems(const std::filesystem::path& path, const ProblemOpt
       o.model = m;
       out.problems.push_back(parse_problem(pj, base, o, cache, f));
       out.set_index.push_back(index);
+      out.json.push_back(pj);
     }
   };
   if (j.is_object() && j.contains("problems")) {
@@ -225,6 +239,35 @@ LoadedProblems load_problems(const std::filesystem::path& path, const ProblemOpt
     add(j, -1, "", options.every_fitting_model);
   }
   return out;
+}
+
+ParamValues params_from_json(const nlohmann::json& params, const std::string& field) {
+  ParamValues out;
+  if (params.is_null()) return out;
+  if (!params.is_object()) throw InputError(field, field + " must be an object (got " + describe(params) + ")", true);
+  for (const auto& [key, v] : params.items()) {
+    const std::string f = field + "." + key;
+    if (v.is_boolean()) {
+      out[key] = param_flag(v.get<bool>());
+    } else {
+      const double x = require_finite(v, f);
+      out[key] = ParamValue{x, false, describe(v)};
+    }
+  }
+  return out;
+}
+
+nlohmann::json to_json(const ParamValues& params) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& [k, v] : params) j[k] = v.boolean ? nlohmann::json(v.number != 0.0) : nlohmann::json(v.number);
+  return j;
+}
+
+nlohmann::json standalone_problem_json(nlohmann::json j, const std::filesystem::path& base_dir, const std::string& model) {
+  if (j.contains("map") && j["map"].is_string()) j["map"] = (base_dir / j["map"].get<std::string>()).string();
+  j.erase("models");
+  j["model"] = model;
+  return j;
 }
 
 }  // namespace bowc

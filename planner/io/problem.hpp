@@ -1,8 +1,5 @@
 #pragma once
-// A planning problem (FORMATS.md), validated: every field has been checked, the map is
-// loaded, the model is built with its limit overrides, and start and goal are known to be
-// on the map and collision-free. Nothing downstream re-validates.
-#include <cstdint>
+// Reading planning problems (FORMATS.md) into validated Problems (core/problem.hpp).
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -13,32 +10,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "model/motion_model.hpp"
-#include "util/types.hpp"
+#include "core/problem.hpp"
 #include "world/world.hpp"
 
 namespace bowc {
-
-struct Problem {
-  std::string name;
-  nlohmann::json raw;                  // the problem JSON as given
-  std::filesystem::path base_dir;      // the folder relative map paths resolve against
-  std::shared_ptr<const World> world;
-  std::shared_ptr<const MotionModel> model;
-  double robot_radius = 0.0;
-  std::vector<double> start;           // pose: [x, y, theta] or [x, y, z, yaw]
-  Vec3 goal = Vec3::Zero();
-  double goal_radius = 0.0;
-  double time_limit_s = 5.0;
-  std::string planner = "bowconnect";
-  std::optional<std::uint64_t> seed;
-  nlohmann::json params = nlohmann::json::object();
-  std::optional<double> baseline_time_limit_s;
-  double start_clearance = 0.0;        // exact clearance of the robot at start / goal (m)
-  double goal_clearance = 0.0;
-
-  State start_state() const { return model->rest_state(start); }
-};
 
 struct ProblemOptions {
   std::optional<std::string> model;    // overrides/provides "model" (CLI --model)
@@ -59,7 +34,8 @@ class WorldCache {
   std::map<std::filesystem::path, std::shared_ptr<const World>> worlds_;
 };
 
-// Validates one problem object. `field` prefixes messages ("problems[3]" in a set).
+// Validates one problem object. `field` prefixes messages ("problems[3]" in a set). Relative
+// map paths resolve against base_dir.
 Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base_dir,
                       const ProblemOptions& options, WorldCache& cache,
                       const std::string& field = "");
@@ -73,7 +49,18 @@ struct LoadedProblems {
   std::vector<Problem> problems;
   bool is_set = false;
   std::vector<int> set_index;  // for a set: each problem's index in "problems"
+  std::vector<nlohmann::json> json;  // each problem's object as written
 };
 LoadedProblems load_problems(const std::filesystem::path& path, const ProblemOptions& options);
+
+// The "params" object of a problem (or of a request) as ParamValues: each value a number or
+// true/false, else an InputError naming <field>.<key>.
+ParamValues params_from_json(const nlohmann::json& params, const std::string& field = "params");
+nlohmann::json to_json(const ParamValues& params);
+
+// A problem object made self-contained: a relative map path made absolute against base_dir,
+// and the model fixed (a problem of a set may fit several).
+nlohmann::json standalone_problem_json(nlohmann::json problem, const std::filesystem::path& base_dir,
+                                       const std::string& model);
 
 }  // namespace bowc

@@ -19,11 +19,17 @@ nlohmann::json world_summary(const World& w) {
           {"sdf", {{"resolution_m", w.sdf().resolution()}, {"cells", w.sdf().cell_count()}}}};
 }
 
+nlohmann::json limits_json(const MotionModel& m) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const auto& l : m.limit_specs()) j[l.name] = m.limit(l.name);
+  return j;
+}
+
 nlohmann::json model_summary(const MotionModel& m) {
   return {{"name", m.name()},
           {"state", std::vector<std::string>(m.state_names().begin(), m.state_names().end())},
           {"control", std::vector<std::string>(m.control_names().begin(), m.control_names().end())},
-          {"limits", m.limits_json()}};
+          {"limits", limits_json(m)}};
 }
 
 nlohmann::json problem_summary(const Problem& p) {

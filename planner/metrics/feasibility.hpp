@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "io/problem.hpp"
-#include "io/trajectory.hpp"
+#include "core/problem.hpp"
+#include "core/trajectory.hpp"
 
 namespace bowc {
 

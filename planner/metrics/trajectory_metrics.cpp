@@ -46,12 +46,5 @@ TrajectoryMetrics compute_metrics(const Trajectory& t, const MotionModel& model,
   return m;
 }
 
-nlohmann::json to_json(const TrajectoryMetrics& m) {
-  return {{"length_m", m.length_m},
-          {"duration_s", m.duration_s},
-          {"avg_speed", m.avg_speed},
-          {"avg_jerk", m.avg_jerk},
-          {"min_clearance_m", m.min_clearance_m}};
-}
 
 }  // namespace bowc

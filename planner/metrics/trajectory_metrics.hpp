@@ -9,9 +9,7 @@
 //   min_clearance  smallest clearance of the robot's disc/sphere along the straight segments
 //                  between states (obstacle distance minus robot radius), sampled every 1 cm
 //                  like the checker, with the exact geometry at the worst sample
-#include <nlohmann/json.hpp>
-
-#include "io/trajectory.hpp"
+#include "core/trajectory.hpp"
 #include "world/world.hpp"
 
 namespace bowc {
@@ -26,7 +24,5 @@ struct TrajectoryMetrics {
 
 TrajectoryMetrics compute_metrics(const Trajectory& t, const MotionModel& model, const World& world,
                                   double robot_radius);
-
-nlohmann::json to_json(const TrajectoryMetrics& m);
 
 }  // namespace bowc

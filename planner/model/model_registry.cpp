@@ -3,8 +3,8 @@
 #include <cmath>
 #include <functional>
 #include <map>
-
-#include <nlohmann/json.hpp>
+#include <mutex>
+#include <stdexcept>
 
 #include "model/bicycle.hpp"
 #include "model/quadrotor.hpp"
@@ -15,19 +15,24 @@ namespace bowc {
 
 namespace {
 
-struct Entry {
-  std::string name;
-  std::span<const LimitSpec> specs;
-  std::function<std::unique_ptr<MotionModel>(const std::map<std::string, double>&)> make;
-};
+std::mutex& registry_mutex() {
+  static std::mutex m;
+  return m;
+}
 
-const std::vector<Entry>& entries() {
-  static const std::vector<Entry> e = {
+// The built-in models, then any registered at run time.
+std::vector<ModelEntry>& registry() {
+  static std::vector<ModelEntry> e = {
       {"unicycle", Unicycle::specs(), [](const auto& o) { return std::make_unique<Unicycle>(o); }},
       {"bicycle", Bicycle::specs(), [](const auto& o) { return std::make_unique<Bicycle>(o); }},
       {"quadrotor", Quadrotor::specs(), [](const auto& o) { return std::make_unique<Quadrotor>(o); }},
   };
   return e;
+}
+
+std::vector<ModelEntry> entries() {
+  std::lock_guard lock(registry_mutex());
+  return registry();
 }
 
 std::string join_names(const std::vector<std::string>& names) {
@@ -47,39 +52,39 @@ std::vector<std::string> model_names() {
   return n;
 }
 
-std::unique_ptr<MotionModel> make_model(std::string_view name, const nlohmann::json& limits,
+std::unique_ptr<MotionModel> make_model(std::string_view name, const LimitOverrides& limits,
                                         const std::string& field, const std::string& limits_field) {
   for (const auto& e : entries()) {
     if (e.name != name) continue;
-    std::map<std::string, double> overrides;
-    if (!limits.is_null()) {
-      if (!limits.is_object())
-        throw InputError(limits_field, limits_field + " must be an object of limit names to numbers");
-      for (const auto& [key, value] : limits.items()) {
-        const std::string f = limits_field + "." + key;
-        bool known = false;
-        std::vector<std::string> names;
-        for (const auto& s : e.specs) {
-          names.push_back(s.name);
-          known = known || s.name == key;
-        }
-        if (!known)
-          throw InputError(f, "unknown limit '" + key + "' for " + e.name + ": expected " +
-                                  join_names(names));
-        if (!value.is_number() || !std::isfinite(value.get<double>()))
-          throw InputError(f, f + " must be a finite number");
-        if (value.get<double>() <= 0.0) throw InputError(f, f + " must be positive");
-        overrides[key] = value.get<double>();
+    for (const auto& [key, value] : limits) {
+      const std::string f = limits_field + "." + key;
+      bool known = false;
+      std::vector<std::string> names;
+      for (const auto& s : e.limits) {
+        names.push_back(s.name);
+        known = known || s.name == key;
       }
+      if (!known)
+        throw InputError(f, "unknown limit '" + key + "' for " + e.name + ": expected " + join_names(names));
+      if (!std::isfinite(value)) throw InputError(f, f + " must be a finite number");
+      if (value <= 0.0) throw InputError(f, f + " must be positive");
     }
-    return e.make(overrides);
+    return e.make(limits);
   }
   throw InputError(field, "unknown model '" + std::string(name) + "': expected " +
                               join_names(model_names()));
 }
 
-std::unique_ptr<MotionModel> make_model(std::string_view name) {
-  return make_model(name, nlohmann::json());
+ModelRegistration::ModelRegistration(ModelEntry entry) : name_(entry.name) {
+  std::lock_guard lock(registry_mutex());
+  for (const auto& e : registry())
+    if (e.name == entry.name) throw std::invalid_argument("a model named '" + entry.name + "' is registered already");
+  registry().push_back(std::move(entry));
+}
+
+ModelRegistration::~ModelRegistration() {
+  std::lock_guard lock(registry_mutex());
+  std::erase_if(registry(), [&](const ModelEntry& e) { return e.name == name_; });
 }
 
 }  // namespace bowc

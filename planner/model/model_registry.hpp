@@ -1,12 +1,14 @@
 #pragma once
 // Names -> motion models. The one place that lists the models; everything else (CLI, API,
-// problem validation) asks here, so adding a model is a new file plus one line below.
+// problem validation, the planners) asks here or asks the model itself, so adding a model is
+// a new file plus one line in model_registry.cpp (or one register_model() call).
+#include <functional>
+#include <map>
+#include <span>
 #include <memory>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json_fwd.hpp>
 
 #include "model/motion_model.hpp"
 
@@ -14,12 +16,32 @@ namespace bowc {
 
 std::vector<std::string> model_names();
 
-// Throws InputError(field, ...) for an unknown name or an invalid limit. `limits` is the
-// model's own object from a problem's "limits" (e.g. {"wheelbase": 0.5}) or null.
-std::unique_ptr<MotionModel> make_model(std::string_view name, const nlohmann::json& limits,
+// Limit overrides by name, e.g. {"wheelbase": 0.5}.
+using LimitOverrides = std::map<std::string, double>;
+
+struct ModelEntry {
+  std::string name;
+  std::span<const LimitSpec> limits;
+  std::function<std::unique_ptr<MotionModel>(const LimitOverrides&)> make;
+};
+
+// Adds a model under a new name until the returned handle is destroyed (a test's or an
+// extension's own model; the built-in ones are listed in model_registry.cpp).
+class ModelRegistration {
+ public:
+  explicit ModelRegistration(ModelEntry entry);
+  ~ModelRegistration();
+  ModelRegistration(const ModelRegistration&) = delete;
+  ModelRegistration& operator=(const ModelRegistration&) = delete;
+
+ private:
+  std::string name_;
+};
+
+// Throws InputError(field, ...) for an unknown name, and InputError(<limits_field>.<limit>)
+// for a limit the model does not have or one that is not positive.
+std::unique_ptr<MotionModel> make_model(std::string_view name, const LimitOverrides& limits = {},
                                         const std::string& field = "model",
                                         const std::string& limits_field = "limits");
-
-std::unique_ptr<MotionModel> make_model(std::string_view name);
 
 }  // namespace bowc

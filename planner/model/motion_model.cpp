@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include <Eigen/LU>
-#include <nlohmann/json.hpp>
 
 namespace bowc {
 
@@ -82,10 +81,5 @@ State MotionModel::rest_state(std::span<const double> pose) const {
   return s;
 }
 
-nlohmann::json MotionModel::limits_json() const {
-  nlohmann::json j = nlohmann::json::object();
-  for (const auto& spec : limit_specs()) j[spec.name] = limit(spec.name);
-  return j;
-}
 
 }  // namespace bowc

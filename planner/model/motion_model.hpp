@@ -16,8 +16,6 @@
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
-
 #include "util/rng.hpp"
 #include "util/types.hpp"
 
@@ -36,6 +34,9 @@ struct ModelCapabilities {
   bool turns_in_place = true;
   double min_turning_radius_m = 0.0;  // at full steering; 0 for models that turn in place
   bool reverses = false;              // can it drive backwards (a negative speed)?
+  // Does it move in any direction whatever its heading (the quadrotor)? Otherwise it moves
+  // along its heading only, and a bridge's target must lie ahead of it.
+  bool holonomic = false;
   // Does it come to rest exactly within a step (the bicycle's control limiting does)? A
   // velocity lag only approaches rest, so a tree rooted at rest could never grow.
   bool rests_exactly = false;
@@ -149,9 +150,6 @@ class MotionModel {
     return position_dim() == 3 ? Vec3(s[0], s[1], s[2]) : Vec3(s[0], s[1], 0.0);
   }
   double heading(const State& s) const { return s[heading_index()]; }
-
-  // Limits as a JSON object {name: value}.
-  nlohmann::json limits_json() const;
 };
 
 }  // namespace bowc

@@ -21,7 +21,7 @@
 
 #include "gp/acquisition.hpp"
 #include "gp/gaussian_process.hpp"
-#include "search/observer.hpp"
+#include "plan/observer.hpp"
 #include "search/planner_params.hpp"
 #include "search/rollout.hpp"
 #include "util/rng.hpp"

@@ -13,7 +13,7 @@
 #include "search/lattice_frontier.hpp"
 #include "search/motion_tree.hpp"
 #include "search/planner_params.hpp"
-#include "search/solution.hpp"
+#include "plan/solution.hpp"
 
 namespace bowc {
 
@@ -27,7 +27,8 @@ double seconds_since(Clock::time_point t0) { return std::chrono::duration<double
 // (MotionModel::capabilities(), steering()), never from its name.
 struct GrowthPolicy {
   GrowthPolicy(const MotionModel& m, const BowParams& bp)
-      : steering(m.steering()), heading_aware(!m.capabilities().turns_in_place), rest_roots(m.capabilities().rests_exactly),
+      : steering(m.steering()), heading_aware(!m.capabilities().turns_in_place), holonomic(m.capabilities().holonomic),
+        rest_roots(m.capabilities().rests_exactly),
         approach_turn(heading_aware ? bp.car_heading_weight * m.capabilities().min_turning_radius_m : 0.0) {}
   // Exact bridges by the model's steering function; nullptr: the shooting solver.
   const SteeringFunction* steering;
@@ -35,6 +36,7 @@ struct GrowthPolicy {
   // them per cell (and per heading facet), retires nodes whose windows make no progress,
   // restarts a backward tree whose nodes all retired, and leaves pockets by a lattice.
   bool heading_aware;
+  bool holonomic;        // moves in any direction: the bridge gate does not ask for the target ahead
   bool rest_roots;       // backward roots at rest (the model reaches rest exactly)
   double approach_turn;  // car_approach_cost's length per radian of bearing error
 };
@@ -170,10 +172,11 @@ std::optional<State> sample_goal_state(const Problem& p, const GrowthPolicy& pol
 
 // The paper's kinematic gate, extended to velocities: cheap tests that reject pairs no
 // short bridge can join. Returns a score (lower is easier to bridge), or a negative value
-// when the pair is rejected. For ground vehicles the target must lie ahead, and the lateral
-// offset and heading change must be small relative to the distance ahead: a car cannot
-// step sideways, and the bridge solver wastes its time on such pairs.
-double kinematic_gate(const MotionModel& m, const State& f, const State& b, double max_dist) {
+// when the pair is rejected. For a model that moves along its heading only (not holonomic)
+// the target must lie ahead, and the lateral offset and heading change must be small
+// relative to the distance ahead: a car cannot step sideways, and the bridge solver wastes
+// its time on such pairs.
+double kinematic_gate(const MotionModel& m, bool holonomic, const State& f, const State& b, double max_dist) {
   const Vec3 pf = m.position(f), pb = m.position(b);
   const double d = (pb - pf).norm();
   if (d > max_dist) return -1.0;
@@ -184,7 +187,7 @@ double kinematic_gate(const MotionModel& m, const State& f, const State& b, doub
   // Velocities (speed, yaw rate, steering angle) must nearly match already: the rate limits
   // leave a 1-2 s bridge little room to change them and still meet the pose.
   if (dvel > 0.3) return -1.0;
-  if (m.position_dim() == 3) return dh > 1.2 ? -1.0 : d + 0.5 * dh + dvel;
+  if (holonomic) return dh > 1.2 ? -1.0 : d + 0.5 * dh + dvel;
   const double c = std::cos(f[h]), sn = std::sin(f[h]);
   const double ahead = c * (pb[0] - pf[0]) + sn * (pb[1] - pf[1]);
   const double side = -sn * (pb[0] - pf[0]) + c * (pb[1] - pf[1]);
@@ -267,7 +270,7 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
           const State& b = w.dir == Direction::Forward ? theirs : mine;
           const double score = exact ? ((m.position(f) - m.position(b)).norm() <= s.connect_radius
                                             ? steering->score(f, b) : -1.0)
-                                     : kinematic_gate(m, f, b, s.connect_radius);
+                                     : kinematic_gate(m, s.policy.holonomic, f, b, s.connect_radius);
           ++w.gate_calls;
           if (score >= 0.0)
             cands.push_back({score, j, o.tree.position(j)});
@@ -499,18 +502,26 @@ nlohmann::json worker_stats(const Worker& w) {
 
 }  // namespace
 
-std::string BowConnectPlanner::description() const {
-  return one_tree_ ? "BOW: one forward tree steered by Bayesian optimisation over windows"
-                   : "BOWConnect: parallel forward and backward BOW trees, joined by a boundary-value bridge";
+std::vector<PlannerInfo> bow_planner_infos() {
+  auto info = [](bool one_tree) {
+    PlannerInfo i;
+    i.name = one_tree ? "bow" : "bowconnect";
+    i.description = one_tree ? "BOW: one forward tree steered by Bayesian optimisation over windows"
+                             : "BOWConnect: parallel forward and backward BOW trees, joined by a boundary-value bridge";
+    i.supports_gate = true;
+    i.observable = true;
+    i.params = bow_param_table().specs();
+    i.make = [one_tree](const ParamValues& values, const std::string& field) -> std::unique_ptr<Planner> {
+      return std::make_unique<BowConnectPlanner>(one_tree, parse_bow_params(values, field));
+    };
+    return i;
+  };
+  return {info(false), info(true)};
 }
-
-const std::vector<ParamSpec>& BowConnectPlanner::param_specs() const { return bow_param_specs(); }
-
-void BowConnectPlanner::check_params(const nlohmann::json& params) const { parse_bow_params(params); }
 
 PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   const Problem& p = *req.problem;
-  const BowParams params = parse_bow_params(req.params);
+  const BowParams& params = params_;
   int n = params.workers > 0 ? params.workers : std::max(2, static_cast<int>(std::thread::hardware_concurrency()));
   if (one_tree_) n = 1;
 

@@ -22,8 +22,8 @@
 #include <unordered_set>
 #include <vector>
 
-#include "io/problem.hpp"
-#include "search/direction.hpp"
+#include "core/problem.hpp"
+#include "plan/direction.hpp"
 #include "search/motion_tree.hpp"
 #include "search/rollout.hpp"
 

@@ -25,7 +25,7 @@
 #include <type_traits>
 #include <vector>
 
-#include "search/direction.hpp"
+#include "plan/direction.hpp"
 #include "util/types.hpp"
 
 namespace bowc {

@@ -1,28 +1,24 @@
 #pragma once
 // Every tunable of BOW and BOWConnect, with its default, range and meaning, in one table
-// that also drives validation, `GET /api/planners` and the docs. Defaults were chosen by
-// measurement (bench/, see README); each is documented where it is used.
+// (plan/param_table.hpp) that also drives validation, `GET /api/planners` and the docs.
+// Defaults were chosen by measurement (docs/MEASUREMENTS.md).
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "search/param_spec.hpp"
+#include "plan/param_table.hpp"
 
 namespace bowc {
 
 struct BowParams {
   double window_s = 3.0;          // BOW horizon T: each candidate control is held this long
   // The first part of the best rollout that joins the tree; 0: a third of the window (1 s
-  // of the default 3 s, the reference implementation's 0.5-1 s). Measured on intel, whose
-  // problem sets a 5 s window, 30 seeds interleaved: 1 s 0.560 s median, 5/3 s 0.335 s.
+  // of the default 3 s, the reference implementation's 0.5-1 s).
   double commit_s = 0.0;
   double commit() const { return commit_s > 0.0 ? commit_s : window_s / 3.0; }
   double lookahead_s = 1.0;       // free motion required beyond the committed part
   int initial_samples = 5;        // random controls per window before the GP steers
-  // Acquisition-chosen controls per window. Two, not the reference implementation's three:
-  // tuned on 28 problem-model pairs, 20 seeds each (docs/MEASUREMENTS.md, "The sample
-  // budget, tuned"): a cheaper window that still learns wins on 22 of them, all solved.
+  // Acquisition-chosen controls per window: two, not the reference implementation's three
+  // (a cheaper window that still learns; docs/MEASUREMENTS.md, "The sample budget, tuned").
   int bo_samples = 2;
   int acquisition_candidates = 48;   // random points the acquisition is maximised over
   int acquisition_refine = 12;    // local perturbations of the best of them
@@ -35,17 +31,18 @@ struct BowParams {
   double backward_share = 0.5;    // fraction of the workers that grow backward (floor; >= 1 forward)
   bool deterministic = false;     // interleave the workers on one thread: same seed, same result
   double connect_radius = 0.0;    // 0: max(1 m, three robot radii)
-  double car_heading_weight = 1.0;  // bicycle: nearest node by distance + weight * R_min * bearing error
-  int car_cell_cap = 8;             // bicycle: window starts per robot-radius cell (0: all nodes)
-  int car_cell_cap_per_heading = 1;  // bicycle: and this many more per 45-degree heading facet
-  bool car_retire_no_progress = true;  // bicycle: a window that gets no nearer its target counts against its node
-  bool car_lattice = true;          // bicycle: a stalled forward tree grows by a lattice (lattice_frontier.hpp)
+  // For models that cannot turn in place (the bicycle; ModelCapabilities::turns_in_place):
+  double car_heading_weight = 1.0;  // nearest node by distance + weight * R_min * bearing error
+  int car_cell_cap = 8;             // window starts per robot-radius cell (0: all nodes)
+  int car_cell_cap_per_heading = 1;  // and this many more per 45-degree heading facet
+  bool car_retire_no_progress = true;  // a window that gets no nearer its target counts against its node
+  bool car_lattice = true;          // a stalled forward tree grows by a lattice (lattice_frontier.hpp)
 };
 
-const std::vector<ParamSpec>& bow_param_specs();
+const ParamTable<BowParams>& bow_param_table();
 
-// Reads params (unknown keys are ignored: FORMATS.md lets a planner skip others' keys);
-// a known key of the wrong type or out of range is an InputError naming params.<key>.
-BowParams parse_bow_params(const nlohmann::json& params, const std::string& field = "params");
+// The table's parse plus the checks that relate two parameters; an InputError names
+// <field>.<key>.
+BowParams parse_bow_params(const ParamValues& params, const std::string& field = "params");
 
 }  // namespace bowc

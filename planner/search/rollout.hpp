@@ -4,8 +4,8 @@
 // trajectory will face. Fixed capacity: evaluating a candidate never allocates.
 #include <array>
 
-#include "io/problem.hpp"
-#include "search/direction.hpp"
+#include "core/problem.hpp"
+#include "plan/direction.hpp"
 
 namespace bowc {
 

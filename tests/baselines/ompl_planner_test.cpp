@@ -5,8 +5,9 @@
 #include <gtest/gtest.h>
 
 #include "baselines/ompl_planner.hpp"
+#include "support/plan_support.hpp"
 #include "metrics/feasibility.hpp"
-#include "search/planner.hpp"
+#include "plan/planner.hpp"
 #include "support/problem_builder.hpp"
 #include "util/input_error.hpp"
 
@@ -15,12 +16,7 @@ namespace {
 
 PlanResult run(const Problem& p, const std::string& planner, std::uint64_t seed, double limit,
                nlohmann::json params = nlohmann::json::object()) {
-  PlanRequest r;
-  r.problem = &p;
-  r.seed = seed;
-  r.time_limit_s = limit;
-  r.params = std::move(params);
-  return plan(planner, r);
+  return test::plan_with(p, planner, seed, limit, params);
 }
 
 // A wall with a gap between start and goal: not trivial, but easy for every planner.
@@ -45,7 +41,8 @@ nlohmann::json open_2d() {
 
 TEST(OmplBaselines, EveryPlannerSolvesAnEasyProblemFeasiblyWithEveryModel) {
   for (const std::string model : {"unicycle", "bicycle"}) {
-    for (const auto& planner : ompl_planner_names()) {
+    for (const auto& info : ompl_planner_infos()) {
+      const std::string& planner = info.name;
       // OMPL's PDST is the weakest of them here: through the wall's gap it needed 0.002 to
       // over 20 s (unicycle, three seeds) and solved 1 of 3 bicycle runs on a wider empty
       // map; on this empty map it solved 8 of 8 per model in under 0.8 s. The bench shows the

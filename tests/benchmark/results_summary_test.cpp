@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "benchmark/bench_job.hpp"
-#include "benchmark/planner_arena_log.hpp"
+#include "baselines/planner_arena_log.hpp"
 #include "benchmark/results_summary.hpp"
 #include "support/test_paths.hpp"
 #include "util/input_error.hpp"

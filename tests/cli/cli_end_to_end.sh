@@ -95,6 +95,12 @@ expect_plan_rc "unknown planner" 2 "$tmp/good.json" --planner nope
 expect_plan_rc "zero workers" 2 "$tmp/good.json" --workers 0
 expect_plan_rc "a year" 2 "$tmp/good.json" --time-limit 31536000
 expect_plan_rc "bad param" 2 "$tmp/good.json" --param window_s=100
+# A misspelt parameter is refused with the planner's own names (it used to be ignored).
+expect_plan_rc "misspelt param" 2 "$tmp/good.json" --param windw_s=2
+if grep -qF "params.windw_s is not a parameter of bowconnect" "$tmp/plan.err" && grep -qF "window_s" "$tmp/plan.err"; then ok
+else bad "misspelt param: $(cat "$tmp/plan.err")"; fi
+# Another planner's parameter is not a typo: bench sweeps pass one --param to every planner.
+expect_plan_rc "another planner's param" 0 "$tmp/good.json" --seed 3 --param sst_pruning_radius=0.2
 
 echo "$passes passed, $fails failed"
 [ $fails -eq 0 ]

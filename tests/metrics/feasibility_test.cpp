@@ -6,7 +6,8 @@
 
 #include <gtest/gtest.h>
 
-#include "io/trajectory.hpp"
+#include "core/trajectory.hpp"
+#include "io/trajectory_json.hpp"
 #include "metrics/feasibility.hpp"
 #include "metrics/trajectory_metrics.hpp"
 #include "support/problem_builder.hpp"
@@ -26,6 +27,7 @@ nlohmann::json open_map(int dim) {
 struct Case {
   Problem problem;
   Trajectory traj;
+  nlohmann::json problem_json;  // what the problem was made from, for the Python checker
 };
 
 // A random control sequence (piecewise constant, often saturating) replayed from rest; the
@@ -50,13 +52,13 @@ Case random_case(const std::string& model, std::mt19937_64& rng, int steps) {
   const Vec3 end = p.model->position(t.states.back());
   pj["goal"] = std::vector<double>(end.data(), end.data() + dim);
   p = test::make_problem(pj);
-  return {std::move(p), std::move(t)};
+  return {std::move(p), std::move(t), test::problem_json(pj)};
 }
 
 int run_verifier(const Case& c, const std::string& tag) {
   auto v = test::verifier();
   const auto dir = test::temp_dir(tag);
-  std::ofstream(dir / "problem.json") << c.problem.raw.dump();
+  std::ofstream(dir / "problem.json") << c.problem_json.dump();
   std::ofstream(dir / "traj.json") << to_json(c.traj).dump();
   const std::string cmd = v->string() + " " + (dir / "problem.json").string() + " " + (dir / "traj.json").string() +
                           " > " + (dir / "out.json").string() + " 2>&1";
@@ -122,12 +124,12 @@ TEST(Feasibility, TamperedTrajectoriesFailBothCheckers) {
 
 TEST(Feasibility, CollisionIsRejected) {
   // Drive straight at 1 m/s through a wall at x = 3.
-  Problem p = test::make_problem(
+  nlohmann::json pj = test::problem_json(
       {{"map", {{"obstacles", {{{"type", "rect"}, {"min", {3.0, -2.0}}, {"max", {3.2, 2.0}}}}}}}, {"goal", {1, 0}}});
+  Problem p = test::make_problem(pj);
   std::vector<Control> controls(80, Control(Eigen::Vector2d(1.0, 0.0)));
   Trajectory t = replay(*p.model, p.start_state(), controls);
   t.solved = true;
-  nlohmann::json pj = p.raw;
   const Vec3 end = p.model->position(t.states.back());
   pj["goal"] = {end[0], end[1]};
   p = test::make_problem(pj);

@@ -57,9 +57,9 @@ TEST(MotionModel, RandomControlsKeepStatesWithinLimits) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (const auto& name : model_names()) {
-    for (const nlohmann::json& limits : {nlohmann::json(), nlohmann::json::parse(
-             name == "bicycle" ? R"({"wheelbase": 0.5, "v_max": 0.6})"
-             : name == "unicycle" ? R"({"v_max": 0.7, "a_max": 1.5})" : R"({"vxy_max": 2.0, "a_max": 3.0})")}) {
+    for (const LimitOverrides& limits : {LimitOverrides{}, name == "bicycle"    ? LimitOverrides{{"wheelbase", 0.5}, {"v_max", 0.6}}
+                                                       : name == "unicycle" ? LimitOverrides{{"v_max", 0.7}, {"a_max", 1.5}}
+                                                                            : LimitOverrides{{"vxy_max", 2.0}, {"a_max", 3.0}}}) {
       auto m = make_model(name, limits);
       for (int run = 0; run < 200; ++run) {
         std::vector<double> pose(static_cast<std::size_t>(m->pose_dim()), 0.0);
@@ -185,14 +185,14 @@ TEST(ModelRegistry, RejectsUnknownModelsAndLimitsWithActionableMessages) {
     EXPECT_EQ(e.field(), "model");
   }
   try {
-    make_model("bicycle", nlohmann::json::parse(R"({"wheelbse": 0.5})"), "model", "limits.bicycle");
+    make_model("bicycle", {{"wheelbse", 0.5}}, "model", "limits.bicycle");
     FAIL();
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "limits.bicycle.wheelbse");
     EXPECT_NE(std::string(e.what()).find("wheelbase"), std::string::npos);
   }
-  EXPECT_THROW(make_model("unicycle", nlohmann::json::parse(R"({"v_max": -1})")), InputError);
-  EXPECT_DOUBLE_EQ(make_model("bicycle", nlohmann::json::parse(R"({"wheelbase": 0.5})"))->limit("wheelbase"), 0.5);
+  EXPECT_THROW(make_model("unicycle", {{"v_max", -1}}), InputError);
+  EXPECT_DOUBLE_EQ(make_model("bicycle", {{"wheelbase", 0.5}})->limit("wheelbase"), 0.5);
 }
 
 }  // namespace

@@ -93,7 +93,7 @@ void expect_exact_bridge(const MotionModel& m, const State& f, const State& b, c
 
 TEST(StopAndGoSteering, JoinsPairsAtSpeedInEveryComponent) {
   for (double wheelbase : {0.5, 0.69, 1.0}) {
-    auto m = make_model("bicycle", nlohmann::json{{"wheelbase", wheelbase}});
+    auto m = make_model("bicycle", {{"wheelbase", wheelbase}});
     ASSERT_NE(m->steering(), nullptr);
     Rng rng(11);
     StopAndGoOptions o;

@@ -7,9 +7,12 @@
 
 #include <gtest/gtest.h>
 
-#include "io/trajectory.hpp"
+#include "core/trajectory.hpp"
+#include "io/trajectory_json.hpp"
 #include "metrics/feasibility.hpp"
-#include "search/planner.hpp"
+#include "io/json_text.hpp"
+#include "io/problem.hpp"
+#include "support/plan_support.hpp"
 #include "support/problem_builder.hpp"
 #include "support/test_paths.hpp"
 #include "util/input_error.hpp"
@@ -25,12 +28,7 @@ Problem load(const std::string& name, const std::string& model = "") {
 
 PlanResult run(const Problem& p, const std::string& planner, std::uint64_t seed, nlohmann::json params = {},
                double limit = 0) {
-  PlanRequest r;
-  r.problem = &p;
-  r.seed = seed;
-  r.time_limit_s = limit > 0 ? limit : p.time_limit_s;
-  r.params = params.is_null() ? nlohmann::json::object() : params;
-  return plan(planner, r);
+  return test::plan_with(p, planner, seed, limit, params);
 }
 
 TEST(BowConnect, SolvesOpenProblemsWithFeasibleTrajectories) {
@@ -55,6 +53,7 @@ TEST(BowConnect, EveryShippedMapGivesOnlyFeasibleTrajectories) {
     const auto fname = e.path().filename().string();
     if (fname.size() < 13 || fname.substr(fname.size() - 13) != ".problem.json") continue;
     const int dim = load_problems(e.path(), {}).problems.front().world->dimension();
+    const nlohmann::json problem_json = read_json_file(e.path());
     int solved_here = 0;
     for (const auto& model : candidate_models(nlohmann::json::object(), dim)) {
       ProblemOptions o;
@@ -69,10 +68,7 @@ TEST(BowConnect, EveryShippedMapGivesOnlyFeasibleTrajectories) {
         EXPECT_TRUE(rep.ok) << fname << " " << model << ": " << (rep.reasons.empty() ? "" : rep.reasons.front());
         if (verifier && solved == 1) {
           const auto dir = test::temp_dir("maps");
-          nlohmann::json pj = p.raw;
-          pj["model"] = model;
-          pj["map"] = (e.path().parent_path() / p.raw["map"].get<std::string>()).string();
-          std::ofstream(dir / "p.json") << pj.dump();
+          std::ofstream(dir / "p.json") << standalone_problem_json(problem_json, e.path().parent_path(), model).dump();
           std::ofstream(dir / "t.json") << to_json(r.trajectory).dump();
           const std::string cmd = verifier->string() + " " + (dir / "p.json").string() + " " +
                                   (dir / "t.json").string() + " > /dev/null";
@@ -144,16 +140,12 @@ TEST(BowConnect, CancellationStopsPromptly) {
        {"goal", {8, 0}},
        {"time_limit_s", 600.0}});
   std::atomic<bool> cancel{false};
-  PlanRequest r;
-  r.problem = &p;
-  r.time_limit_s = 600;
-  r.cancel = &cancel;
   std::thread t([&] {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     cancel = true;
   });
   const auto t0 = std::chrono::steady_clock::now();
-  const PlanResult res = plan("bowconnect", r);
+  const PlanResult res = test::plan_with(p, "bowconnect", 1, 600, {}, {.cancel = &cancel});
   const double took = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   t.join();
   EXPECT_FALSE(res.solved);

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "search/planner.hpp"
+#include "support/plan_support.hpp"
 #include "search/planner_params.hpp"
 #include "support/problem_builder.hpp"
 
@@ -48,13 +48,7 @@ struct Recorder : PlanObserver {
 TEST(PlanObserver, ReceivesEveryKindOfEvent) {
   const Problem p = test::make_problem({{"goal", {12, 6}}, {"time_limit_s", 20.0}});
   Recorder rec;
-  PlanRequest r;
-  r.problem = &p;
-  r.seed = 4;
-  r.time_limit_s = 20;
-  r.params = {{"workers", 2}, {"deterministic", true}};
-  r.observer = &rec;
-  const PlanResult res = plan("bowconnect", r);
+  const PlanResult res = test::plan_with(p, "bowconnect", 4, 20, {{"workers", 2}, {"deterministic", true}}, {.observer = &rec});
   ASSERT_TRUE(res.solved) << res.message;
   EXPECT_GT(rec.forward_edges, 0);
   EXPECT_GT(rec.backward_edges, 0);

@@ -17,7 +17,7 @@
 #include "benchmark/bench_run.hpp"
 #include "io/json_text.hpp"
 #include "io/problem.hpp"
-#include "search/planner.hpp"
+#include "support/plan_support.hpp"
 #include "support/test_paths.hpp"
 
 namespace bowc {
@@ -60,13 +60,7 @@ std::vector<std::string> stored_ids() {
 // one where the stored answer is that no plan exists.
 std::string plan_digest(const BenchJob& job, double time_limit_s, std::size_t& controls) {
   const Problem p = load_job_problem(job);
-  PlanRequest req;
-  req.problem = &p;
-  req.seed = job.seed;
-  req.time_limit_s = time_limit_s;
-  req.params = p.params.is_object() ? p.params : nlohmann::json::object();
-  for (auto& [k, v] : job.params.items()) req.params[k] = v;
-  const PlanResult r = plan(job.planner, req);
+  const PlanResult r = test::plan_with(p, job.planner, job.seed, time_limit_s, job.params);
   controls = r.trajectory.controls.size();
   return r.solved ? controls_digest(r.trajectory.controls) : "unsolved";
 }

@@ -2,38 +2,41 @@
 // messages naming params.<key>, and other planners' keys are ignored.
 #include <gtest/gtest.h>
 
+#include "io/problem.hpp"
 #include "search/planner_params.hpp"
 #include "util/input_error.hpp"
 
 namespace bowc {
 namespace {
 
+BowParams parse(const nlohmann::json& j) { return parse_bow_params(params_from_json(j)); }
+
 TEST(PlannerParams, DefaultsComeFromBowParams) {
   const BowParams d;
-  const BowParams parsed = parse_bow_params(nlohmann::json::object());
+  const BowParams parsed = parse(nlohmann::json::object());
   EXPECT_EQ(parsed.window_s, d.window_s);
   EXPECT_EQ(parsed.acquisition_candidates, d.acquisition_candidates);
-  for (const auto& spec : bow_param_specs()) {
+  for (const auto& spec : bow_param_table().specs()) {
     EXPECT_GE(spec.default_value, spec.min) << spec.name;
     EXPECT_LE(spec.default_value, spec.max) << spec.name;
   }
 }
 
 TEST(PlannerParams, CommitIsAThirdOfTheWindowUnlessSet) {
-  EXPECT_DOUBLE_EQ(parse_bow_params(nlohmann::json::object()).commit(), 1.0);
-  EXPECT_DOUBLE_EQ(parse_bow_params({{"window_s", 5.0}}).commit(), 5.0 / 3.0);
-  EXPECT_DOUBLE_EQ(parse_bow_params({{"window_s", 5.0}, {"commit_s", 0.7}}).commit(), 0.7);
+  EXPECT_DOUBLE_EQ(parse(nlohmann::json::object()).commit(), 1.0);
+  EXPECT_DOUBLE_EQ(parse({{"window_s", 5.0}}).commit(), 5.0 / 3.0);
+  EXPECT_DOUBLE_EQ(parse({{"window_s", 5.0}, {"commit_s", 0.7}}).commit(), 0.7);
   EXPECT_DOUBLE_EQ(BowParams{}.commit(), 1.0);  // code that builds BowParams directly agrees
 }
 
 TEST(PlannerParams, RangesTypesAndUnknownKeys) {
-  const auto p = parse_bow_params({{"window_s", 5.0}, {"workers", 4}, {"deterministic", true}, {"sst_selection_radius", 2}});
+  const auto p = parse({{"window_s", 5.0}, {"workers", 4}, {"deterministic", true}, {"sst_selection_radius", 2}});
   EXPECT_EQ(p.window_s, 5.0);
   EXPECT_EQ(p.workers, 4);
   EXPECT_TRUE(p.deterministic);
   auto message = [](const nlohmann::json& j) {
     try {
-      parse_bow_params(j);
+      parse(j);
     } catch (const InputError& e) {
       return e.field() + ": " + e.what();
     }

@@ -12,7 +12,8 @@
 #include "api_server.hpp"
 #include "io/json_text.hpp"
 #include "io/problem.hpp"
-#include "io/trajectory.hpp"
+#include "core/trajectory.hpp"
+#include "io/trajectory_json.hpp"
 #include "metrics/feasibility.hpp"
 #include "support/server_process.hpp"
 #include "support/test_paths.hpp"
@@ -213,6 +214,8 @@ TEST_F(Api, BadInputGetsAClearErrorNeverA500) {
       {"time limit of a year", with("time_limit_s", 3.15e7), 422, "time_limit_s"},
       {"too many workers", with("params", {{"workers", 64}}), 422, "params.workers"},
       {"bad parameter", with("params", {{"window_s", -1}}), 422, "params.window_s"},
+      {"misspelt parameter", with("params", {{"windw_s", 2}}), 422, "params.windw_s"},
+      {"parameter of the wrong type", with("params", {{"window_s", "long"}}), 400, "params.window_s"},
       {"missing map", with("map", "atlantis"), 404, "map"},
       {"path traversal", with("map", "../maps/bugtrap"), 404, "map"},
       {"absolute path", with("map", "/etc/passwd"), 404, "map"},

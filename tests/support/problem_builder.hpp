@@ -8,8 +8,8 @@
 
 namespace bowc::test {
 
-// A problem on an inline map; `patch` is merged over the defaults (JSON merge patch).
-inline Problem make_problem(const nlohmann::json& patch, const std::filesystem::path& base = ".") {
+// The JSON of a problem on an inline map; `patch` is merged over the defaults (JSON merge patch).
+inline nlohmann::json problem_json(const nlohmann::json& patch) {
   nlohmann::json j = {
       {"map", {{"dimension", 2}, {"bounds", {{"min", {-20, -20}}, {"max", {20, 20}}}}, {"obstacles", nlohmann::json::array()}}},
       {"model", "unicycle"},
@@ -19,8 +19,13 @@ inline Problem make_problem(const nlohmann::json& patch, const std::filesystem::
       {"goal_radius", 0.3},
       {"time_limit_s", 5.0}};
   if (patch.is_object()) j.merge_patch(patch);
+  return j;
+}
+
+// That problem, validated.
+inline Problem make_problem(const nlohmann::json& patch, const std::filesystem::path& base = ".") {
   WorldCache cache;
-  return parse_problem(j, base, {}, cache);
+  return parse_problem(problem_json(patch), base, {}, cache);
 }
 
 // A bicycle at rest in a dead end 2.7 m wide, open to the south, near its east wall and

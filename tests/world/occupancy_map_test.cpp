@@ -8,7 +8,7 @@
 
 #include "support/test_paths.hpp"
 #include "util/input_error.hpp"
-#include "world/map_loader.hpp"
+#include "io/map_loader.hpp"
 #include "world/occupancy_geometry.hpp"
 #include "world/world_test_support.hpp"
 

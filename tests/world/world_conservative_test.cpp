@@ -8,7 +8,7 @@
 #include <functional>
 #include <random>
 
-#include "world/map_loader.hpp"
+#include "io/map_loader.hpp"
 #include "world/occupancy_geometry.hpp"
 #include "world/synthetic_maps.hpp"
 

@@ -171,7 +171,8 @@ async function plan({ thenAt = null } = {}) {
     comparison = null;
     stopReplay();
     setCursor(null);
-    const pausable = state.scenario.planner === 'bow' || state.scenario.planner === 'bowconnect';
+    // The server says which planners can pause and step (GET /api/planners).
+    const pausable = planners.find((p) => p.name === state.scenario.planner)?.supports_pause ?? false;
     setRunButtons(true, pausable, state.scenario.paused);
     status(`run ${run.id}: ${run.status}`);
     runStatus = state.scenario.paused ? 'paused' : 'running';
@@ -228,7 +229,16 @@ async function init() {
   state.scenario.map = $('map').value;
   await loadMap(state.scenario.map);
   status('ready');
+  bindScenarioControls();
+  bindFilesAndExports();
+  bindComparison();
+  bindRunControls();
+  bindMapEditing();
+  resumeSharedLink();
+}
 
+// Map, model, planner, parameters, seed and the run's options: each change goes to the URL.
+function bindScenarioControls() {
   $('map').onchange = async () => {
     Object.assign(state.scenario, { map: $('map').value, start: null, goal: null, model: '', customMap: null });
     state.run = null;
@@ -244,6 +254,12 @@ async function init() {
     rebuildParams();
     saveScenarioToUrl();
   };
+  $('seed').onchange = () => { state.scenario.seed = Number($('seed').value) || 0; saveScenarioToUrl(); };
+  for (const id of ['deterministic', 'paused']) $(id).onchange = () => { state.scenario[id] = $(id).checked; saveScenarioToUrl(); };
+}
+
+// Exports of the run, and scenarios saved to and loaded from a file.
+function bindFilesAndExports() {
   $('export-traj-json').onclick = () => exportTrajectoryJson(state.run.done.trajectory, state.run.id);
   $('export-traj-csv').onclick = () =>
     exportTrajectoryCsv(state.run.done.trajectory, state.run.id, models.find((m) => m.name === state.run.done.trajectory.model));
@@ -264,10 +280,10 @@ async function init() {
     }
   };
   $('export-png').onclick = () => exportPng($('canvas'), `${state.scenario.map}-${state.run?.id ?? 'map'}`);
-  $('seed').onchange = () => { state.scenario.seed = Number($('seed').value) || 0; saveScenarioToUrl(); };
-  for (const id of ['deterministic', 'paused']) $(id).onchange = () => { state.scenario[id] = $(id).checked; saveScenarioToUrl(); };
-  $('plan').onclick = plan;
-  // Compare: a checkbox per planner (ours and RRT ticked), then one plan each.
+}
+
+// Compare: a checkbox per planner (ours and RRT ticked), then one plan each.
+function bindComparison() {
   for (const p of planners) {
     const label = document.createElement('label');
     const box = Object.assign(document.createElement('input'), { type: 'checkbox', value: p.name, checked: ['bowconnect', 'bow', 'rrt'].includes(p.name) });
@@ -288,6 +304,11 @@ async function init() {
     status(`compared ${results.length} planners`);
     scheduleDraw();
   };
+}
+
+// Plan, pause, step, cancel, replay and the timeline, by button and by key.
+function bindRunControls() {
+  $('plan').onclick = plan;
   $('replay').onclick = toggleReplay;
   $('replay-back').onclick = () => stepReplay(-1);
   $('replay-next').onclick = () => stepReplay(1);
@@ -306,6 +327,10 @@ async function init() {
     setCursor(state.run && v >= state.run.events.length ? null : v);
   };
   for (const a of ['play-pause', 'step', 'cancel']) $(a).onclick = () => control(a);
+}
+
+// Obstacles drawn, uploaded, undone and reverted.
+function bindMapEditing() {
   const edited = (changed = true) => { if (changed) saveScenarioToUrl(); scheduleDraw(); };
   attachMapInput({ canvas: $('canvas'), view, tool: $('tool'), brush: $('brush'), onEdited: edited, say: status });
   $('upload-map').onchange = async () => {
@@ -338,8 +363,10 @@ async function init() {
     if (ev.key === 'z') { ev.preventDefault(); undo() && edited(); }
     if (ev.key === 'y') { ev.preventDefault(); redo() && edited(); }
   });
+}
 
-  // A link with a timeline position replays its run (the same run, when deterministic).
+// A link with a timeline position replays its run (the same run, when deterministic).
+function resumeSharedLink() {
   if (state.scenario.at !== null) {
     if (state.scenario.deterministic) plan({ thenAt: state.scenario.at });
     else setCursor(null);

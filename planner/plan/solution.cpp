@@ -1,4 +1,4 @@
-#include "search/solution.hpp"
+#include "plan/solution.hpp"
 
 #include "metrics/feasibility.hpp"
 

@@ -1,9 +1,9 @@
-#include "world/inline_occupancy.hpp"
+#include "io/inline_occupancy.hpp"
 
 #include <cmath>
 
 #include "util/input_error.hpp"
-#include "world/map_fields.hpp"
+#include "io/map_fields.hpp"
 #include "world/map_limits.hpp"
 
 namespace bowc {

@@ -1,4 +1,4 @@
-#include "world/vector_map.hpp"
+#include "io/vector_map.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <random>
 
 #include "util/input_error.hpp"
-#include "world/map_loader.hpp"
+#include "io/map_loader.hpp"
 #include "world/synthetic_maps.hpp"
 
 namespace bowc {

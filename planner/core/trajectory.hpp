@@ -5,8 +5,6 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "model/motion_model.hpp"
 #include "util/types.hpp"
 
@@ -20,18 +18,9 @@ struct Trajectory {
   std::vector<State> states;
   std::vector<Control> controls;
   double planning_time_s = 0.0;
-  nlohmann::json stats = nlohmann::json::object();
 };
 
 // Integrates controls from start with the model: the only way planners make trajectories.
 Trajectory replay(const MotionModel& model, const State& start, const std::vector<Control>& controls);
 
-// Reads a trajectory JSON; states and controls are sized by the model. Throws InputError.
-Trajectory trajectory_from_json(const nlohmann::json& j, const MotionModel& model);
-
-}  // namespace bowc
-
-namespace bowc {
-// The trajectory JSON of FORMATS.md, without "metrics" (the caller adds them).
-nlohmann::json to_json(const Trajectory& t);
 }  // namespace bowc

@@ -1,19 +1,9 @@
-#include "io/trajectory.hpp"
+#include "io/trajectory_json.hpp"
 
 #include "io/json_fields.hpp"
 #include "util/input_error.hpp"
 
 namespace bowc {
-
-Trajectory replay(const MotionModel& model, const State& start, const std::vector<Control>& controls) {
-  Trajectory t;
-  t.model = std::string(model.name());
-  t.controls = controls;
-  t.states.reserve(controls.size() + 1);
-  t.states.push_back(start);
-  for (const auto& u : controls) t.states.push_back(model.step(t.states.back(), u));
-  return t;
-}
 
 Trajectory trajectory_from_json(const nlohmann::json& j, const MotionModel& model) {
   if (!j.is_object()) throw InputError("", "a trajectory must be a JSON object");
@@ -23,7 +13,6 @@ Trajectory trajectory_from_json(const nlohmann::json& j, const MotionModel& mode
   if (j.contains("model") && j["model"].is_string()) t.model = j["model"];
   if (j.contains("dt")) t.dt = require_finite(j["dt"], "dt");
   if (j.contains("planning_time_s") && j["planning_time_s"].is_number()) t.planning_time_s = j["planning_time_s"];
-  if (j.contains("stats")) t.stats = j["stats"];
   auto read_rows = [&](const char* key, int width, auto& out) {
     if (!j.contains(key)) return;
     if (!j[key].is_array()) throw InputError(key, std::string(key) + " must be an array");
@@ -40,15 +29,12 @@ Trajectory trajectory_from_json(const nlohmann::json& j, const MotionModel& mode
   return t;
 }
 
-}  // namespace bowc
-
-namespace bowc {
 nlohmann::json to_json(const Trajectory& t) {
   nlohmann::json states = nlohmann::json::array(), controls = nlohmann::json::array();
   for (const auto& s : t.states) states.push_back(std::vector<double>(s.data(), s.data() + s.size()));
   for (const auto& u : t.controls) controls.push_back(std::vector<double>(u.data(), u.data() + u.size()));
   return {{"solved", t.solved},   {"planner", t.planner}, {"model", t.model},
           {"dt", t.dt},           {"states", states},     {"controls", controls},
-          {"planning_time_s", t.planning_time_s},         {"stats", t.stats}};
+          {"planning_time_s", t.planning_time_s}};
 }
 }  // namespace bowc

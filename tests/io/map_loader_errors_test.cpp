@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "util/input_error.hpp"
-#include "world/map_loader.hpp"
+#include "io/map_loader.hpp"
 #include "world/synthetic_maps.hpp"
 
 namespace bowc {

@@ -1,13 +1,13 @@
-#include "world/vector_map.hpp"
+#include "io/vector_map.hpp"
 
 #include <cmath>
 
 #include "util/input_error.hpp"
-#include "world/map_fields.hpp"
+#include "io/map_fields.hpp"
 #include "world/map_limits.hpp"
 #include "world/mesh_obstacle.hpp"
 #include "world/occupancy_geometry.hpp"
-#include "world/inline_occupancy.hpp"
+#include "io/inline_occupancy.hpp"
 #include "world/occupancy_map.hpp"
 #include "world/primitives.hpp"
 #include "world/sdf_builder.hpp"

@@ -1,4 +1,4 @@
-#include "world/inline_occupancy.hpp"
+#include "io/inline_occupancy.hpp"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 
 #include "support/test_paths.hpp"
 #include "util/input_error.hpp"
-#include "world/map_loader.hpp"
+#include "io/map_loader.hpp"
 #include "world/occupancy_map.hpp"
 #include "world/world_test_support.hpp"
 

@@ -1,11 +1,11 @@
-#include "world/map_loader.hpp"
+#include "io/map_loader.hpp"
 
 #include <cctype>
 
 #include "io/json_text.hpp"
 #include "util/input_error.hpp"
 #include "world/occupancy_map.hpp"
-#include "world/vector_map.hpp"
+#include "io/vector_map.hpp"
 
 namespace bowc {
 

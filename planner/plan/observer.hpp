@@ -4,7 +4,7 @@
 // unobserved plan pays nothing.
 #include <vector>
 
-#include "search/direction.hpp"
+#include "plan/direction.hpp"
 #include "util/types.hpp"
 
 namespace bowc {

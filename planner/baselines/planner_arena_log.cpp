@@ -1,4 +1,4 @@
-#include "benchmark/planner_arena_log.hpp"
+#include "baselines/planner_arena_log.hpp"
 
 #include <algorithm>
 #include <map>

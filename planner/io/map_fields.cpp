@@ -1,4 +1,4 @@
-#include "world/map_fields.hpp"
+#include "io/map_fields.hpp"
 
 #include <cmath>
 

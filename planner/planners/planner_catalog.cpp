@@ -1,0 +1,87 @@
+#include "planners/planner_catalog.hpp"
+
+#include <chrono>
+
+#include "baselines/ompl_planner.hpp"
+#include "metrics/feasibility.hpp"
+#include "search/bowconnect.hpp"
+#include "util/input_error.hpp"
+
+namespace bowc {
+
+namespace {
+std::string join(const std::vector<std::string>& names, const char* last) {
+  std::string all;
+  for (std::size_t i = 0; i < names.size(); ++i) all += (i ? (i + 1 == names.size() ? last : ", ") : "") + names[i];
+  return all;
+}
+}  // namespace
+
+const std::vector<PlannerInfo>& planner_catalog() {
+  static const std::vector<PlannerInfo> all = [] {
+    std::vector<PlannerInfo> v = bow_planner_infos();
+    for (auto& i : ompl_planner_infos()) v.push_back(std::move(i));
+    return v;
+  }();
+  return all;
+}
+
+std::vector<std::string> planner_names() {
+  std::vector<std::string> names;
+  for (const auto& i : planner_catalog()) names.push_back(i.name);
+  return names;
+}
+
+const PlannerInfo& planner_info(const std::string& name, const std::string& field) {
+  for (const auto& i : planner_catalog())
+    if (i.name == name) return i;
+  throw InputError(field, "unknown planner '" + name + "': expected " + join(planner_names(), " or "));
+}
+
+void check_param_names(const PlannerInfo& planner, const ParamValues& params, const std::string& field) {
+  for (const auto& [name, value] : params) {
+    bool known = false;
+    for (const auto& i : planner_catalog())
+      for (const auto& spec : i.params) known = known || spec.name == name;
+    if (known) continue;
+    std::vector<std::string> own;
+    for (const auto& spec : planner.params) own.push_back(spec.name);
+    throw InputError(field + "." + name, field + "." + name + " is not a parameter of " + planner.name + " (nor of any other planner); " +
+                                             planner.name + " takes " + join(own, " and "));
+  }
+}
+
+PlanResult plan(const PlannerInfo& info, Planner& planner, const PlanRequest& request) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlanResult r = planner.solve(request);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double elapsed = r.solve_time_s >= 0 ? r.solve_time_s : wall;
+  const Problem& p = *request.problem;
+  r.trajectory.planner = info.name;
+  r.trajectory.model = std::string(p.model->name());
+  r.trajectory.planning_time_s = elapsed;
+  if (r.solved) {
+    // The invariant, enforced once more at the boundary: whatever a planner returns must be
+    // the replay of its controls and pass every check, or it is not a solution.
+    const Trajectory replayed = replay(*p.model, p.start_state(), r.trajectory.controls);
+    bool same = replayed.states.size() == r.trajectory.states.size();
+    for (std::size_t k = 0; same && k < replayed.states.size(); ++k)
+      same = (replayed.states[k] - r.trajectory.states[k]).cwiseAbs().maxCoeff() == 0.0;
+    const FeasibilityReport rep = check_feasibility(p, r.trajectory);
+    if (!same || !rep.ok) {
+      r.solved = false;
+      r.message = "planner returned an infeasible trajectory (" +
+                  (same ? (rep.reasons.empty() ? std::string("?") : rep.reasons.front()) : std::string("not a replay")) +
+                  "); rejected";
+      r.trajectory.states.clear();
+      r.trajectory.controls.clear();
+    }
+  }
+  r.trajectory.solved = r.solved;
+  if (r.solved) r.first_solution_time_s = r.first_solution_time_s > 0 ? r.first_solution_time_s : elapsed;
+  r.stats["first_solution_time_s"] = r.solved ? r.first_solution_time_s : 0.0;
+  if (!r.solved) r.stats["message"] = r.message;
+  return r;
+}
+
+}  // namespace bowc
