@@ -1,4 +1,8 @@
 file(GLOB BOWC_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cpp)
+
+# A reachability search over the bicycle (docs/MEASUREMENTS.md, intel's start pocket).
+add_executable(bowc_bicycle_reach bicycle_reach.cpp)
+target_link_libraries(bowc_bicycle_reach PRIVATE bowc_planner)
 add_executable(bowc_bench ${BOWC_BENCH_SOURCES})
 target_link_libraries(bowc_bench PRIVATE bowc_planner bowc_search bowc_gp benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(bowc_bench PRIVATE BOWC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -43,13 +43,9 @@ class Quadrotor final : public MotionModel {
   Control control_from_unit(const Control& z) const override;
   Control unit_from_control(const Control& u) const override;
   // Half the draws uniform over the horizontal speed disc, half slow (speed vxy_max * U^2,
-  // direction uniform); vertical speed and yaw rate uniform. So 20% of the candidates fly
-  // slower than 0.15 vxy_max, against 2% under a uniform draw. Climbing through a hole in a
-  // floor (quad-4's slab) needs a near-vertical command, and with 2% of them the trees spent
-  // most of their time finding one. Measured, 40 seeds deterministic: quad-4 median 0.410 ->
-  // 0.245 s; all slow draws (U^2) did as well on quad-4 but slowed quad-2, whose window in a
-  // wall is crossed at speed, 0.038 -> 0.060 s (half and half: 0.042 s); docs/MEASUREMENTS.md,
-  // "Slow candidates for the quadrotor".
+  // direction uniform); vertical speed and yaw rate uniform: climbing through a hole in a
+  // floor needs a near-vertical command, 2% of a uniform draw and 20% of this one
+  // (docs/MEASUREMENTS.md, "Slow candidates for the quadrotor").
   Control sample_unit(Rng& rng) const override;
   std::pair<State, State> velocity_box() const override;
   std::string state_limit_violation(const State& s, double tol) const override;

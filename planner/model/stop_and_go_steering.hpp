@@ -3,10 +3,9 @@
 // exactly where the generic shooting solver (search/bridge_solver.hpp) cannot.
 //
 // Why: the bicycle's state carries v and the steering angle delta, and delta changes only
-// at 0.7 rad/s. Between two trees' states at speed, a 1-2 s bridge must match pose,
-// speed and steering at once, which is a thin set: on bugtrap (measured, see
-// docs/MEASUREMENTS.md) none of 600 nearby forward/backward pairs had a bridge of 0.4-4 s
-// even for an 8-block shooting solver, and none of the 292 pairs the planner tried.
+// at 0.7 rad/s. Between two trees' states at speed, a 1-2 s bridge must match pose, speed
+// and steering at once, which is a thin set that shooting almost never hits
+// (docs/MEASUREMENTS.md, "What connecting costs").
 // At rest, though, the car can turn its wheels without moving, so rest-to-rest motion can
 // follow any forward Dubins path (arcs of a fixed radius and straights), stopping at each
 // junction to re-steer. The bridge is therefore

@@ -41,6 +41,13 @@ struct GrowthPolicy {
   double approach_turn;  // car_approach_cost's length per radian of bearing error
 };
 
+// A node of an opposite tree that passed the gate, with its score (lower: easier to bridge).
+struct Candidate {
+  double score;
+  int node;
+  Vec3 position;
+};
+
 struct PhaseTimes {
   double sample_s = 0, window_s = 0, connect_s = 0;
 };
@@ -61,6 +68,7 @@ struct Worker {
   long rejected_solutions = 0;  // goal arrivals whose replay failed a check (should stay 0)
   long lattice_nodes = 0;       // nodes added by the lattice (lattice_frontier.hpp)
   PhaseTimes times;
+  std::vector<Candidate> candidates;  // try_connections' scratch, reused window after window
   // A forward car tree's growth once every window start has retired (iterate()).
   std::optional<LatticeFrontier> lattice;
 
@@ -228,112 +236,113 @@ Vec3 sample_target(Search& s, Worker& w, double& arrival) {
   return q;
 }
 
-// Tries to join the new nodes of worker w to the opposite trees.
-void try_connections(Search& s, Worker& w, int first_new, int last_new) {
+// How much connecting one window's new states may cost. Bridges are costly, so a window gets
+// a few attempts (more with an exact steering function: a few hundred steps each, no
+// Jacobians); gate calls are cheap one by one but not by the thousand where trees overlap,
+// so they have a budget too (docs/MEASUREMENTS.md, "What connecting costs").
+struct ConnectBudget {
+  explicit ConnectBudget(bool exact) : attempts(exact ? 6 : 3), tries_per_tree(exact ? 3 : 2) {}
+  int attempts;
+  int tries_per_tree;  // bridges tried per new state and opposite tree
+  int gate_calls = 384;
+};
+
+// The opposite tree's nodes near `pos` that pass the gate, easiest first, in w.candidates.
+// Scored under that tree's read lock, which is then released.
+void gather_candidates(Search& s, Worker& w, Worker& o, const State& mine, const Vec3& pos, int cells, ConnectBudget& budget) {
   const MotionModel& m = *s.problem.model;
-  BridgeOptions bo;
-  // A model with an exact steering function (the bicycle: stop-and-go, model/stop_and_go_steering.hpp) bridges by it: the shooting solver
-  // joins none of the pairs two bicycle trees offer (measured on bugtrap: 0 of 600 nearby
-  // pairs, at speed and steering both), while the steering function joins every pair whose
-  // Dubins path is short enough, and only collisions refuse it. Its attempts are cheap (a
-  // few hundred steps, no Jacobians), so a window gets more of them.
   const SteeringFunction* steering = s.policy.steering;
-  const bool exact = steering != nullptr;
-  int attempts_left = exact ? 6 : 3;  // bridges are costly; a window's worth of states gets a few
-  // Gate evaluations are cheap one by one but not by the thousand: where trees overlap, a
-  // metre's neighbourhood holds thousands of nodes, and scanning all of them for every new
-  // state cost twenty times the window itself (measured: ~9000 gate calls per window on
-  // narrow-passage-2). A window's states are 0.1 s apart, so every third one, nearest
-  // neighbours first, with a budget per window, loses little.
-  int gate_budget = 384;
+  w.candidates.clear();
+  {
+    std::shared_lock lock(o.tree.mutex());
+    o.tree.for_each_near(pos, cells, [&](int j) {
+      const State& theirs = o.tree.node(j).state;
+      const State& f = w.dir == Direction::Forward ? mine : theirs;
+      const State& b = w.dir == Direction::Forward ? theirs : mine;
+      const double score = steering ? ((m.position(f) - m.position(b)).norm() <= s.connect_radius ? steering->score(f, b) : -1.0)
+                                    : kinematic_gate(m, s.policy.holonomic, f, b, s.connect_radius);
+      ++w.gate_calls;
+      if (score >= 0.0)
+        w.candidates.push_back({score, j, o.tree.position(j)});
+      else
+        ++w.gate_rejections;
+      return --budget.gate_calls > 0;
+    });
+  }
+  std::sort(w.candidates.begin(), w.candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return a.score != b.score ? a.score < b.score : a.node < b.node;
+  });
+}
+
+// Bridges worker w's node i to node j of tree o and, when the bridge is free and the whole
+// answer passes its checks, offers it. Returns whether a solution was offered.
+bool try_bridge(Search& s, Worker& w, Worker& o, int i, const State& mine, int j) {
+  const MotionModel& m = *s.problem.model;
+  ++w.connection_attempts;
+  State theirs;
+  std::vector<Control> other_controls;
+  {
+    std::shared_lock lock(o.tree.mutex());
+    theirs = o.tree.node(j).state;
+    other_controls = o.tree.controls_along(j);
+  }
+  const bool fwd = w.dir == Direction::Forward;
+  const State& f = fwd ? mine : theirs;
+  const State& b = fwd ? theirs : mine;
+  const SteeringFunction* steering = s.policy.steering;
+  auto bridge = steering ? steering->steer(f, b, w.bridges) : solve_bridge_auto(m, f, b, BridgeOptions{}, w.bridges);
+  ConnectionEvent ev{fwd ? w.id : o.id, fwd ? o.id : w.id, m.position(f), m.position(b), false, -1.0, {}};
+  if (bridge) {
+    ev.bridge_error = bridge->error;
+    for (const auto& st : bridge->states) ev.bridge.push_back(m.position(st));
+    bool free = true;
+    for (std::size_t k = 0; k + 1 < bridge->states.size() && free; ++k)
+      free = s.problem.world->motion_free(m.position(bridge->states[k]), m.position(bridge->states[k + 1]), s.radius);
+    if (free) {
+      std::vector<Control> controls = fwd ? w.tree.controls_along(i) : other_controls;
+      controls.insert(controls.end(), bridge->controls.begin(), bridge->controls.end());
+      const std::vector<Control> back = fwd ? other_controls : w.tree.controls_along(i);
+      controls.insert(controls.end(), back.begin(), back.end());
+      std::string why;
+      if (auto t = assemble_solution(s.problem, std::move(controls), &why)) {
+        ev.accepted = true;
+        if (s.request.observer) s.request.observer->on_connection(ev);
+        s.offer(std::move(*t), "bridge");
+        return true;
+      }
+      s.reject(why);
+    }
+  }
+  if (s.request.observer) s.request.observer->on_connection(ev);
+  return false;
+}
+
+// Tries to join the new nodes of worker w to the opposite trees: every third new state (a
+// window's states are 0.1 s apart), newest first, each against the gated neighbours of each
+// opposite tree, within the window's budget.
+void try_connections(Search& s, Worker& w, int first_new, int last_new) {
   constexpr int kStride = 3;
+  ConnectBudget budget(s.policy.steering != nullptr);
   const int cells = std::max(1, static_cast<int>(std::ceil(s.connect_radius / s.cell)));
-  for (int i = last_new; i >= first_new && attempts_left > 0 && gate_budget > 0 && !s.stop; i -= kStride) {
+  for (int i = last_new; i >= first_new && budget.attempts > 0 && budget.gate_calls > 0 && !s.stop; i -= kStride) {
     const State mine = w.tree.node(i).state;
     const Vec3 pos = w.tree.position(i);
     for (auto& optr : s.workers) {
       Worker& o = *optr;
       if (o.dir == w.dir) continue;
-      // Collect candidates (score, node, its position) under the other tree's read lock, then
-      // release it.
-      struct Candidate {
-        double score;
-        int node;
-        Vec3 position;
-      };
-      std::vector<Candidate> cands;
-      {
-        std::shared_lock lock(o.tree.mutex());
-        o.tree.for_each_near(pos, cells, [&](int j) {
-          const State& theirs = o.tree.node(j).state;
-          const State& f = w.dir == Direction::Forward ? mine : theirs;
-          const State& b = w.dir == Direction::Forward ? theirs : mine;
-          const double score = exact ? ((m.position(f) - m.position(b)).norm() <= s.connect_radius
-                                            ? steering->score(f, b) : -1.0)
-                                     : kinematic_gate(m, s.policy.holonomic, f, b, s.connect_radius);
-          ++w.gate_calls;
-          if (score >= 0.0)
-            cands.push_back({score, j, o.tree.position(j)});
-          else
-            ++w.gate_rejections;
-          return --gate_budget > 0;
-        });
-      }
-      std::sort(cands.begin(), cands.end(), [](const Candidate& a, const Candidate& b) {
-        return a.score != b.score ? a.score < b.score : a.node < b.node;
-      });
+      gather_candidates(s, w, o, mine, pos, cells, budget);
       int tried = 0;
-      for (std::size_t c = 0; c < cands.size() && tried < (exact ? 3 : 2) && attempts_left > 0; ++c) {
-        const int j = cands[c].node;
-        // The hash neighbourhood reaches across walls and floors: on quad-4, 19 of 20 bridges
-        // the solver found between the two floors ran through the slab. A shooting bridge is
-        // short (about the pair's distance), so a pair whose straight segment is blocked is
-        // skipped before the costly solve; the bridge itself is still swept below. Not for
-        // the car: its stop-and-go bridges are cheap and curve round corners (measured on
-        // narrow-passage-2 with the bicycle, 7 seeds, deterministic: median 2.2 s with the
-        // test, 1.4 s without).
-        if (!exact && !s.problem.world->motion_free(pos, cands[c].position, s.radius)) {
+      for (std::size_t c = 0; c < w.candidates.size() && tried < budget.tries_per_tree && budget.attempts > 0; ++c) {
+        // The spatial hash reaches across walls and floors, and a shooting bridge runs about
+        // straight: a pair without line of sight is skipped before the costly solve. Not with
+        // a steering function, whose bridges are cheap and curve round corners.
+        if (!s.policy.steering && !s.problem.world->motion_free(pos, w.candidates[c].position, s.radius)) {
           ++w.sight_rejections;
           continue;
         }
         ++tried;
-        --attempts_left;
-        ++w.connection_attempts;
-        State theirs;
-        std::vector<Control> other_controls;
-        {
-          std::shared_lock lock(o.tree.mutex());
-          theirs = o.tree.node(j).state;
-          other_controls = o.tree.controls_along(j);
-        }
-        const bool fwd = w.dir == Direction::Forward;
-        const State& f = fwd ? mine : theirs;
-        const State& b = fwd ? theirs : mine;
-        auto bridge = exact ? steering->steer(f, b, w.bridges) : solve_bridge_auto(m, f, b, bo, w.bridges);
-        ConnectionEvent ev{fwd ? w.id : o.id, fwd ? o.id : w.id, m.position(f), m.position(b), false, -1.0, {}};
-        if (bridge) {
-          ev.bridge_error = bridge->error;
-          for (const auto& st : bridge->states) ev.bridge.push_back(m.position(st));
-          bool free = true;
-          for (std::size_t k = 0; k + 1 < bridge->states.size() && free; ++k)
-            free = s.problem.world->motion_free(m.position(bridge->states[k]), m.position(bridge->states[k + 1]),
-                                                s.radius);
-          if (free) {
-            std::vector<Control> controls = fwd ? w.tree.controls_along(i) : other_controls;
-            controls.insert(controls.end(), bridge->controls.begin(), bridge->controls.end());
-            const std::vector<Control> back = fwd ? other_controls : w.tree.controls_along(i);
-            controls.insert(controls.end(), back.begin(), back.end());
-            std::string why;
-            if (auto t = assemble_solution(s.problem, std::move(controls), &why)) {
-              ev.accepted = true;
-              if (s.request.observer) s.request.observer->on_connection(ev);
-              s.offer(std::move(*t), "bridge");
-              return;
-            }
-            s.reject(why);
-          }
-        }
-        if (s.request.observer) s.request.observer->on_connection(ev);
+        --budget.attempts;
+        if (try_bridge(s, w, o, i, mine, w.candidates[c].node)) return;
       }
     }
   }
@@ -364,13 +373,10 @@ bool add_chain(Search& s, Worker& w, int parent, const Rollout& r, int count) {
   return true;
 }
 
-// Whether connecting may take more of worker w's time. At most a third: where the gate
-// passes pairs the bridge solver cannot join, unbounded attempts cost twenty times the
-// growth itself (measured on narrow-passage-2: ~1900 failed bridges in 3300 windows), and a
-// worker that stops growing stops finding better pairs too.
-// In deterministic mode the budget counts work, not seconds (a clock would make the plan
-// depend on the machine's load): simulated bridge steps plus gate calls (each about five
-// steps' worth) against rollout steps.
+// Whether connecting may take more of worker w's time: at most a third, since a worker that
+// stops growing stops finding better pairs too (docs/MEASUREMENTS.md, "What connecting
+// costs"). Deterministic runs count work (bridge steps, gate calls at five steps' worth,
+// against rollout steps), not seconds, so that the machine's load cannot change the plan.
 bool may_connect(const Search& s, const Worker& w) {
   return s.params.deterministic
              ? static_cast<double>(w.bridges.steps + 5 * w.gate_calls) <= 0.5 * static_cast<double>(w.stats.rollout.steps)
@@ -418,9 +424,8 @@ void iterate(Search& s, Worker& w) {
   const int h = m.heading_index();
   const double car_turn = s.policy.approach_turn;
   if (car && car_turn > 0.0) {
-    // A car cannot turn in place: the Euclidean-nearest node often faces away from the
-    // target, and its windows circle or hit walls (measured: both trees stuck in their rooms
-    // of office, 150k nodes each). Prefer nodes that face the target (car_approach_cost).
+    // A model that cannot turn in place starts from a node that faces the target: the
+    // nearest one often faces away, and its windows circle or hit walls.
     near = w.tree.nearest_by(from_here, [&](int i, double d) {
       return car_approach_cost(w.tree.node(i).state, h, w.tree.position(i), from_here, d, car_turn, back);
     });
@@ -454,18 +459,10 @@ void iterate(Search& s, Worker& w) {
   // the goal is often one that passes it too fast or at the wrong heading, and choosing it
   // again and again (it stays nearest) starves every other approach.
   if (arrival > 0.0) w.tree.record_failure(near);
-  // A car's window that commits motion without getting nearer its target counts against its
-  // node too. Where the tree's frontier is a wall (a room with one door), the node nearest
-  // most targets is a corner node; its windows always find *some* feasible motion (slowing,
-  // creeping along the wall), so it never failed, won every later window and the tree piled
-  // up there (measured on office: 3114 of 12156 windows from one corner node, both trees
-  // stuck in their rooms for 30 s). Retiring it lets the rest of the frontier, the door
-  // included, have its turn.
-  // Progress is measured the way nodes are chosen (car_approach_cost), so turning toward the
-  // target counts: a car facing away from its target must turn before it can get nearer,
-  // and by distance alone those windows retired the nodes that were turning round
-  // (measured, 8 seeds deterministic: narrow-passage-2 6/8 -> 8/8 solved, office median
-  // 2.0 -> 1.6 s; docs/MEASUREMENTS.md, "Turning counts as progress").
+  // For a model that cannot turn in place, a window that gets no nearer its target (judged
+  // as nodes are chosen, so turning toward it counts) also counts against its node: a corner
+  // node's windows always find some motion, and without this it wins every later window
+  // (docs/MEASUREMENTS.md, "Turning counts as progress").
   else if (car && s.params.car_retire_no_progress) {
     const State& e = r.states[static_cast<std::size_t>(res.commit)];
     const Vec3& p0 = w.tree.position(near);
@@ -528,19 +525,15 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   Search s(p, params, req);
   const double cell = std::max(p.robot_radius, 0.15);
   s.connect_radius = params.connect_radius > 0 ? params.connect_radius : std::max(1.0, 3.0 * cell);
-  // The paper hashes one cell per robot radius. A connection query then visits
-  // (2 ceil(r_connect / cell) + 1)^d cells, 1331 of them for a 0.2 m quadrotor, mostly empty:
-  // the lookups alone cost as much as growing the tree (measured on quad-4: connecting took
-  // 0.41 s of 1.48 s with no pair worth a bridge). Half the connection radius per cell visits
-  // 125 (3-D) or 25 (2-D). The bicycle keeps robot-radius cells: its window starts are capped
-  // per cell (car_cell_cap), tuned at that size. nearest()'s coarse cells stay as they were.
+  // Hash cells of half the connection radius, not the paper's robot radius: a connection query
+  // then visits 125 (3-D) or 25 (2-D) cells instead of up to 1331 mostly empty ones. Models
+  // that cannot turn in place keep robot-radius cells, the size car_cell_cap was tuned at.
   s.cell = s.policy.heading_aware ? cell : std::max(cell, 0.5 * s.connect_radius);
   const double coarse = std::max(1.0, 6.0 * cell);
 
-  // The paper's split is half and half (backward_share 0.5). On this project's 2 cores a race
-  // of two forward trees is faster on most problems measured (docs/MEASUREMENTS.md, "Forward
-  // and backward workers"), but not robust: it solved narrow-passage-2 with the bicycle 15
-  // times in 20, the bidirectional search 20. So the default stays bidirectional.
+  // The paper's half-and-half split of workers (backward_share 0.5): two forward trees race
+  // faster on most problems but are less robust (docs/MEASUREMENTS.md, "Forward and
+  // backward workers").
   const int n_forward = std::max(1, n - static_cast<int>(std::floor(params.backward_share * n + 1e-9)));
   Rng root_rng = Rng::for_worker(req.seed, 1000);
   const State start = p.start_state();

@@ -128,10 +128,8 @@ std::optional<Bridge> solve_bridge_auto(const MotionModel& model, const State& f
   const double v = std::max(0.1, 0.5 * (std::sqrt(vf) + std::sqrt(vt)));
   const int n0 = std::clamp(static_cast<int>(std::lround(d / v / kDt)), 3, 40);
   // A horizon near d / v leaves a lagged model no time to match the velocities as well: the
-  // quadrotor's (tau = 0.5 s) needs some 8 lags. Measured on the 47 pairs its trees offered
-  // the solver on quad-2, quad-3, quad-4 and lab (3 seeds each): the speed-based horizons
-  // (1-2 s, 4 blocks) joined 5; 4 s and 5 s with 3 blocks join 41, at 1.5x the simulated
-  // steps per pair. The unicycle's lag (0.1 s) settles within its speed-based horizons.
+  // quadrotor's (tau = 0.5 s) needs some 8 lags (docs/MEASUREMENTS.md, "What connecting
+  // costs"); the unicycle's lag (0.1 s) settles within its speed-based horizons.
   const int settle = static_cast<int>(std::lround(opt.settle_lags * model.velocity_lag_s() / kDt));
   if (settle > n0) {
     BridgeOptions o = opt;

@@ -9,7 +9,7 @@ namespace bowc {
 
 namespace {
 // Bin sizes, from the breadth-first search over the same setpoints out of intel's start
-// pocket with the bicycle (docs/experiments/bicycle_reach.cpp, its bins scaled): 0.24 m
+// pocket with the bicycle (bench/bicycle_reach.cpp, its bins scaled): 0.24 m
 // (0.6 robot radii), 15 degrees, 0.375 m/s and 0.42 rad of steering find the way out after
 // 5.6k states; 0.32 m, 20 degrees, 0.5 m/s and 0.56 rad merge states the way out needs
 // apart, and find nothing. A third of each velocity range is 0.33 m/s and 0.47 rad.

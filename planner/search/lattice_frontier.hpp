@@ -14,7 +14,7 @@
 // component) that no lattice piece has reached before. Those bins are what keep the search
 // small: a breadth-first search over the same setpoints with fine bins (8 cm, 5 degrees)
 // needs 176k states to leave intel's start pocket, with bins of 0.6 robot radii, 15 degrees
-// and about a third of each velocity range 5.6k (docs/experiments/bicycle_reach.cpp).
+// and about a third of each velocity range 5.6k (bench/bicycle_reach.cpp).
 //
 // Deterministic (it draws no random numbers); its rollouts reuse one buffer.
 #include <cstdint>

@@ -47,15 +47,11 @@ class MotionTree {
   int add(int parent, const State& s, const Control& u, const Vec3& position);
 
   // At most this many nodes per fine cell take part in nearest()/nearest_by() (0: all; the
-  // root always does). Every node stays in the tree and in for_each_near(). A tree that
-  // piles up in a room (a car's, before it finds the door) otherwise makes nearest() scan
-  // ten thousand nodes per coarse cell: measured on office with the bicycle, nearest() took
-  // 20 of the 30 s.
+  // root always does); every node stays in the tree and in for_each_near(). A tree piling up
+  // in a room otherwise makes nearest() scan ten thousand nodes per coarse cell.
   // Beyond those n, a cell admits up to per_heading more per 45-degree facet of the heading
-  // state[heading_index] (0: none). A car's tree fills the cells along a wall with nodes
-  // driving past it; then, without this, no node that later arrives facing the wall's gap
-  // could ever start a window there (measured on narrow-passage-2 with the bicycle:
-  // docs/MEASUREMENTS.md, "Room for other headings").
+  // state[heading_index] (0: none), so that a cell full of nodes driving along a wall still
+  // takes one facing its gap (docs/MEASUREMENTS.md, "Room for other headings").
   void set_selectable_per_cell(int n, int per_heading = 0, int heading_index = -1) {
     selectable_per_cell_ = n;
     per_heading_ = heading_index >= 0 ? per_heading : 0;

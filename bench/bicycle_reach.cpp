@@ -1,17 +1,14 @@
 // Is there any way out? Breadth-first search over the bicycle from a problem's start
-// (docs/MEASUREMENTS.md, "Intel with the bicycle: a way out exists"). An experiment, not part
-// of the build:
-//   g++ -O2 -std=c++20 -I planner -isystem /usr/include/ompl-1.5 -isystem /usr/include/eigen3 \
-//     docs/experiments/bicycle_reach.cpp -o reach build/planner/libbowc_planner.a \
-//     -lyaml-cpp -lpng -lz -lembree3 -lompl -lboost_serialization -lboost_filesystem -lboost_system -lode -lpthread
-//   ./reach held PROBLEM.json MARGIN HOLD EXIT_X EXIT_Y
+// (docs/MEASUREMENTS.md, "Intel with the bicycle: a way out exists"). Built with the
+// benchmarks (so that it keeps compiling) as build/bench/bowc_bicycle_reach:
+//   ./bowc_bicycle_reach held PROBLEM.json MARGIN HOLD EXIT_X EXIT_Y
 //       controls a in {-a_max, 0, a_max}, delta_rate in {-max, 0, max}, each held HOLD steps
-//   ./reach window PROBLEM.json MARGIN GRID COMMIT REQUIRED EXIT_X EXIT_Y
+//   ./bowc_bicycle_reach window PROBLEM.json MARGIN GRID COMMIT REQUIRED EXIT_X EXIT_Y
 //       BOW's windows: a setpoint z on a GRID x GRID lattice of [0,1]^2 (window_control each
 //       step), feasible when its first REQUIRED steps are free; children after 5, 10, COMMIT steps
 // Both stop at the first state with x > EXIT_X and y < EXIT_Y, and print the chain.
-// Intel: ./reach held paper-intel.json 0.002 3 -15.5 17.2
-//        ./reach window paper-intel.json 0.002 6 17 27 -15.5 17.2  (map path made absolute)
+// Intel: ./bowc_bicycle_reach held paper-intel.json 0.002 3 -15.5 17.2
+//        ./bowc_bicycle_reach window paper-intel.json 0.002 6 17 27 -15.5 17.2  (map path made absolute)
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
