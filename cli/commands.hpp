@@ -10,5 +10,6 @@ int check_command(const std::vector<std::string>& args);
 int render_command(const std::vector<std::string>& args);
 int plan_command(const std::vector<std::string>& args);
 int bench_command(const std::vector<std::string>& args);
+int problems_command(const std::vector<std::string>& args);
 
 }  // namespace bowc::cli

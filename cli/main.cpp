@@ -27,6 +27,14 @@ commands:
                             [--time-limit S] [--workers K] [--deterministic]
                             [--param NAME=VALUE]... planner parameters (see README)
 
+  problems MAP|PROBLEM.json --random N
+                            random valid problems on a map (a problem lends its robot):
+                            start and goal free with room to spare, the goal reachable
+                            and at least --min-path away (default min(8 m, 40% of the
+                            diagonal)), the start facing along its way; a problem set
+                            [--seed S] [--model M] [--robot-radius R] [--goal-radius R]
+                            [--min-path M] [--time-limit S (10)] [--out FILE]
+
   bench --problem P.json... --planner NAME... --out DIR
                             run every (problem, model, planner, seed) as an isolated
                             process; DIR/runs.jsonl grows as runs finish, and a
@@ -56,7 +64,8 @@ int main(int argc, char** argv) {
     if (cmd == "render") return bowc::cli::render_command(args);
     if (cmd == "plan") return bowc::cli::plan_command(args);
     if (cmd == "bench") return bowc::cli::bench_command(args);
-    std::cerr << "bowconnect: unknown command '" << cmd << "': expected check, render, plan or bench\n";
+    if (cmd == "problems") return bowc::cli::problems_command(args);
+    std::cerr << "bowconnect: unknown command '" << cmd << "': expected check, render, plan, problems or bench\n";
     return 2;
   } catch (const bowc::InputError& e) {
     std::cerr << "bowconnect " << cmd << ": " << e.what() << "\n";

@@ -33,7 +33,7 @@ class Bicycle final : public MotionModel {
   // A car: no turning in place, forward only, and its control limiting stops it exactly.
   ModelCapabilities capabilities() const override {
     return {.turns_in_place = false, .min_turning_radius_m = wheelbase_ / std::tan(delta_max_), .reverses = false,
-            .holonomic = false, .rests_exactly = true, .max_speed = v_max_};
+            .holonomic = false, .rests_exactly = true, .max_speed = v_max_, .max_turn_rate = v_max_ * std::tan(delta_max_) / wheelbase_};
   }
   const SteeringFunction* steering() const override { return &*steering_; }
 

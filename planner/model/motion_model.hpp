@@ -41,6 +41,9 @@ struct ModelCapabilities {
   // velocity lag only approaches rest, so a tree rooted at rest could never grow.
   bool rests_exactly = false;
   double max_speed = 0.0;             // top horizontal speed (m/s): how far a window reaches
+  // The fastest it changes heading (rad/s; a car: at top speed and full lock). With
+  // max_speed it prices a turn in metres: max_speed / max_turn_rate per radian.
+  double max_turn_rate = 0.0;
 };
 
 // One named, overridable limit ("v_max", "wheelbase", ...).

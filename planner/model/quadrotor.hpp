@@ -28,7 +28,7 @@ class Quadrotor final : public MotionModel {
   std::span<const LimitSpec> limit_specs() const override { return specs(); }
   double limit(std::string_view n) const override { return limits_.get(n); }
   ModelCapabilities capabilities() const override {
-    return {.turns_in_place = true, .min_turning_radius_m = 0.0, .reverses = true, .holonomic = true, .rests_exactly = false, .max_speed = vxy_max_};
+    return {.turns_in_place = true, .min_turning_radius_m = 0.0, .reverses = true, .holonomic = true, .rests_exactly = false, .max_speed = vxy_max_, .max_turn_rate = yaw_rate_max_};
   }
 
   State step(const State& s, const Control& u) const override;

@@ -55,13 +55,13 @@ Control BowWindow::maximise_acquisition(Rng& rng, const ConstrainedEi& acq, Wind
 }
 
 WindowResult BowWindow::run(const State& from, const Vec3& target, Rng& rng, WindowStats& stats,
-                            PlanObserver* observer, int worker, double arrival_radius) {
+                            PlanObserver* observer, int worker, double arrival_radius, const CostToGo* field) {
   const MotionModel& model = *problem_.model;
   ++stats.windows;
   reward_gp_.clear();
   constraint_gp_.clear();
   const Vec3 origin = model.position(from);
-  const double d0 = (origin - target).norm();
+  const double d0 = field ? field->at(origin) : (origin - target).norm();
   // Rewards are progress toward the target over the window's reach, so they sit in [-1, 1]
   // whatever the map's scale, and the unit signal variance of the kernel fits them.
   const double reach = std::max(0.05, reach_speed_ * params_.window_s);
@@ -79,7 +79,7 @@ WindowResult BowWindow::run(const State& from, const Vec3& target, Rng& rng, Win
       z = maximise_acquisition(rng, acq, stats);
     }
     Rollout& r = rollouts_[static_cast<std::size_t>(i)];
-    roll_out(problem_, direction_, from, z, window_steps_, required_steps_, radius_, target, r, stats.rollout);
+    roll_out(problem_, direction_, from, z, window_steps_, required_steps_, radius_, target, r, stats.rollout, field);
     const double reward = (d0 - r.cut_distance) / reach;
     const double c = std::clamp(r.min_margin, -params_.clearance_cap, params_.clearance_cap) / params_.clearance_cap;
     const bool feasible = !r.collided && r.min_margin >= 0.0 && r.cut >= 1;

@@ -48,8 +48,11 @@ class BowWindow {
   // goal region, for a forward tree steering at the goal), everything up to it is committed,
   // not just commit(): stopping a second short of the goal would only make the next window
   // find it again.
+  // field: judge progress by a cost-to-go field instead of the distance to `target` (which
+  // then only labels the window for observers).
   WindowResult run(const State& from, const Vec3& target, Rng& rng, WindowStats& stats,
-                   PlanObserver* observer = nullptr, int worker = 0, double arrival_radius = 0.0);
+                   PlanObserver* observer = nullptr, int worker = 0, double arrival_radius = 0.0,
+                   const CostToGo* field = nullptr);
   const Rollout& rollout(int i) const { return rollouts_[static_cast<std::size_t>(i)]; }
   int commit_steps() const { return commit_steps_; }
   int required_steps() const { return required_steps_; }

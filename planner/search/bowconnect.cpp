@@ -1,7 +1,11 @@
 #include "search/bowconnect.hpp"
 
+#include <pthread.h>
+#include <sched.h>
+
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <mutex>
 #include <numbers>
 #include <optional>
@@ -10,6 +14,7 @@
 #include "search/bow_window.hpp"
 #include "search/bridge_solver.hpp"
 #include "search/car_approach.hpp"
+#include "search/guided_frontier.hpp"
 #include "search/lattice_frontier.hpp"
 #include "search/motion_tree.hpp"
 #include "search/planner_params.hpp"
@@ -23,12 +28,40 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// Spreads a plan's threads over distinct cores while it runs, when the process may use at least
+// as many cores as there are workers; the calling thread's own set is restored afterwards.
+class CoreAffinity {
+ public:
+  explicit CoreAffinity(int workers) {
+    CPU_ZERO(&saved_);
+    if (pthread_getaffinity_np(pthread_self(), sizeof saved_, &saved_) != 0) return;
+    for (int c = 0; c < CPU_SETSIZE; ++c)
+      if (CPU_ISSET(c, &saved_)) cores_.push_back(c);
+    active_ = static_cast<int>(cores_.size()) >= workers && workers > 1;
+  }
+  ~CoreAffinity() {
+    if (active_) pthread_setaffinity_np(pthread_self(), sizeof saved_, &saved_);
+  }
+  void pin(int worker) const {
+    if (!active_) return;
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(cores_[static_cast<std::size_t>(worker) % cores_.size()], &one);
+    pthread_setaffinity_np(pthread_self(), sizeof one, &one);
+  }
+
+ private:
+  cpu_set_t saved_;
+  std::vector<int> cores_;
+  bool active_ = false;
+};
+
 // How this model's trees grow and join, chosen once at set-up from what the model declares
 // (MotionModel::capabilities(), steering()), never from its name.
 struct GrowthPolicy {
   GrowthPolicy(const MotionModel& m, const BowParams& bp)
       : steering(m.steering()), heading_aware(!m.capabilities().turns_in_place), holonomic(m.capabilities().holonomic),
-        rest_roots(m.capabilities().rests_exactly),
+        rest_roots(m.capabilities().rests_exactly), max_speed(m.capabilities().max_speed),
         approach_turn(heading_aware ? bp.car_heading_weight * m.capabilities().min_turning_radius_m : 0.0) {}
   // Exact bridges by the model's steering function; nullptr: the shooting solver.
   const SteeringFunction* steering;
@@ -38,6 +71,7 @@ struct GrowthPolicy {
   bool heading_aware;
   bool holonomic;        // moves in any direction: the bridge gate does not ask for the target ahead
   bool rest_roots;       // backward roots at rest (the model reaches rest exactly)
+  double max_speed;
   double approach_turn;  // car_approach_cost's length per radian of bearing error
 };
 
@@ -50,13 +84,15 @@ struct Candidate {
 
 struct PhaseTimes {
   double sample_s = 0, window_s = 0, connect_s = 0;
+  double grow_s = 0;  // adding a window's states to the tree and the frontier
 };
 
 struct Worker {
   int id;
-  Direction dir;
+  // Atomic: a backward worker may turn forward mid-run (adaptive_split) while others read it.
+  std::atomic<Direction> dir;
   MotionTree tree;
-  BowWindow window;
+  std::optional<BowWindow> window;
   Rng rng;
   WindowStats stats;
   BridgeCounters bridges;
@@ -67,16 +103,20 @@ struct Worker {
   long failed_windows = 0;
   long rejected_solutions = 0;  // goal arrivals whose replay failed a check (should stay 0)
   long lattice_nodes = 0;       // nodes added by the lattice (lattice_frontier.hpp)
+  long turned_forward_at = -1;  // the window at which this backward worker turned forward (adaptive_split)
   PhaseTimes times;
   std::vector<Candidate> candidates;  // try_connections' scratch, reused window after window
+  std::optional<GuidedFrontier> guide;  // best-first window starts by the cost-to-go (guidance)
+  long guided_windows = 0;
   // A forward car tree's growth once every window start has retired (iterate()).
   std::optional<LatticeFrontier> lattice;
 
   Worker(int i, Direction d, const Problem& p, const BowParams& bp, const GrowthPolicy& policy, double radius,
          double cell, double coarse, Rng r)
-      : id(i), dir(d), tree(d, cell, p.world->dimension(), coarse), window(p, bp, d, radius), rng(r) {
+      : id(i), dir(d), tree(d, cell, p.world->dimension(), coarse), rng(r) {
+    window.emplace(p, bp, d, radius);
     if (bp.car_lattice && d == Direction::Forward && policy.heading_aware)
-      lattice.emplace(p, d, radius, window.commit_steps(), window.required_steps());
+      lattice.emplace(p, d, radius, window->commit_steps(), window->required_steps());
   }
 };
 
@@ -93,7 +133,16 @@ struct Search {
   double connect_radius = 0.0;
   double cell = 0.15;     // the spatial hash's cell (see solve())
   std::vector<std::unique_ptr<Worker>> workers;
+  // The cost-to-go to the goal region (forward trees) and to the start (backward trees).
+  std::shared_ptr<const CostToGo> to_goal;
+  std::shared_ptr<const CostToGo> to_start;  // built by the first backward worker to need it
+  std::once_flag to_start_once;
+  double guide_ahead = 0.0;  // how far ahead on the field a guided window steers (m)
   std::atomic<bool> stop{false};
+  // Every worker's bridge attempts, and how many the bridge solver or steering function
+  // joined (before collision checks): whether bridges close here at all.
+  std::atomic<long> bridge_attempts{0}, bridges_joined{0};
+  std::atomic<long> gate_calls{0}, gate_passes{0};  // likewise for the kinematic gate
   std::mutex solution_mutex;
   std::optional<Trajectory> solution;
   std::string solution_kind;
@@ -253,6 +302,7 @@ void gather_candidates(Search& s, Worker& w, Worker& o, const State& mine, const
   const MotionModel& m = *s.problem.model;
   const SteeringFunction* steering = s.policy.steering;
   w.candidates.clear();
+  long calls = 0;
   {
     std::shared_lock lock(o.tree.mutex());
     o.tree.for_each_near(pos, cells, [&](int j) {
@@ -262,6 +312,7 @@ void gather_candidates(Search& s, Worker& w, Worker& o, const State& mine, const
       const double score = steering ? ((m.position(f) - m.position(b)).norm() <= s.connect_radius ? steering->score(f, b) : -1.0)
                                     : kinematic_gate(m, s.policy.holonomic, f, b, s.connect_radius);
       ++w.gate_calls;
+      ++calls;
       if (score >= 0.0)
         w.candidates.push_back({score, j, o.tree.position(j)});
       else
@@ -269,6 +320,8 @@ void gather_candidates(Search& s, Worker& w, Worker& o, const State& mine, const
       return --budget.gate_calls > 0;
     });
   }
+  s.gate_calls += calls;
+  s.gate_passes += static_cast<long>(w.candidates.size());
   std::sort(w.candidates.begin(), w.candidates.end(), [](const Candidate& a, const Candidate& b) {
     return a.score != b.score ? a.score < b.score : a.node < b.node;
   });
@@ -291,6 +344,8 @@ bool try_bridge(Search& s, Worker& w, Worker& o, int i, const State& mine, int j
   const State& b = fwd ? theirs : mine;
   const SteeringFunction* steering = s.policy.steering;
   auto bridge = steering ? steering->steer(f, b, w.bridges) : solve_bridge_auto(m, f, b, BridgeOptions{}, w.bridges);
+  ++s.bridge_attempts;
+  if (bridge) ++s.bridges_joined;
   ConnectionEvent ev{fwd ? w.id : o.id, fwd ? o.id : w.id, m.position(f), m.position(b), false, -1.0, {}};
   if (bridge) {
     ev.bridge_error = bridge->error;
@@ -394,11 +449,41 @@ bool grow_lattice(Search& s, Worker& w) {
     return add_chain(s, w, parent, r, count) ? first : -1;
   });
   w.times.window_s += seconds_since(t);
+  if (w.guide)
+    for (int k = first_new; k < w.tree.size(); ++k) w.guide->add(k, w.tree.node(k).state, w.tree.position(k));
   if (!more || s.stop || w.tree.size() == first_new || !may_connect(s, w)) return more;
   t = Clock::now();
   try_connections(s, w, first_new, w.tree.size() - 1);
   w.times.connect_s += seconds_since(t);
   return true;
+}
+
+// A backward worker whose trees' bridges do not close (adaptive_split: as for the unicycle,
+// whose shooting bridges almost never meet pose and velocity at once) costs a core and gives
+// nothing: it starts over as one more forward tree from the start, racing the first. Decided
+// by counts, not time, so deterministic runs stay so.
+void turn_forward(Search& s, Worker& w) {
+  const Problem& p = s.problem;
+  w.tree.reset(Direction::Forward);
+  w.window.emplace(p, s.params, Direction::Forward, s.radius);
+  if (s.params.car_lattice && s.policy.heading_aware)
+    w.lattice.emplace(p, Direction::Forward, s.radius, w.window->commit_steps(), w.window->required_steps());
+  const State start = p.start_state();
+  w.tree.add_root(start, p.model->position(start));
+  if (s.to_goal) {
+    w.guide.emplace(*s.to_goal, *p.model, s.guide_ahead, false);
+    w.guide->add(0, start, p.model->position(start));
+  }
+  w.turned_forward_at = w.stats.windows;
+  w.dir = Direction::Forward;
+}
+
+bool bridges_do_not_close(const Search& s) {
+  if (!s.params.adaptive_split) return false;
+  // Four bridges tried and none joined; or the trees met (two thousand pairs near enough
+  // to look at) and not one pair was close enough in heading and velocity to try.
+  return (s.bridge_attempts.load() >= 4 && s.bridges_joined.load() == 0) ||
+         (s.gate_calls.load() >= 2000 && s.gate_passes.load() == 0);
 }
 
 // One iteration of worker w: sample, extend by one BOW window, look for the goal and for
@@ -410,32 +495,55 @@ void iterate(Search& s, Worker& w) {
   }
   const MotionModel& m = *s.problem.model;
   auto t = Clock::now();
-  double arrival = 0.0;
-  const Vec3 target = sample_target(s, w, arrival);
-  // Steering at the goal, the node is the one nearest a point scattered around it (up to
-  // 2 m off), not nearest the goal itself: approaches from several sides get their turn.
-  Vec3 from_here = target;
-  if (arrival > 0.0) {
-    for (int i = 0; i < s.problem.world->dimension(); ++i) from_here[i] += w.rng.uniform(-1.0, 1.0) * 2.0;
-  }
-  int near = -1;
   const bool car = s.policy.heading_aware;
   const bool back = w.dir == Direction::Backward;
   const int h = m.heading_index();
   const double car_turn = s.policy.approach_turn;
-  if (car && car_turn > 0.0) {
-    // A model that cannot turn in place starts from a node that faces the target: the
-    // nearest one often faces away, and its windows circle or hit walls.
-    near = w.tree.nearest_by(from_here, [&](int i, double d) {
-      return car_approach_cost(w.tree.node(i).state, h, w.tree.position(i), from_here, d, car_turn, back);
-    });
+  double arrival = 0.0;
+  Vec3 target;
+  int near = -1;
+  // A guided window: the best node by the cost-to-go, steering at the field's way ahead.
+  double guided_from = CostToGo::kUnreachable;
+  const CostToGo* field = nullptr;  // guided windows judged by the field's progress
+  if (w.guide && w.rng.uniform() < s.params.guided_share && (near = w.guide->best(w.tree)) >= 0) {
+    ++w.guided_windows;
+    const Vec3& from = w.tree.position(near);
+    guided_from = w.guide->cost(w.tree.node(near).state, from);
+    target = w.guide->target(from);
+    // Judged on the field: a state in the tree's target region reads 0, and arrives.
+    if (s.params.guided_reward) {
+      field = &w.guide->field();
+      arrival = 1e-9;
+    } else if (!back && w.guide->field().at(from) <= s.guide_ahead) {
+      target = s.problem.goal;
+      arrival = s.problem.goal_radius * (1.0 - 1e-6);
+    }
   } else {
-    near = w.tree.nearest(from_here);
+    near = -1;
+    target = sample_target(s, w, arrival);
+    // Steering at the goal, the node is the one nearest a point scattered around it (up to
+    // 2 m off), not nearest the goal itself: approaches from several sides get their turn.
+    Vec3 from_here = target;
+    if (arrival > 0.0) {
+      for (int i = 0; i < s.problem.world->dimension(); ++i) from_here[i] += w.rng.uniform(-1.0, 1.0) * 2.0;
+    }
+    if (car && car_turn > 0.0) {
+      // A model that cannot turn in place starts from a node that faces the target: the
+      // nearest one often faces away, and its windows circle or hit walls.
+      near = w.tree.nearest_by(from_here, [&](int i, double d) {
+        return car_approach_cost(w.tree.node(i).state, h, w.tree.position(i), from_here, d, car_turn, back);
+      });
+    } else {
+      near = w.tree.nearest(from_here);
+    }
   }
   if (near < 0 && w.dir == Direction::Backward && car) {
     // Every node retired: a car's backward tree starts over from a new root in the goal
     // region (the tree may hold several; each branch still ends in the goal region).
-    if (auto g = sample_goal_state(s.problem, s.policy, w.rng, s.radius)) near = w.tree.add_root(*g, m.position(*g));
+    if (auto g = sample_goal_state(s.problem, s.policy, w.rng, s.radius)) {
+      near = w.tree.add_root(*g, m.position(*g));
+      if (w.guide) w.guide->add(near, *g, m.position(*g));
+    }
   }
   w.times.sample_s += seconds_since(t);
   // Every node retired: a forward car tree grows by its lattice until that is exhausted,
@@ -445,16 +553,34 @@ void iterate(Search& s, Worker& w) {
 
   t = Clock::now();
   const WindowResult res =
-      w.window.run(w.tree.node(near).state, target, w.rng, w.stats, s.request.observer, w.id, arrival);
+      w.window->run(w.tree.node(near).state, target, w.rng, w.stats, s.request.observer, w.id, arrival, field);
   w.times.window_s += seconds_since(t);
   if (!res.ok || res.commit < 1) {
+    if (guided_from < CostToGo::kUnreachable) w.guide->record_failure(w.tree.position(near));
     ++w.failed_windows;
     w.tree.record_failure(near);
     return;
   }
-  const Rollout& r = w.window.rollout(res.chosen);
+  const Rollout& r = w.window->rollout(res.chosen);
   const int first_new = w.tree.size();
+  t = Clock::now();
   if (!add_chain(s, w, near, r, res.commit)) return;
+  // A guided window that gains too little on the field counts against its node, or the best
+  // node, stuck against a wall, would win every guided window; and its nodes do not join the
+  // frontier, or they would win next (one plateau of nearly equal nodes floods it).
+  // Unguided windows' nodes join it: exploring is how a tree leaves a dead end.
+  if (w.guide) {
+    double best = CostToGo::kUnreachable;
+    for (int k = first_new; k < w.tree.size(); ++k) best = std::min(best, w.guide->cost(w.tree.node(k).state, w.tree.position(k)));
+    const bool progressed = best <= guided_from - 0.1 * kDt * res.commit * s.policy.max_speed;
+    if (guided_from < CostToGo::kUnreachable && !progressed) {
+      w.tree.record_failure(near);
+      w.guide->record_failure(w.tree.position(near));
+    }
+    if (progressed || !(guided_from < CostToGo::kUnreachable))
+      for (int k = first_new; k < w.tree.size(); ++k) w.guide->add(k, w.tree.node(k).state, w.tree.position(k));
+  }
+  w.times.grow_s += seconds_since(t);
   // A goal-directed window that did not arrive counts against its node: the node nearest
   // the goal is often one that passes it too fast or at the wrong heading, and choosing it
   // again and again (it stays nearest) starves every other approach.
@@ -470,6 +596,10 @@ void iterate(Search& s, Worker& w) {
     const double before = car_approach_cost(w.tree.node(near).state, h, p0, target, (target - p0).norm(), car_turn, back);
     const double after = car_approach_cost(e, h, p1, target, (target - p1).norm(), car_turn, back);
     if (after >= before - 0.1 * kDt * res.commit) w.tree.record_failure(near);
+  }
+  if (w.dir == Direction::Backward && bridges_do_not_close(s)) {
+    turn_forward(s, w);
+    return;
   }
   if (!may_connect(s, w)) return;
   t = Clock::now();
@@ -494,7 +624,9 @@ nlohmann::json worker_stats(const Worker& w) {
           {"rejected_solutions", w.rejected_solutions},
           {"lattice_expansions", w.lattice ? w.lattice->expansions() : 0},
           {"lattice_nodes", w.lattice_nodes},
-          {"time_s", {{"sample", w.times.sample_s}, {"window", w.times.window_s}, {"connect", w.times.connect_s}}}};
+          {"guided_windows", w.guided_windows},
+          {"turned_forward_at_window", w.turned_forward_at},
+          {"time_s", {{"sample", w.times.sample_s}, {"window", w.times.window_s}, {"connect", w.times.connect_s}, {"grow", w.times.grow_s}}}};
 }
 
 }  // namespace
@@ -537,6 +669,15 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   const int n_forward = std::max(1, n - static_cast<int>(std::floor(params.backward_share * n + 1e-9)));
   Rng root_rng = Rng::for_worker(req.seed, 1000);
   const State start = p.start_state();
+  // The forward trees' field first (only as far as the start needs); a backward tree's own
+  // (to the start, only as far as the goal) is built by its worker before it grows, so that
+  // the forward trees need not wait for it.
+  const auto guidance_t0 = Clock::now();
+  if (params.guidance) {
+    s.to_goal = cost_to_go(p.world, p.goal, p.goal_radius, s.radius, p.model->position(start));
+    s.guide_ahead = params.guide_ahead_m > 0 ? params.guide_ahead_m : 0.5 * s.policy.max_speed * params.window_s;
+  }
+  const double guidance_s = seconds_since(guidance_t0);
   for (int i = 0; i < n; ++i) {
     const Direction d = i < n_forward ? Direction::Forward : Direction::Backward;
     auto w = std::make_unique<Worker>(i, d, p, params, s.policy, s.radius, s.cell, coarse, Rng::for_worker(req.seed, i));
@@ -544,6 +685,10 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
       w->tree.set_selectable_per_cell(params.car_cell_cap, params.car_cell_cap_per_heading, p.model->heading_index());
     if (d == Direction::Forward) {
       w->tree.add_root(start, p.model->position(start));
+      if (params.guidance) {
+        w->guide.emplace(*s.to_goal, *p.model, s.guide_ahead, false);
+        w->guide->add(0, start, p.model->position(start));
+      }
     } else {
       auto g = sample_goal_state(p, s.policy, root_rng, s.radius);
       if (!g) continue;  // no free rest state found near the goal: this worker sits out
@@ -551,19 +696,38 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
     }
     s.workers.push_back(std::move(w));
   }
+  // A backward worker's guide, on its own thread.
+  auto prepare = [&s, &p, &params, start](Worker& w) {
+    if (!params.guidance || w.dir != Direction::Backward || w.guide) return;
+    std::call_once(s.to_start_once, [&] { s.to_start = cost_to_go(p.world, p.model->position(start), p.robot_radius, s.radius, p.goal); });
+    w.guide.emplace(*s.to_start, *p.model, s.guide_ahead, true);
+    w.guide->add(0, w.tree.node(0).state, w.tree.position(0));
+  };
 
   if (params.deterministic || s.workers.size() == 1) {
+    for (auto& w : s.workers) prepare(*w);
     while (!s.should_stop())
       for (auto& w : s.workers) {
         if (s.should_stop()) break;
         iterate(s, *w);
       }
   } else {
+    // Worker 0 on this thread, the others on their own, each kept on its own core when there
+    // are enough: a new thread otherwise often starts on its parent's core, and for the few
+    // milliseconds a plan lasts both run at half speed (docs/MEASUREMENTS.md, "Cores").
+    auto grow = [&s, &prepare](Worker* w) {
+      prepare(*w);
+      while (!s.should_stop()) iterate(s, *w);
+    };
+    const CoreAffinity cores(static_cast<int>(s.workers.size()));
     std::vector<std::thread> threads;
-    for (auto& w : s.workers)
-      threads.emplace_back([&s, wp = w.get()] {
-        while (!s.should_stop()) iterate(s, *wp);
+    for (std::size_t i = 1; i < s.workers.size(); ++i)
+      threads.emplace_back([&, i] {
+        cores.pin(static_cast<int>(i));
+        grow(s.workers[i].get());
       });
+    cores.pin(0);
+    grow(s.workers[0].get());
     for (auto& t : threads) t.join();
   }
 
@@ -571,6 +735,11 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   out.stats["workers"] = nlohmann::json::array();
   for (const auto& w : s.workers) out.stats["workers"].push_back(worker_stats(*w));
   out.stats["deterministic"] = params.deterministic;
+  out.stats["guidance_s"] = guidance_s;
+  out.stats["bridge_attempts"] = s.bridge_attempts.load();
+  out.stats["bridges_joined"] = s.bridges_joined.load();
+  out.stats["gate_calls"] = s.gate_calls.load();
+  out.stats["gate_passes"] = s.gate_passes.load();
   if (s.solution) {
     out.solved = true;
     out.trajectory = std::move(*s.solution);

@@ -37,6 +37,19 @@ std::uint64_t MotionTree::key(int cx, int cy, int cz) const {
   return b(cx) | (b(cy) << 21) | (b(cz) << 42);
 }
 
+void MotionTree::reset(Direction direction) {
+  std::unique_lock lock(mutex_);
+  direction_ = direction;
+  nodes_.clear();
+  positions_.clear();
+  hash_.clear();
+  coarse_.clear();
+  failures_.clear();
+  selectable_.clear();
+  facet_extra_.clear();
+  for (int i = 0; i < 3; ++i) coarse_lo_[i] = 0, coarse_hi_[i] = -1;
+}
+
 int MotionTree::add_root(const State& s, const Vec3& position) {
   return add(-1, s, Control(), position);
 }
@@ -68,6 +81,7 @@ int MotionTree::add(int parent, const State& s, const Control& u, const Vec3& po
       selectable = true;
     }
   }
+  selectable_.push_back(selectable ? 1 : 0);
   if (selectable) add_to_coarse(idx, position, c);
   for (int i = 0; i < 3; ++i) {
     if (idx == 0 || c[i] < coarse_lo_[i]) coarse_lo_[i] = c[i];

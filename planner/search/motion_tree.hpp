@@ -43,6 +43,9 @@ class MotionTree {
   MotionTree(Direction direction, double cell_size, int dimension, double coarse_cell = 0.0);
 
   Direction direction() const { return direction_; }
+  // Empties the tree and makes it grow in `direction` from its next root (under its lock:
+  // other workers may be reading it).
+  void reset(Direction direction);
   int add_root(const State& s, const Vec3& position);
   int add(int parent, const State& s, const Control& u, const Vec3& position);
 
@@ -71,6 +74,10 @@ class MotionTree {
   int nearest_by(const Vec3& p, Cost&& cost) const;
   // Records a failed window from node i; after kMaxFailures it is no longer nearest().
   void record_failure(int i);
+  // Whether node i may start a window: within its cell's cap and not retired.
+  bool selectable(int i) const {
+    return selectable_[static_cast<std::size_t>(i)] && failures_[static_cast<std::size_t>(i)] < kMaxFailures;
+  }
   static constexpr int kMaxFailures = 3;
   // Calls f(index) for every node in the cells within `cells` of p's cell (3x3 or 3x3x3 for 1),
   // ring by ring outwards; an f returning bool stops the scan by returning false.
@@ -115,6 +122,7 @@ class MotionTree {
   std::unordered_map<std::uint64_t, CoarseCell> coarse_;
   int coarse_lo_[3] = {0, 0, 0}, coarse_hi_[3] = {-1, -1, -1};  // occupied coarse-cell box
   std::vector<std::uint8_t> failures_;
+  std::vector<std::uint8_t> selectable_;  // within its cell's cap when added
   int selectable_per_cell_ = 0;
   int per_heading_ = 0, heading_index_ = -1;
   static constexpr int kHeadingFacets = 8;

@@ -30,7 +30,13 @@ struct BowParams {
   int workers = 0;                // 0: the hardware threads, at least 2
   double backward_share = 0.5;    // fraction of the workers that grow backward (floor; >= 1 forward)
   bool deterministic = false;     // interleave the workers on one thread: same seed, same result
+  bool adaptive_split = true;     // a backward worker turns forward once bridges prove not to close
   double connect_radius = 0.0;    // 0: max(1 m, three robot radii)
+  // Guidance by a cost-to-go field (world/cost_to_go.hpp, search/guided_frontier.hpp).
+  bool guidance = true;
+  double guided_share = 0.7;      // the share of windows that start best-first on the field
+  double guide_ahead_m = 0.0;     // how far along the field a guided window steers; 0: half a window's reach
+  bool guided_reward = true;      // guided windows' reward is progress on the field, not toward a point
   // For models that cannot turn in place (the bicycle; ModelCapabilities::turns_in_place):
   double car_heading_weight = 1.0;  // nearest node by distance + weight * R_min * bearing error
   int car_cell_cap = 8;             // window starts per robot-radius cell (0: all nodes)

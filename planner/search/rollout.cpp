@@ -5,7 +5,8 @@
 namespace bowc {
 
 void roll_out(const Problem& problem, Direction dir, const State& from, const Control& z, int steps,
-              int required, double radius, const Vec3& target, Rollout& out, RolloutCounters& counters) {
+              int required, double radius, const Vec3& target, Rollout& out, RolloutCounters& counters,
+              const CostToGo* field) {
   const MotionModel& m = *problem.model;
   const World& w = *problem.world;
   ++counters.rollouts;
@@ -46,7 +47,7 @@ void roll_out(const Problem& problem, Direction dir, const State& from, const Co
       break;
     }
     out.steps = k + 1;
-    const double d = (p - target).norm();
+    const double d = field ? field->at(p) : (p - target).norm();
     if (d < out.cut_distance) {
       out.cut_distance = d;
       out.cut = k + 1;

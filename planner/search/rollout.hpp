@@ -6,6 +6,7 @@
 
 #include "core/problem.hpp"
 #include "plan/direction.hpp"
+#include "world/cost_to_go.hpp"
 
 namespace bowc {
 
@@ -32,8 +33,10 @@ struct RolloutCounters {
 // Integrates up to `steps` steps from `from` under candidate z (MotionModel::window_control), stopping at the first
 // collision. Only a collision within the first `required` steps makes the rollout
 // infeasible; later ones just end it (the part that could ever be committed is safe, with
-// room to spare).
+// room to spare). The cut is the state nearest `target`, or, with a cost-to-go field, the
+// state of least cost on it (cut_distance is then that cost).
 void roll_out(const Problem& problem, Direction dir, const State& from, const Control& z, int steps,
-              int required, double radius, const Vec3& target, Rollout& out, RolloutCounters& counters);
+              int required, double radius, const Vec3& target, Rollout& out, RolloutCounters& counters,
+              const CostToGo* field = nullptr);
 
 }  // namespace bowc

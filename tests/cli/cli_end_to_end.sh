@@ -102,5 +102,14 @@ else bad "misspelt param: $(cat "$tmp/plan.err")"; fi
 # Another planner's parameter is not a typo: bench sweeps pass one --param to every planner.
 expect_plan_rc "another planner's param" 0 "$tmp/good.json" --seed 3 --param sst_pruning_radius=0.2
 
+# problems: random problems that check accepts, the same for the same seed.
+if "$bin" problems "$src/maps/forest.problem.json" --random 3 --seed 4 --out "$tmp/random.json" 2>"$tmp/err" &&
+   "$bin" problems "$src/maps/forest.problem.json" --random 3 --seed 4 --out "$tmp/random2.json" 2>>"$tmp/err" &&
+   cmp -s "$tmp/random.json" "$tmp/random2.json" &&
+   "$bin" check "$tmp/random.json" >"$tmp/out" 2>>"$tmp/err" && grep -q '"valid": true' "$tmp/out"; then ok
+else bad "problems: $(cat "$tmp/err")"; fi
+"$bin" problems "$src/maps/forest.problem.json" --random 0 >/dev/null 2>"$tmp/err"
+if [ $? -eq 2 ] && grep -qF -- "--random must be between" "$tmp/err"; then ok; else bad "problems --random 0: $(cat "$tmp/err")"; fi
+
 echo "$passes passed, $fails failed"
 [ $fails -eq 0 ]

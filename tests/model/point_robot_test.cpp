@@ -47,7 +47,7 @@ class PointRobot final : public MotionModel {
   double limit(std::string_view n) const override { return limits_.get(n); }
   ModelCapabilities capabilities() const override {
     return {.turns_in_place = true, .min_turning_radius_m = 0.0, .reverses = true, .holonomic = true,
-            .rests_exactly = false, .max_speed = v_max_};
+            .rests_exactly = false, .max_speed = v_max_, .max_turn_rate = 0.0};
   }
 
   // The acceleration is limited at the start of the step so that each velocity ends within

@@ -176,9 +176,11 @@ TEST(BowConnect, AWorkerThatFindsNothingDoesNotStopTheOthers) {
 // tree always stalls, and the lattice must be what leaves.
 TEST(BowConnect, AStalledCarTreeLeavesADeadEndByItsLattice) {
   const Problem p = test::make_problem(test::car_dead_end());
+  // Without guidance, which leads a car out of this dead end by itself (its best-first
+  // windows turn it round): the lattice is what is under test here.
   for (const nlohmann::json& extra : {nlohmann::json::object(), nlohmann::json{{"car_cell_cap_per_heading", 0}}}) {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-      nlohmann::json params = {{"deterministic", true}};
+      nlohmann::json params = {{"deterministic", true}, {"guidance", false}};
       params.update(extra);
       const PlanResult r = run(p, "bowconnect", seed, params, 20.0);
       ASSERT_TRUE(r.solved) << "seed " << seed << " " << extra.dump() << ": " << r.message;
@@ -198,15 +200,40 @@ TEST(BowConnect, BackwardShareSplitsTheWorkers) {
     for (const auto& w : r.stats.at("workers")) d.push_back(w.at("direction").get<std::string>());
     return d;
   };
-  const PlanResult race = run(p, "bowconnect", 2, {{"workers", 2}, {"backward_share", 0.0}, {"deterministic", true}});
+  const PlanResult race = run(p, "bowconnect", 2, {{"workers", 2}, {"backward_share", 0.0}, {"deterministic", true}, {"adaptive_split", false}});
   ASSERT_TRUE(race.solved) << race.message;
   EXPECT_TRUE(check_feasibility(p, race.trajectory).ok);
   EXPECT_EQ(directions(race), (std::vector<std::string>{"forward", "forward"}));
-  const PlanResult paper = run(p, "bowconnect", 2, {{"workers", 3}, {"deterministic", true}});
+  const PlanResult paper = run(p, "bowconnect", 2, {{"workers", 3}, {"deterministic", true}, {"adaptive_split", false}});
   EXPECT_EQ(directions(paper), (std::vector<std::string>{"forward", "forward", "backward"}));
-  const PlanResult all = run(p, "bowconnect", 2, {{"workers", 3}, {"backward_share", 1.0}, {"deterministic", true}});
+  const PlanResult all = run(p, "bowconnect", 2, {{"workers", 3}, {"backward_share", 1.0}, {"deterministic", true}, {"adaptive_split", false}});
   EXPECT_EQ(directions(all), (std::vector<std::string>{"forward", "backward", "backward"}));
   EXPECT_THROW(run(p, "bowconnect", 1, {{"backward_share", 1.5}}), InputError);
+}
+
+// The split found during the run (adaptive_split): on the same zigzag, the unicycle's trees
+// meet but no pair is worth a bridge, and its backward worker turns forward; the bicycle's
+// steering function joins pairs, and its backward tree stays and supplies the answer.
+TEST(BowConnect, FindsOutDuringTheRunWhetherItsBackwardTreePays) {
+  auto turned = [](const PlanResult& r) {
+    int n = 0;
+    for (const auto& w : r.stats.at("workers")) n += w.at("turned_forward_at_window").get<long>() >= 0;
+    return n;
+  };
+  const nlohmann::json params = {{"deterministic", true}, {"workers", 2}};
+  const PlanResult uni = run(load("narrow-passage-2", "unicycle"), "bowconnect", 1, params);
+  ASSERT_TRUE(uni.solved) << uni.message;
+  EXPECT_EQ(uni.stats.at("bridges_joined"), 0);
+  EXPECT_EQ(turned(uni), 1) << uni.stats.dump();
+  const PlanResult car = run(load("narrow-passage-2", "bicycle"), "bowconnect", 1, params);
+  ASSERT_TRUE(car.solved) << car.message;
+  EXPECT_GT(car.stats.at("bridges_joined").get<long>(), 0);
+  EXPECT_EQ(turned(car), 0);
+  EXPECT_EQ(car.stats.at("solution"), "bridge");
+  // Switched off, the unicycle's backward worker stays backward.
+  nlohmann::json fixed = params;
+  fixed["adaptive_split"] = false;
+  EXPECT_EQ(turned(run(load("narrow-passage-2", "unicycle"), "bowconnect", 1, fixed)), 0);
 }
 
 TEST(BowConnect, UnknownPlannerAndBadParamsAreInputErrors) {

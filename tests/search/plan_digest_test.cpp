@@ -87,22 +87,28 @@ INSTANTIATE_TEST_SUITE_P(EveryProblem, PlanDigest, ::testing::ValuesIn(stored_id
                          });
 
 // Regenerates plan_digests.json (only with BOWC_WRITE_PLAN_DIGESTS set): each (problem,
-// model) of both problem files, BOWConnect and BOW, seed 1.
+// model) of both problem files, BOWConnect and BOW, seed 1, twice: with the default
+// parameters, and as the paper's planner (no guidance, the split fixed; "|paper-planner" in
+// the id), whose digests are those of the planner before guidance existed.
 TEST(PlanDigestWrite, RegeneratesTheStoredDigests) {
   if (!std::getenv("BOWC_WRITE_PLAN_DIGESTS")) GTEST_SKIP() << "set BOWC_WRITE_PLAN_DIGESTS=1 to regenerate";
-  BenchSweep sweep;
-  sweep.problem_files = {fs::path(BOWC_SOURCE_DIR) / "maps" / "problems.json", paper_problems()};
-  sweep.planners = {"bowconnect", "bow"};
-  sweep.trials = 1;
-  sweep.params = {{"deterministic", true}};
   nlohmann::json all = nlohmann::json::object();
-  for (const BenchJob& job : enumerate_jobs(sweep).jobs) {
-    std::size_t controls = 0;
-    const std::string digest = plan_digest(job, 60.0, controls);
-    nlohmann::json j = to_json(job);
-    j["problem_file"] = fs::relative(job.problem_file, fs::path(BOWC_SOURCE_DIR)).string();
-    all[job.id] = {{"job", j}, {"digest", digest}, {"controls", controls}};
-    std::cerr << job.id << " " << digest << "\n";
+  for (const bool paper : {false, true}) {
+    BenchSweep sweep;
+    sweep.problem_files = {fs::path(BOWC_SOURCE_DIR) / "maps" / "problems.json", paper_problems()};
+    sweep.planners = {"bowconnect", "bow"};
+    sweep.trials = 1;
+    sweep.params = {{"deterministic", true}};
+    if (paper) sweep.params.update({{"guidance", false}, {"adaptive_split", false}});
+    for (const BenchJob& job : enumerate_jobs(sweep).jobs) {
+      std::size_t controls = 0;
+      const std::string digest = plan_digest(job, 60.0, controls);
+      nlohmann::json j = to_json(job);
+      j["problem_file"] = fs::relative(job.problem_file, fs::path(BOWC_SOURCE_DIR)).string();
+      const std::string id = job.id + (paper ? "|paper-planner" : "");
+      all[id] = {{"job", j}, {"digest", digest}, {"controls", controls}};
+      std::cerr << id << " " << digest << "\n";
+    }
   }
   std::ofstream(digest_file()) << all.dump(1) << "\n";
 }

@@ -39,7 +39,8 @@ await check('loads with the default map and every planner', async (page) => {
 });
 
 await check('plans a run, draws its trees and solution, shares the scenario in the URL', async (page) => {
-  await page.goto(`${base}/?map=forest&seed=3&deterministic=true`);
+  // Without guidance the trees spread (with it they follow the answer, under its line).
+  await page.goto(`${base}/?map=forest&seed=3&deterministic=true&p.guidance=false`);
   await waitStatus(page, /^ready$/);
   assert.equal(await page.locator('#deterministic').isChecked(), true);
   const blueBefore = await countPixels(page, 'blue');
