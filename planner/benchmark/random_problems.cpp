@@ -67,7 +67,7 @@ nlohmann::json random_problems(const std::filesystem::path& input, const RandomP
     const auto start = free_point(world, rng, clearance);
     if (!goal || !start) throw InputError("MAP", "the map has no room for a robot of radius " + std::to_string(robot) + " m");
     // The goal's field is built once per goal; a few starts are tried against it.
-    const CostToGo field(world, *goal, goal_radius, robot);
+    const CostToGo field(world, *goal, goal_radius, robot, nullptr, /*strict=*/true);
     const double path = field.at(*start);
     if (!(path < CostToGo::kUnreachable) || path < min_path) continue;
     // Facing along the way to the goal.
@@ -77,7 +77,10 @@ nlohmann::json random_problems(const std::filesystem::path& input, const RandomP
     p.erase("name");
     p.erase("description");
     p.erase("seed");
-    p["name"] = map_file.stem().stem().string() + "-random-" + std::to_string(o.seed) + "-" + std::to_string(problems.size());
+    // Named after the input file (a template problem names its set) and the model, so that
+    // sets made from several inputs can run in one bench.
+    p["name"] = file.stem().stem().string() + (o.model ? "-" + *o.model : std::string()) + "-random-" +
+                std::to_string(o.seed) + "-" + std::to_string(problems.size());
     p["map"] = map_file.string();
     p["robot_radius"] = robot;
     p["goal_radius"] = goal_radius;

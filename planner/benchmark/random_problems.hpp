@@ -1,7 +1,7 @@
 #pragma once
 // Random valid problems on a map, for measuring what no one tuned on: start and goal where
-// the robot fits with room to spare, the goal reachable (the cost-to-go field, for the robot's
-// radius, leads there) and at least some path length away, the start at rest facing along its
+// the robot fits with room to spare, the goal reachable for the robot's disc (a strict
+// cost-to-go field leads there) and at least some path length away, the start at rest facing along its
 // way to the goal. Seeded: the same seed gives the same problems.
 #include <cstdint>
 #include <filesystem>

@@ -6,7 +6,8 @@
 
 namespace bowc {
 
-CostToGo::CostToGo(const World& world, const Vec3& target, double target_radius, double robot_radius, const Vec3* until)
+CostToGo::CostToGo(const World& world, const Vec3& target, double target_radius, double robot_radius, const Vec3* until,
+                   bool strict)
     : dim_(world.dimension()) {
   const SdfGrid& sdf = world.sdf();
   // An odd number of distance-grid cells per cost cell, so that its centre is a fine cell's
@@ -29,7 +30,7 @@ CostToGo::CostToGo(const World& world, const Vec3& target, double target_radius,
   // its reads are cache misses).
   std::vector<std::uint8_t> known(cost_.size(), 0);  // 0 unknown, 1 passable, 2 blocked
   std::vector<float> factor(cost_.size(), 1.0f);     // what a step into the cell costs per metre
-  const float threshold = static_cast<float>(robot_radius - 0.5 * cell_);
+  const float threshold = static_cast<float>(strict ? robot_radius + 0.5 * cell_ * std::sqrt(double(dim_)) : robot_radius - 0.5 * cell_);
   const Aabb& bounds = world.bounds();
   auto open = [&](int x, int y, int z, std::size_t i) {
     if (known[i]) return known[i] == 1;

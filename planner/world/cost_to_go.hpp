@@ -38,8 +38,11 @@ class CostToGo {
   // Shortest-path lengths to the ball (disc) of `target_radius` around `target`. With
   // `until`, only as far as 1.3 times that point's cost plus 1 m; farther cells read
   // kUnreachable, or an upper bound: what a planner starting there needs, for less work.
+  // strict: a cell is passable only when every point of it has the robot's clearance, so that
+  // a path on the grid is one the robot's disc can follow (for deciding reachability, as the
+  // random problems do); otherwise the optimistic rule above (for steering).
   CostToGo(const World& world, const Vec3& target, double target_radius, double robot_radius,
-           const Vec3* until = nullptr);
+           const Vec3* until = nullptr, bool strict = false);
 
   // The cost at p (interpolated between cell centres where all around are reachable);
   // kUnreachable where no path leads to the target.

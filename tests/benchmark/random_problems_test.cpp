@@ -32,7 +32,7 @@ TEST(RandomProblems, ValidReachableAndReproducible) {
     ASSERT_GE(loaded.problems.size(), 8u);
     const double min_path = set["generated"]["min_path_m"];
     for (const Problem& p : loaded.problems) {
-      const CostToGo field(*p.world, p.goal, p.goal_radius, p.robot_radius);
+      const CostToGo field(*p.world, p.goal, p.goal_radius, p.robot_radius, nullptr, true);
       const Vec3 start = p.model->position(p.start_state());
       EXPECT_GE(field.at(start), min_path - 1e-6) << p.name;
       EXPECT_GE(p.start_clearance, 0.0);

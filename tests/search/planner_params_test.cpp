@@ -2,7 +2,11 @@
 // messages naming params.<key>, and other planners' keys are ignored.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <iterator>
+
 #include "io/problem.hpp"
+#include "planners/planner_catalog.hpp"
 #include "search/planner_params.hpp"
 #include "util/input_error.hpp"
 
@@ -48,6 +52,17 @@ TEST(PlannerParams, RangesTypesAndUnknownKeys) {
   EXPECT_EQ(message({{"window_s", "long"}}), "params.window_s: params.window_s must be a finite number (got \"long\")");
   EXPECT_EQ(message({{"window_s", 1.0}, {"commit_s", 2.0}}), "params.commit_s: params.commit_s must not exceed params.window_s");
   EXPECT_EQ(message(nlohmann::json::array()), "params: params must be an object (got an array of 0)");
+}
+
+// The README's parameter list is prose, not generated: every parameter of every planner's
+// table must at least be named there, so that adding one without documenting it fails.
+TEST(PlannerParams, TheReadmeNamesEveryParameter) {
+  std::ifstream in(std::string(BOWC_SOURCE_DIR) + "/README.md");
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(readme.empty());
+  for (const auto& planner : planner_catalog())
+    for (const auto& spec : planner.params)
+      EXPECT_NE(readme.find("`" + spec.name + "`"), std::string::npos) << planner.name << "'s " << spec.name << " is not in the README";
 }
 
 }  // namespace
