@@ -1,6 +1,9 @@
 #include "api_server.hpp"
 
+#include <unistd.h>
+
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iostream>
@@ -27,6 +30,16 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 thread_local Clock::time_point request_started;
+
+// The process's resident memory (Linux), for /api/health: what a soak watches.
+long long resident_bytes() {
+  long long pages_total = 0, pages_resident = 0;
+  if (std::FILE* f = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(f, "%lld %lld", &pages_total, &pages_resident) != 2) pages_resident = 0;
+    std::fclose(f);
+  }
+  return pages_resident * static_cast<long long>(sysconf(_SC_PAGESIZE));
+}
 thread_local std::size_t request_body_bytes;  // read through a content reader, for the log
 
 // dump_json: paths and messages may echo bytes a client sent that are not UTF-8.
@@ -272,7 +285,13 @@ void ApiServer::body_route(const std::string& method, const std::string& pattern
 void ApiServer::install_information_routes() {
   httplib::Server& s = *http_;
   s.Get("/api/health", guarded([this](const httplib::Request&, httplib::Response& res) {
-    send_json(res, {{"status", "ok"}, {"active_runs", runs_->active()}, {"plans_in_flight", plans_in_flight_.load()}});
+    const RunRegistry::Retained kept = runs_->retained();
+    send_json(res, {{"status", "ok"},
+                    {"active_runs", runs_->active()},
+                    {"plans_in_flight", plans_in_flight_.load()},
+                    {"finished_runs", kept.runs},
+                    {"retained_bytes", kept.bytes},
+                    {"rss_bytes", resident_bytes()}});
   }));
 
   s.Get("/api/config", guarded([this](const httplib::Request& req, httplib::Response& res) {
@@ -285,6 +304,9 @@ void ApiServer::install_information_routes() {
                       {"max_map_cells", config_.max_map_cells},
                       {"max_active_runs", config_.max_active_runs},
                       {"max_concurrent_plans", config_.max_concurrent_plans},
+                      {"max_map_work", config_.max_map_work},
+                      {"max_finished_runs", config_.max_finished_runs},
+                      {"max_retained_bytes", config_.max_retained_bytes},
                       {"run_ttl_s", config_.run_ttl_s}}}});
   }));
   s.Get("/api/models", guarded([](const httplib::Request&, httplib::Response& res) { send_json(res, models_json()); }));
@@ -342,8 +364,9 @@ void ApiServer::install_map_routes() {
 void ApiServer::install_planning_routes() {
   body_route("POST", "/api/plan", [this](const Captures&, const std::string& body, httplib::Response& res) {
     if (stopping_) throw ApiError(503, "shutting_down", "the server is shutting down", "", 5);
-    PlanJob job = parse_plan_request(body, config_, *maps_, false);
+    // The slot first: building an inline map is part of what a plan costs.
     PlanSlot slot(plans_in_flight_, config_.max_concurrent_plans);
+    PlanJob job = parse_plan_request(body, config_, *maps_, false);
     PlanRequest pr = job.setup.request(*job.problem);
     pr.cancel = &stopping_;
     const PlanResult r = plan(*job.setup.info, *job.setup.planner, pr);
@@ -353,6 +376,7 @@ void ApiServer::install_planning_routes() {
 
 void ApiServer::install_run_routes() {
   body_route("POST", "/api/runs", [this](const Captures&, const std::string& body, httplib::Response& res) {
+    runs_->check_capacity();  // before the problem's map is built, not only after
     PlanJob job = parse_plan_request(body, config_, *maps_, true);
     if (job.start_paused && !job.setup.info->supports_gate)
       throw ApiError(422, "cannot_pause", "planner '" + job.planner() + "' cannot be paused or stepped (bow and bowconnect can)",

@@ -123,6 +123,7 @@ PlanJob parse_plan_request(const std::string& body, const ServerConfig& cfg, Map
 
   ProblemOptions po;
   po.max_time_limit_s = cfg.max_time_limit_s;
+  po.max_inline_map_work = cfg.max_map_work;
   try {
     if (j.contains("map") && !j["map"].is_string()) check_inline_map(j["map"], cfg);
     job.problem = std::make_shared<Problem>(parse_problem(j, base, po, maps.cache()));

@@ -47,6 +47,7 @@ void RunRecorder::on_edges(const EdgeEvent& e) {
   auto& w = edges_[e.worker];
   w.direction = to_string(e.direction);
   w.all.push_back(edge);
+  tree_points_ += e.positions.size() + 1;
   w.pending.push_back(std::move(edge));
   if (w.pending.size() >= 64) flush_locked();
 }
@@ -113,6 +114,12 @@ void RunRecorder::on_solution(const std::vector<Vec3>& positions) {
   std::lock_guard lock(mutex_);
   flush_locked();
   emit({{"type", "solution"}, {"positions", pts}});
+}
+
+std::size_t RunRecorder::retained_bytes() const {
+  std::lock_guard lock(mutex_);
+  // A point held as JSON: the array value, its heap block and two or three number values.
+  return tree_points_ * 96;
 }
 
 nlohmann::json RunRecorder::tree() const {

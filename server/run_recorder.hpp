@@ -33,6 +33,7 @@ class RunRecorder final : public PlanObserver {
   void flush();  // pending tree edges
   // Every edge so far, per worker: what GET /api/runs/{id}/tree returns.
   nlohmann::json tree() const;
+  std::size_t retained_bytes() const;  // what the tree holds in memory (approximately)
   double elapsed() const;
 
  private:
@@ -52,6 +53,7 @@ class RunRecorder final : public PlanObserver {
     nlohmann::json all = nlohmann::json::array();
   };
   std::map<int, WorkerEdges> edges_;
+  std::size_t tree_points_ = 0;
 };
 
 }  // namespace bowc::server

@@ -1,5 +1,8 @@
 #include "run_registry.hpp"
 
+#include <malloc.h>
+
+#include <algorithm>
 #include <random>
 
 #include "api_error.hpp"
@@ -163,6 +166,13 @@ void Run::execute() {
   log_->close();
   std::lock_guard lock(mutex_);
   state_ = status;
+  finished_at_ = Clock::now();
+}
+
+double Run::finished_seconds_ago() const {
+  std::lock_guard lock(mutex_);
+  const bool over = state_ == "done" || state_ == "failed" || state_ == "cancelled";
+  return over ? std::chrono::duration<double>(Clock::now() - finished_at_).count() : -1.0;
 }
 
 void Run::cancel() {
@@ -200,6 +210,20 @@ std::size_t RunRegistry::active() const {
   return n;
 }
 
+namespace {
+void refuse_past(std::size_t active, int cap) {
+  if (static_cast<int>(active) >= cap)
+    throw ApiError(429, "too_many_runs",
+                   "the server is running " + std::to_string(active) + " runs, its maximum; try again shortly or cancel one",
+                   "", 2);
+}
+}  // namespace
+
+void RunRegistry::check_capacity() const {
+  if (stopping_) throw ApiError(503, "shutting_down", "the server is shutting down", "", 5);
+  refuse_past(active(), config_.max_active_runs);
+}
+
 std::shared_ptr<Run> RunRegistry::create(PlanJob job) {
   if (stopping_) throw ApiError(503, "shutting_down", "the server is shutting down", "", 5);
   std::shared_ptr<Run> run;
@@ -207,10 +231,7 @@ std::shared_ptr<Run> RunRegistry::create(PlanJob job) {
     std::lock_guard lock(mutex_);
     std::size_t n = 0;
     for (const auto& [id, r] : runs_) n += r->finished() ? 0 : 1;
-    if (static_cast<int>(n) >= config_.max_active_runs)
-      throw ApiError(429, "too_many_runs",
-                     "the server is running " + std::to_string(n) + " runs, its maximum; try again shortly or cancel one",
-                     "", 2);
+    refuse_past(n, config_.max_active_runs);
     run = std::make_shared<Run>(new_id(), std::move(job), config_);
     runs_[run->id()] = run;
   }
@@ -226,25 +247,68 @@ std::shared_ptr<Run> RunRegistry::find(const std::string& id) {
   return it->second;
 }
 
+RunRegistry::Retained RunRegistry::retained() const {
+  std::lock_guard lock(mutex_);
+  Retained r;
+  for (const auto& [id, run] : runs_)
+    if (run->finished_seconds_ago() >= 0.0) {
+      ++r.runs;
+      r.bytes += run->retained_bytes();
+    }
+  return r;
+}
+
+std::vector<std::shared_ptr<Run>> RunRegistry::take_evicted() {
+  std::vector<std::shared_ptr<Run>> evicted;
+  struct Kept {
+    double age;
+    std::size_t bytes;
+    std::string id;
+  };
+  std::vector<Kept> kept;
+  std::size_t bytes = 0;
+  for (auto it = runs_.begin(); it != runs_.end();) {
+    auto& r = it->second;
+    const double age = r->finished_seconds_ago();
+    if (age > config_.run_ttl_s) {
+      evicted.push_back(r);
+      it = runs_.erase(it);
+      continue;
+    }
+    if (age >= 0.0) {
+      kept.push_back({age, r->retained_bytes(), it->first});
+      bytes += kept.back().bytes;
+    } else if (r->idle_seconds() > config_.run_ttl_s && r->state() == "paused") {
+      r->cancel();  // nobody is stepping it any more
+    }
+    ++it;
+  }
+  std::sort(kept.begin(), kept.end(), [](const Kept& a, const Kept& b) { return a.age > b.age; });  // oldest first
+  std::size_t count = kept.size();
+  for (const Kept& k : kept) {
+    const bool too_many = static_cast<int>(count) > config_.max_finished_runs;
+    // The newest finished run stays whatever it holds, so its client can fetch its result.
+    if (!too_many && (bytes <= config_.max_retained_bytes || count == 1)) break;
+    auto it = runs_.find(k.id);
+    evicted.push_back(it->second);
+    runs_.erase(it);
+    --count;
+    bytes -= k.bytes;
+  }
+  return evicted;
+}
+
 void RunRegistry::janitor() {
   std::unique_lock lock(mutex_);
   while (!stopping_) {
-    cv_.wait_for(lock, std::chrono::seconds(1));
-    std::vector<std::shared_ptr<Run>> expired;
-    for (auto it = runs_.begin(); it != runs_.end();) {
-      auto& r = it->second;
-      if (r->idle_seconds() > config_.run_ttl_s) {
-        if (r->finished()) {
-          expired.push_back(r);
-          it = runs_.erase(it);
-          continue;
-        }
-        if (r->state() == "paused") r->cancel();  // nobody is stepping it any more
-      }
-      ++it;
-    }
+    cv_.wait_for(lock, std::chrono::milliseconds(250));
+    std::vector<std::shared_ptr<Run>> evicted = take_evicted();
+    if (evicted.empty()) continue;
     lock.unlock();
-    expired.clear();  // joins finished threads outside the lock
+    evicted.clear();  // joins finished threads and frees their histories outside the lock
+    // glibc keeps freed arenas mapped; a run's history can be hundreds of MB, so give the
+    // memory back to the system (a stream client still reading an evicted run keeps its log).
+    malloc_trim(0);
     lock.lock();
   }
 }

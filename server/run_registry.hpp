@@ -2,7 +2,8 @@
 // Asynchronous runs. A run is an id, a state (queued, running, paused, done, failed,
 // cancelled), a cancel flag, a pause gate and an event history; it plans on its own thread,
 // so the HTTP threads only ever start, inspect or signal it. A failure inside one run is
-// caught in that run and becomes its "failed" state. Runs nobody fetches or watches expire.
+// caught in that run and becomes its "failed" state. Finished runs expire --run-ttl after
+// they finish, and the oldest go first past --max-finished-runs or --max-retained-bytes.
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -67,6 +68,10 @@ class Run {
 
   void touch() { last_access_ = Clock::now(); }
   double idle_seconds() const { return std::chrono::duration<double>(Clock::now() - last_access_.load()).count(); }
+  // Seconds since the run finished; negative while it has not.
+  double finished_seconds_ago() const;
+  // What keeping this run costs: its event history and its tree.
+  std::size_t retained_bytes() const { return log_->bytes() + recorder_.retained_bytes(); }
 
  private:
   using Clock = std::chrono::steady_clock;
@@ -84,7 +89,7 @@ class Run {
   std::string message_;
   double planning_time_s_ = 0.0;
   std::atomic<Clock::time_point> last_access_;
-  Clock::time_point created_;
+  Clock::time_point created_, finished_at_;
   std::thread thread_;
 };
 
@@ -95,13 +100,20 @@ class RunRegistry {
 
   // Throws ApiError 429 (with Retry-After) when max_active_runs are active.
   std::shared_ptr<Run> create(PlanJob job);
+  void check_capacity() const;  // the same test, before a request is parsed
   // nullptr when unknown (or expired); a hit counts as access.
   std::shared_ptr<Run> find(const std::string& id);
   std::size_t active() const;
+  struct Retained {
+    std::size_t runs = 0, bytes = 0;
+  };
+  Retained retained() const;  // finished runs kept, and what they hold
   void shutdown();  // cancel every run and wait for them
 
  private:
   void janitor();
+  // Takes out of runs_ what has expired or is past the caps (oldest finished first).
+  std::vector<std::shared_ptr<Run>> take_evicted();
 
   const ServerConfig& config_;
   mutable std::mutex mutex_;

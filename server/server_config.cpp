@@ -56,10 +56,13 @@ const std::map<std::string, Flag>& flags() {
       {"--max-workers", {"most workers per request (16); 422 past it", [](ServerConfig& c, const std::string& v) { c.max_workers = static_cast<int>(to_long("--max-workers", v, 1, 64)); }}},
       {"--max-time-limit", {"longest time limit per request in s (120); 422 past it", [](ServerConfig& c, const std::string& v) { c.max_time_limit_s = to_double("--max-time-limit", v, 0.01, 3600); }}},
       {"--max-map-cells", {"most distance-grid cells of an inline map (8e6); 422 past it", [](ServerConfig& c, const std::string& v) { c.max_map_cells = static_cast<std::size_t>(to_long("--max-map-cells", v, 1000, 50'000'000)); }}},
+      {"--max-map-work", {"most distance evaluations an inline map's grid may cost to build (1e8, about 2 s on 2 cores); 422 past it", [](ServerConfig& c, const std::string& v) { c.max_map_work = to_double("--max-map-work", v, 1e5, 1e12); }}},
       {"--max-runs", {"most active asynchronous runs (8); 429 past it", [](ServerConfig& c, const std::string& v) { c.max_active_runs = static_cast<int>(to_long("--max-runs", v, 1, 1024)); }}},
       {"--max-plans", {"most synchronous plans at once (8); 503 past it", [](ServerConfig& c, const std::string& v) { c.max_concurrent_plans = static_cast<int>(to_long("--max-plans", v, 1, 1024)); }}},
       {"--http-threads", {"HTTP worker threads (16)", [](ServerConfig& c, const std::string& v) { c.http_threads = static_cast<int>(to_long("--http-threads", v, 1, 1024)); }}},
-      {"--run-ttl", {"seconds an unfetched finished or untouched paused run is kept (600)", [](ServerConfig& c, const std::string& v) { c.run_ttl_s = to_double("--run-ttl", v, 1, 86400 * 7); }}},
+      {"--run-ttl", {"seconds a finished run is kept after it finished, and an untouched paused run before it is cancelled (600)", [](ServerConfig& c, const std::string& v) { c.run_ttl_s = to_double("--run-ttl", v, 1, 86400 * 7); }}},
+      {"--max-finished-runs", {"most finished runs kept; the oldest go first (64)", [](ServerConfig& c, const std::string& v) { c.max_finished_runs = static_cast<int>(to_long("--max-finished-runs", v, 1, 100000)); }}},
+      {"--max-retained-bytes", {"most bytes of finished runs' histories and trees kept; the oldest go first (536870912)", [](ServerConfig& c, const std::string& v) { c.max_retained_bytes = static_cast<std::size_t>(to_long("--max-retained-bytes", v, 1 << 20, 1L << 40)); }}},
       {"--quiet", {"no request log", [](ServerConfig& c, const std::string& v) { c.quiet = v != "0" && v != "false"; }}},
   };
   return f;

@@ -19,12 +19,18 @@ struct ServerConfig {
   int max_workers = 16;
   double max_time_limit_s = 120.0;
   std::size_t max_map_cells = 8'000'000;
+  double max_map_work = 1e8;       // distance evaluations an inline map's grid may cost to build (~2 s here)
   // Capacity (429 / 503 with Retry-After past it).
   int max_active_runs = 8;         // queued, running or paused asynchronous runs
   int max_concurrent_plans = 8;    // synchronous POST /api/plan at once
   int http_threads = 16;
-  // Finished runs nobody fetches, and paused runs nobody touches, are dropped after this.
+  // Finished runs are dropped this long after they finish (fetching one does not extend
+  // it), and paused runs nobody touches for this long are cancelled.
   double run_ttl_s = 600.0;
+  // Finished runs kept at once, and the bytes of their histories and trees: past either, the
+  // oldest finished runs are dropped first.
+  int max_finished_runs = 64;
+  std::size_t max_retained_bytes = 512 * 1024 * 1024;
   std::size_t max_run_history_bytes = 256 * 1024 * 1024;  // a run's stream stops recording past this
   bool quiet = false;              // no request log
 };

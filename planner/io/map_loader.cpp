@@ -31,8 +31,8 @@ World load_map_file(const std::filesystem::path& path, const std::string& field_
 }
 
 World load_map_json(const nlohmann::json& map, const std::filesystem::path& base_dir,
-                    const std::string& field_prefix) {
-  return load_vector_map(map, base_dir, field_prefix, "inline map");
+                    const std::string& field_prefix, double max_work) {
+  return load_vector_map(map, base_dir, field_prefix, "inline map", max_work);
 }
 
 }  // namespace bowc

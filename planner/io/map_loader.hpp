@@ -15,8 +15,9 @@ namespace bowc {
 
 World load_map_file(const std::filesystem::path& path, const std::string& field_prefix = "map");
 
-// An inline vector map; relative paths inside it resolve against base_dir.
+// An inline vector map; relative paths inside it resolve against base_dir. max_work: see
+// load_vector_map.
 World load_map_json(const nlohmann::json& map, const std::filesystem::path& base_dir,
-                    const std::string& field_prefix = "map");
+                    const std::string& field_prefix = "map", double max_work = 0.0);
 
 }  // namespace bowc

@@ -128,7 +128,7 @@ Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base
   if (j["map"].is_string()) {
     p.world = cache.file(base_dir / j["map"].get<std::string>());
   } else if (j["map"].is_object()) {
-    p.world = std::make_shared<const World>(load_map_json(j["map"], base_dir, map_field));
+    p.world = std::make_shared<const World>(load_map_json(j["map"], base_dir, map_field, options.max_inline_map_work));
   } else {
     throw InputError(map_field, map_field + " must be a file path or a map object (got " + describe(j["map"]) + ")");
   }

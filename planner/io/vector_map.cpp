@@ -1,5 +1,7 @@
 #include "io/vector_map.hpp"
 
+#include <cstdio>
+
 #include <cmath>
 
 #include "util/input_error.hpp"
@@ -183,7 +185,7 @@ double auto_sdf_resolution(int dim, const Vec3& size) {
 }
 
 World load_vector_map(const nlohmann::json& map, const fs::path& base_dir, const std::string& prefix,
-                      const std::string& default_name) {
+                      const std::string& default_name, double max_work) {
   const std::string mf = prefix.empty() ? "map" : prefix;
   if (!map.is_object())
     throw InputError(mf, mf + " must be a vector map object or the name of a map file (got " + show(map) + ")");
@@ -246,6 +248,17 @@ World load_vector_map(const nlohmann::json& map, const fs::path& base_dir, const
   for (std::size_t s = 1; s < sources.size(); ++s)
     if (sources[s].get() != occupancy) obstacles.push_back(sources[s].get());
   const double band = std::max(dim == 2 ? 2.0 : 1.0, 4.0 * L.resolution);
+  if (max_work > 0.0) {
+    const double work = sdf_build_work(L, obstacles, band);
+    if (work > max_work) {
+      char text[200];
+      std::snprintf(text, sizeof text,
+                    " would take %.3g distance evaluations to build, more than the %.3g this server allows: use fewer or "
+                    "smaller obstacles, or a coarser sdf_resolution",
+                    work, max_work);
+      throw InputError(child(prefix, "obstacles"), mf + text);
+    }
+  }
   auto sdf = build_sdf(L, *sources[0], obstacles, occupancy ? &occupancy_layer : nullptr, band);
   Aabb extent{lo, hi};
   return World(dim, extent, std::move(sources), std::move(sdf), name);

@@ -14,8 +14,11 @@ namespace bowc {
 
 // base_dir resolves relative mesh and occupancy paths; errors name fields under
 // field_prefix; default_name is used when the map has no "name".
+// max_work > 0: a map whose distance grid would cost more primitive evaluations than this is
+// refused before it is built (an InputError naming the obstacles): the server's cap on what
+// one request's inline map may cost.
 World load_vector_map(const nlohmann::json& map, const std::filesystem::path& base_dir,
-                      const std::string& field_prefix, const std::string& default_name);
+                      const std::string& field_prefix, const std::string& default_name, double max_work = 0.0);
 
 // The automatic SDF resolution for a map of this extent (metres).
 double auto_sdf_resolution(int dimension, const Vec3& size);

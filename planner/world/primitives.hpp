@@ -54,6 +54,7 @@ class PolygonObstacle : public ExactGeometry {
   explicit PolygonObstacle(std::vector<Eigen::Vector2d> points);
   double signed_distance(const Vec3& p) const override;
   Aabb bounds() const override { return box_; }
+  double evaluation_cost() const override { return static_cast<double>(pts_.size()); }
 
  private:
   std::vector<Eigen::Vector2d> pts_;

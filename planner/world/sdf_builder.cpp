@@ -27,7 +27,30 @@ void parallel_rows(int n, std::size_t work, F&& body) {
   for (auto& t : pool) t.join();
 }
 
+// The cells (inclusive ranges) within `band` of an obstacle's box; false when none are.
+bool band_cells(const SdfLayout& L, const Aabb& box, double band, int lo[3], int hi[3]) {
+  for (int a = 0; a < 3; ++a) lo[a] = hi[a] = 0;
+  for (int a = 0; a < L.dimension; ++a) {
+    const double l = (box.min[a] - band - L.origin[a]) / L.resolution - 0.5;
+    const double h = (box.max[a] + band - L.origin[a]) / L.resolution - 0.5;
+    lo[a] = static_cast<int>(std::max(0.0, std::ceil(l)));
+    hi[a] = static_cast<int>(std::min(double(L.n[a] - 1), std::floor(h)));
+    if (lo[a] > hi[a]) return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+double sdf_build_work(const SdfLayout& L, const std::vector<const ExactGeometry*>& obstacles, double band) {
+  double work = static_cast<double>(L.n[0]) * L.n[1] * L.n[2];
+  for (const ExactGeometry* obs : obstacles) {
+    int lo[3], hi[3];
+    if (!band_cells(L, obs->bounds(), band, lo, hi)) continue;
+    work += obs->evaluation_cost() * (hi[0] - lo[0] + 1.0) * (hi[1] - lo[1] + 1.0) * (hi[2] - lo[2] + 1.0);
+  }
+  return work;
+}
 
 std::unique_ptr<SdfGrid> build_sdf(const SdfLayout& L, const ExactGeometry& walls,
                                    const std::vector<const ExactGeometry*>& obstacles,
@@ -46,18 +69,8 @@ std::unique_ptr<SdfGrid> build_sdf(const SdfLayout& L, const ExactGeometry& wall
     }
   });
   for (const ExactGeometry* obs : obstacles) {
-    const Aabb box = obs->bounds();
-    int lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};  // inclusive cell ranges
-    bool empty = false;
-    for (int a = 0; a < 3; ++a) {
-      if (a >= L.dimension) break;
-      const double l = (box.min[a] - band - L.origin[a]) / L.resolution - 0.5;
-      const double h = (box.max[a] + band - L.origin[a]) / L.resolution - 0.5;
-      lo[a] = static_cast<int>(std::max(0.0, std::ceil(l)));
-      hi[a] = static_cast<int>(std::min(double(L.n[a] - 1), std::floor(h)));
-      empty = empty || lo[a] > hi[a];
-    }
-    if (empty) continue;
+    int lo[3], hi[3];  // inclusive cell ranges
+    if (!band_cells(L, obs->bounds(), band, lo, hi)) continue;
     const int rows_y = hi[1] - lo[1] + 1, rows_z = hi[2] - lo[2] + 1;
     const std::size_t work = static_cast<std::size_t>(hi[0] - lo[0] + 1) * rows_y * rows_z;
     parallel_rows(rows_y * rows_z, work, [&](int row) {

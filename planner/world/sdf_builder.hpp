@@ -28,4 +28,8 @@ std::unique_ptr<SdfGrid> build_sdf(const SdfLayout& layout, const ExactGeometry&
                                    const std::vector<const ExactGeometry*>& obstacles,
                                    const std::vector<double>* exact_layer, double band);
 
+// What build_sdf would cost, in primitive evaluations (each cell's walls, and each obstacle
+// over the cells of its band times its evaluation_cost()): for refusing a map before building it.
+double sdf_build_work(const SdfLayout& layout, const std::vector<const ExactGeometry*>& obstacles, double band);
+
 }  // namespace bowc

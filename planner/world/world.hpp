@@ -33,6 +33,9 @@ class ExactGeometry {
   virtual double signed_distance(const Vec3& p) const = 0;
   // A box that contains the whole obstacle set (may be infinite for "outside is occupied").
   virtual Aabb bounds() const = 0;
+  // What one signed_distance() costs, in primitive evaluations (a polygon: its edges), so
+  // that a map's build can be priced before it is paid for.
+  virtual double evaluation_cost() const { return 1.0; }
 };
 
 class World {

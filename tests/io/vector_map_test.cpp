@@ -99,5 +99,20 @@ TEST(VectorMap, OccupancyLayerIsCombined) {
     }
 }
 
+TEST(VectorMapBuildCost, AMapPastTheCapIsRefusedNamingItsObstacles) {
+  // 200 x 200 cells, each circle's band covering them all: 5 x 40,000 evaluations.
+  nlohmann::json map = {{"dimension", 2}, {"bounds", {{"min", {0, 0}}, {"max", {20, 20}}}}, {"sdf_resolution", 0.1},
+                        {"obstacles", nlohmann::json::array()}};
+  for (int i = 0; i < 4; ++i) map["obstacles"].push_back({{"type", "circle"}, {"center", {10, 10}}, {"radius", 8.0 + i}});
+  try {
+    load_map_json(map, ".", "map", 1e5);
+    FAIL() << "a map of 2e5 evaluations was built under a cap of 1e5";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "map.obstacles");
+    EXPECT_NE(std::string(e.what()).find("distance evaluations"), std::string::npos) << e.what();
+  }
+  EXPECT_NO_THROW(load_map_json(map, ".", "map", 0.0));  // no cap: built
+}
+
 }  // namespace
 }  // namespace bowc

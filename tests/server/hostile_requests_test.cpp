@@ -197,10 +197,27 @@ TEST_F(Hostile, HostHeaderIsNotEchoedIntoTheStreamUrl) {
   EXPECT_EQ(r.json()["ws_url"], "ws://studio.example.org:" + std::to_string(server_->ws_port()));
 }
 
-// A reader slower than the run (200 KB/s) still gets every event and the final "done", then
+// An inline map that would cost minutes to build (400 large circles on a 50 x 50 m map, a
+// 25 KB body) is refused before it is built, at once, naming its obstacles; the plan slot is
+// taken before the map is built, so such requests also count against --max-plans.
+TEST_F(Hostile, AnInlineMapTooCostlyToBuildIsRefusedAtOnce) {
+  nlohmann::json circles = nlohmann::json::array();
+  for (int i = 0; i < 400; ++i) circles.push_back({{"type", "circle"}, {"center", {5 + (i % 20) * 2.0, 5 + (i / 20) * 2.0}}, {"radius", 20.0}});
+  circles.push_back({{"type", "rect"}, {"min", {0, 0}}, {"max", {1, 1}}});
+  const nlohmann::json map = {{"dimension", 2}, {"bounds", {{"min", {0, 0}}, {"max", {50, 50}}}}, {"obstacles", circles}};
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto r = http(port(), "POST", "/api/plan", bugtrap({{"map", map}, {"start", {0.5, 49, 0}}, {"goal", {49, 0.5}}, {"time_limit_s", 0.1}}));
+  const auto e = expect_client_error(r, 422, "400 large circles");
+  EXPECT_EQ(e["field"], "map.obstacles");
+  EXPECT_NE(e["message"].get<std::string>().find("distance evaluations"), std::string::npos);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 3.0);
+}
+
+// A reader slower than the run (100 KB/s) still gets every event and the final "done", then
 // a normal close: the close waits for what is queued (websocketpp's close timer of 5 s used
 // to drop it).
 TEST_F(Hostile, ASlowStreamReaderStillGetsTheWholeRun) {
+  constexpr double kReadBytesPerS = 100e3;
   const nlohmann::json walled = {{"dimension", 2},
                                  {"bounds", {{"min", {0, 0}}, {"max", {10, 10}}}},
                                  {"obstacles", {{{"type", "rect"}, {"min", {6, 3}}, {"max", {10, 3.5}}},
@@ -210,14 +227,15 @@ TEST_F(Hostile, ASlowStreamReaderStillGetsTheWholeRun) {
                       bugtrap({{"map", walled}, {"start", {2, 5, 0}}, {"goal", {8, 5}}, {"time_limit_s", 0.3},
                                 {"stream", {{"grid_size", 0}}}}));
   ASSERT_EQ(c.status, 201) << c.body;
-  const auto s = test::read_stream(server_->ws_port(), "/runs/" + c.json()["id"].get<std::string>(), 120.0, 300e3);
+  const auto s = test::read_stream(server_->ws_port(), "/runs/" + c.json()["id"].get<std::string>(), 120.0, kReadBytesPerS);
   ASSERT_TRUE(s.upgraded);
   ASSERT_FALSE(s.messages.empty());
   EXPECT_EQ(s.messages.back()["type"], "done");
   EXPECT_EQ(s.close_code, 1000);
   std::size_t bytes = 0;
   for (const auto& m : s.messages) bytes += m.dump().size();
-  EXPECT_GT(bytes, 3u << 20) << "too little to outlast the close timer";
+  // Reading it must outlast websocketpp's 5 s close timer by a margin, however busy the machine.
+  EXPECT_GT(bytes, 8.0 * kReadBytesPerS) << "too little to outlast the close timer";
 }
 
 }  // namespace
