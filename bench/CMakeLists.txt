@@ -14,3 +14,7 @@ target_include_directories(bowc_server_load PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(bowc_server_load PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_definitions(bowc_server_load PRIVATE BOWC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BOWC_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(bowc_server_load bowconnect-server)
+
+# What watching a run costs the planner (docs/MEASUREMENTS.md, issue 17's target).
+add_executable(bowc_watch_cost watch_cost.cpp)
+target_link_libraries(bowc_watch_cost PRIVATE bowc_server_core bowc_planner)

@@ -103,8 +103,11 @@ PlanJob parse_plan_request(const std::string& body, const ServerConfig& cfg, Map
         if (k == "windows" && v.is_boolean()) job.stream.windows = v.get<bool>();
         else if (k == "grid_size" && v.is_number_integer() && v.get<std::int64_t>() >= 0 && v.get<std::int64_t>() <= 32)
           job.stream.grid_size = static_cast<int>(v.get<std::int64_t>());
+        else if (k == "windows_per_s" && v.is_number() && v.get<double>() >= 1.0 && v.get<double>() <= 1000.0)
+          job.stream.windows_per_s = v.get<double>();
         else
-          throw ApiError(422, "invalid_value", "stream." + k + " is not an option here (windows: true/false, grid_size: 0 to 32)",
+          throw ApiError(422, "invalid_value",
+                         "stream." + k + " is not an option here (windows: true/false, grid_size: 0 to 32, windows_per_s: 1 to 1000)",
                          "stream." + k);
       }
       j.erase("stream");
@@ -130,6 +133,8 @@ PlanJob parse_plan_request(const std::string& body, const ServerConfig& cfg, Map
     PlanOverrides o;
     o.max_workers = cfg.max_workers;
     job.setup = prepare_plan(*job.problem, o);
+    const auto det = job.setup.params.find("deterministic");
+    job.stream.by_count = det != job.setup.params.end() && det->second.number != 0.0;
   } catch (const ApiError&) {
     throw;
   } catch (const std::exception& e) {

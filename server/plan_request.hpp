@@ -17,8 +17,15 @@
 namespace bowc::server {
 
 struct StreamOptions {
-  bool windows = true;     // record every BOW window (candidates, rollouts, chosen control)
-  int grid_size = 12;      // GP maps per window, grid_size^2 queries each; 0: none
+  bool windows = true;     // record BOW windows (candidates, rollouts, chosen control)
+  int grid_size = 12;      // GP maps per recorded window, grid_size^2 queries each; 0: none
+  // Windows recorded per second over all workers (what a browser can show); the others are
+  // counted in the next recorded window's "skipped", never built. A stepped window always is.
+  double windows_per_s = 30.0;
+  // A deterministic run's stream is the same every time too (a shared link's timeline is an
+  // event count): windows are sampled by count, every ceil(1000 / windows_per_s)-th of each
+  // worker (a worker runs about a thousand windows a second here), not by the clock.
+  bool by_count = false;
 };
 
 struct PlanJob {

@@ -104,6 +104,7 @@ nlohmann::json Run::status_json() const {
                       {"planner", job_.planner()},
                       {"model", std::string(job_.problem->model->name())},
                       {"seed", job_.setup.seed},
+                      {"time_limit_s", job_.setup.time_limit_s},
                       {"stream_path", "/runs/" + id_},
                       {"events", log_->size()},
                       {"age_s", std::chrono::duration<double>(Clock::now() - created_).count()}};
@@ -162,6 +163,7 @@ void Run::execute() {
     done["message"] = message_;
   }
   done["status"] = status;
+  done["windows_skipped"] = recorder_.skipped_windows();
   recorder_.emit(done);
   log_->close();
   std::lock_guard lock(mutex_);
@@ -181,7 +183,10 @@ void Run::cancel() {
 }
 void Run::pause() { gate_.pause(); }
 void Run::resume() { gate_.resume(); }
-void Run::step() { gate_.step(); }
+void Run::step() {
+  recorder_.record_next_windows();  // a stepped window is always shown, whatever the rate
+  gate_.step();
+}
 void Run::join() {
   if (thread_.joinable()) thread_.join();
 }

@@ -1,7 +1,9 @@
 #pragma once
 // Observation hooks for the server's streams and the studio. Planners call them only through
-// a non-null pointer, and build the costly payloads (GP grids) only when asked to, so an
-// unobserved plan pays nothing.
+// a non-null pointer, and build the costly payloads (windows, GP grids) only for the windows
+// an observer takes, so an unobserved plan pays nothing and a watched one little. Hooks are
+// called on the worker threads: an observer copies what it keeps and returns at once
+// (serialising belongs on its own thread).
 #include <vector>
 
 #include "plan/direction.hpp"
@@ -10,10 +12,10 @@
 namespace bowc {
 
 struct EdgeEvent {
-  int worker;
-  Direction direction;
-  int parent_node;                // the node the new chain hangs from
-  Vec3 parent_position;           // where that node is
+  int worker = 0;
+  Direction direction = Direction::Forward;
+  int parent_node = -1;           // the node the new chain hangs from
+  Vec3 parent_position = Vec3::Zero();  // where that node is
   std::vector<Vec3> positions;    // the new chain's positions, from the parent outward
 };
 
@@ -46,6 +48,7 @@ struct WindowEvent {
 };
 
 struct ConnectionEvent {
+  int worker;                     // the worker that tried it (the thread calling on_connection)
   int forward_worker, backward_worker;
   Vec3 forward_position, backward_position;
   bool accepted;
@@ -61,6 +64,10 @@ class PlanObserver {
   virtual bool wants_window_grid() const { return false; }
   virtual int window_grid_size() const { return 24; }
   virtual bool wants_windows() const { return false; }
+  // Asked by `worker` as each window starts, when wants_windows(): whether on_window will be
+  // called for this one. A watcher that can show some 30 windows a second samples here, so
+  // the windows it would not send are never built.
+  virtual bool take_window(int /*worker*/) { return true; }
   virtual void on_window(const WindowEvent&) {}
   virtual void on_connection(const ConnectionEvent&) {}
   virtual void on_solution(const std::vector<Vec3>& /*positions*/) {}

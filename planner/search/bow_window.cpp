@@ -69,7 +69,7 @@ WindowResult BowWindow::run(const State& from, const Vec3& target, Rng& rng, Win
   WindowResult res;
   double best_reward = -1e300;
   const int total = params_.initial_samples + params_.bo_samples;
-  const bool watch = observer && observer->wants_windows();
+  const bool watch = observer && observer->wants_windows() && observer->take_window(worker);
   WindowEvent ev;
   for (int i = 0; i < total; ++i) {
     Control& z = zs_[static_cast<std::size_t>(i)];

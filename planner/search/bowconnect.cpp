@@ -106,6 +106,7 @@ struct Worker {
   long turned_forward_at = -1;  // the window at which this backward worker turned forward (adaptive_split)
   PhaseTimes times;
   std::vector<Candidate> candidates;  // try_connections' scratch, reused window after window
+  EdgeEvent edges;                    // add_chain's scratch for the observer, likewise
   std::optional<GuidedFrontier> guide;  // best-first window starts by the cost-to-go (guidance)
   long guided_windows = 0;
   // A forward car tree's growth once every window start has retired (iterate()).
@@ -346,10 +347,11 @@ bool try_bridge(Search& s, Worker& w, Worker& o, int i, const State& mine, int j
   auto bridge = steering ? steering->steer(f, b, w.bridges) : solve_bridge_auto(m, f, b, BridgeOptions{}, w.bridges);
   ++s.bridge_attempts;
   if (bridge) ++s.bridges_joined;
-  ConnectionEvent ev{fwd ? w.id : o.id, fwd ? o.id : w.id, m.position(f), m.position(b), false, -1.0, {}};
+  ConnectionEvent ev{w.id, fwd ? w.id : o.id, fwd ? o.id : w.id, m.position(f), m.position(b), false, -1.0, {}};
   if (bridge) {
     ev.bridge_error = bridge->error;
-    for (const auto& st : bridge->states) ev.bridge.push_back(m.position(st));
+    if (s.request.observer)
+      for (const auto& st : bridge->states) ev.bridge.push_back(m.position(st));
     bool free = true;
     for (std::size_t k = 0; k + 1 < bridge->states.size() && free; ++k)
       free = s.problem.world->motion_free(m.position(bridge->states[k]), m.position(bridge->states[k + 1]), s.radius);
@@ -408,11 +410,18 @@ void try_connections(Search& s, Worker& w, int first_new, int last_new) {
 // Returns false when the search is over (a solution was offered).
 bool add_chain(Search& s, Worker& w, int parent, const Rollout& r, int count) {
   const MotionModel& m = *s.problem.model;
-  EdgeEvent edges{w.id, w.dir, parent, w.tree.position(parent), {}};
+  EdgeEvent& edges = w.edges;
+  if (s.request.observer) {
+    edges.worker = w.id;
+    edges.direction = w.dir;
+    edges.parent_node = parent;
+    edges.parent_position = w.tree.position(parent);
+    edges.positions.clear();
+  }
   for (int k = 1; k <= count; ++k) {
     const Vec3 p = m.position(r.states[static_cast<std::size_t>(k)]);
     parent = w.tree.add(parent, r.states[static_cast<std::size_t>(k)], r.controls[static_cast<std::size_t>(k - 1)], p);
-    edges.positions.push_back(p);
+    if (s.request.observer) edges.positions.push_back(p);
     if (w.dir == Direction::Forward && (p - s.problem.goal).norm() <= s.problem.goal_radius * (1 - 1e-9)) {
       std::string why;
       if (auto sol = assemble_solution(s.problem, w.tree.controls_along(parent), &why)) {

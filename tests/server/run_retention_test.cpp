@@ -18,7 +18,7 @@ using test::ServerProcess;
 std::string quick_run(int seed) {
   return nlohmann::json({{"map", "bugtrap"}, {"model", "unicycle"}, {"robot_radius", 0.3}, {"start", {2.0, 2.0, 0.0}},
                          {"goal", {6.0, 2.0}}, {"goal_radius", 0.5}, {"time_limit_s", 5.0}, {"seed", seed},
-                         {"stream", {{"windows", true}, {"grid_size", 32}}}})
+                         {"stream", {{"windows", true}, {"grid_size", 32}, {"windows_per_s", 1000}}}})
       .dump();
 }
 

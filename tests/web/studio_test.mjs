@@ -278,6 +278,31 @@ await check('pause, step and resume a run', async (page) => {
   await waitStatus(page, /solved$/);
 });
 
+await check('Plan again cancels the page\'s previous run; the time limit field reaches the URL and the run', async (page) => {
+  await page.goto(`${base}/?map=bugtrap&paused=true`);
+  await waitStatus(page, /^ready$/);
+  assert.equal(await page.getByTestId('time-limit').getAttribute('placeholder'), '5');  // the map's own
+  await page.click('#plan');
+  await waitStatus(page, /^run [0-9a-f]+: (queued|running|paused)/);
+  const first = (await status(page)).match(/^run ([0-9a-f]+)/)[1];
+  await page.getByTestId('time-limit').fill('7.5');
+  await page.getByTestId('time-limit').dispatchEvent('change');
+  assert.match(await href(page), /[?&]timeLimit=7\.5(&|$)/);
+  await page.click('#paused');  // the second run goes straight through
+  await page.click('#plan');
+  await page.waitForFunction((id) => !document.getElementById('status').textContent.startsWith(`run ${id}`), first);
+  await waitStatus(page, /^run [0-9a-f]+: /);
+  const second = (await status(page)).match(/^run ([0-9a-f]+)/)[1];
+  const runStatus = (id) => page.evaluate(async (id) => (await fetch(`/api/runs/${id}`)).json(), id);
+  await page.waitForFunction(async (id) => (await (await fetch(`/api/runs/${id}`)).json()).status === 'cancelled', first);
+  assert.equal((await runStatus(second)).time_limit_s, 7.5);
+  await waitStatus(page, /solved$/);
+  // A link with the field opens with it filled in.
+  await page.goto(`${base}/?map=bugtrap&timeLimit=3`);
+  await waitStatus(page, /^ready$/);
+  assert.equal(await page.getByTestId('time-limit').inputValue(), '3');
+});
+
 await check('bad input shows the server\'s message', async (page) => {
   // The start inside the trap's west wall.
   await page.goto(`${base}/?map=bugtrap&start=5.25,13,0`);

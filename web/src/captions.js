@@ -6,13 +6,15 @@ export function caption(m) {
     case 'run':
       return `The run starts: ${m.planner} with the ${m.model} model, seed ${m.seed}, ${m.time_limit_s} s allowed.`;
     case 'tree': {
-      const states = m.edges.reduce((n, e) => n + e.points.length, 0);
+      // "states": how many the chain holds (its points are thinned for the stream).
+      const states = m.edges.reduce((n, e) => n + (e.states ?? e.points.length), 0);
       return `${who(m.worker, m.direction)} adds ${states} states to its tree: the committed start of the best rollout.`;
     }
     case 'window': {
       const feasible = m.candidates.filter((c) => c.feasible).length;
       const acquired = m.candidates.filter((c) => c.acquired).length;
-      return `${who(m.worker, m.direction)} plans a window: ${m.candidates.length} controls rolled out ` +
+      const unseen = m.skipped ? ` (${m.skipped} windows since the last one shown are not drawn)` : '';
+      return `${who(m.worker, m.direction)} plans a window${unseen}: ${m.candidates.length} controls rolled out ` +
         `(${acquired} chosen by the acquisition, the rest at random), ${feasible} stay clear of obstacles; ` +
         (m.chosen < 0 ? 'none is feasible, so nothing is added.' :
           `#${m.chosen} makes the most progress among them. The constraint GP's P(feasible) steers the next samples away from walls.`);

@@ -140,6 +140,7 @@ async function loadMap(name) {
   fill($('model'), fitting, state.scenario.model);
   state.scenario.model = $('model').value;
   const p = state.mapInfo.problem;
+  $('time-limit').placeholder = p?.time_limit_s ?? '';  // what an empty field means
   if (p && !state.scenario.start) state.scenario.start = p.start;
   if (p && !state.scenario.goal) state.scenario.goal = p.goal;
   const img = new Image();
@@ -162,6 +163,8 @@ function setRunButtons(active, pausable, paused = false) {
 // thenAt: the timeline position to show once the run is done (a shared link's `at`).
 async function plan({ thenAt = null } = {}) {
   stream?.close();
+  // One run per page: a run still going would take the cores from the new one.
+  if (state.run && !state.run.done) api.cancel(state.run.id).catch(() => {});
   $('result').textContent = '';
   for (const id of ['export-traj-json', 'export-traj-csv', 'export-tree']) $(id).disabled = true;
   drawPlots($('plots'), null);
@@ -224,6 +227,7 @@ async function init() {
   fill($('map'), maps.map((m) => m.name), state.scenario.map);
   fill($('planner'), planners.map((p) => p.name), state.scenario.planner);
   $('seed').value = state.scenario.seed;
+  $('time-limit').value = state.scenario.timeLimit ?? '';
   $('deterministic').checked = state.scenario.deterministic;
   $('paused').checked = state.scenario.paused;
   state.scenario.map = $('map').value;
@@ -255,6 +259,12 @@ function bindScenarioControls() {
     saveScenarioToUrl();
   };
   $('seed').onchange = () => { state.scenario.seed = Number($('seed').value) || 0; saveScenarioToUrl(); };
+  $('time-limit').onchange = () => {
+    const v = Number($('time-limit').value);
+    state.scenario.timeLimit = $('time-limit').value !== '' && v > 0 ? v : null;
+    $('time-limit').value = state.scenario.timeLimit ?? '';
+    saveScenarioToUrl();
+  };
   for (const id of ['deterministic', 'paused']) $(id).onchange = () => { state.scenario[id] = $(id).checked; saveScenarioToUrl(); };
 }
 

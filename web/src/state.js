@@ -3,14 +3,15 @@
 // rest of the panel's state travels too, so a shared link opens the studio as it was left:
 // the edit tool and brush, the replay speed, the robot animation, the planners ticked for
 // comparison, and `at`, the timeline position (a deterministic run is replayed up to it).
-const KEYS = ['map', 'model', 'planner', 'seed', 'deterministic', 'paused', 'start', 'goal', 'goalRadius', 'custom',
+const KEYS = ['map', 'model', 'planner', 'seed', 'timeLimit', 'deterministic', 'paused', 'start', 'goal', 'goalRadius', 'custom',
               'benchMetric', 'benchEnv', 'tool', 'brush', 'speed', 'still', 'compare', 'at'];
 // Planner parameters travel as p.<name>=<value>.
 const CONNECTIONS_SHOWN = 40;
 const PARAM_PREFIX = 'p.';
 
 export const state = {
-  scenario: { map: 'bugtrap', model: '', planner: 'bowconnect', seed: 1, deterministic: false, paused: false,
+  // timeLimit: seconds, or null for the map's own problem's time_limit_s.
+  scenario: { map: 'bugtrap', model: '', planner: 'bowconnect', seed: 1, timeLimit: null, deterministic: false, paused: false,
               start: null, goal: null, goalRadius: null, params: {}, customMap: null, benchMetric: '', benchEnv: '',
               tool: '', brush: null, speed: '', still: false, compare: '', at: null },
   mapInfo: null,        // GET /api/maps/{name}
@@ -35,6 +36,7 @@ export function scenarioFromQuery(search, scenario) {
     const v = q.get(k);
     if (k === 'seed') scenario.seed = Number(v) || 0;
     else if (k === 'goalRadius' || k === 'brush') scenario[k] = Number(v) || null;
+    else if (k === 'timeLimit') scenario.timeLimit = Number(v) > 0 ? Number(v) : null;
     else if (k === 'at') scenario.at = Number.isInteger(Number(v)) && Number(v) >= 0 ? Number(v) : null;
     else if (k === 'deterministic' || k === 'paused' || k === 'still') scenario[k] = v === 'true';
     else if (k === 'start' || k === 'goal') scenario[k] = v.split(',').map(Number);
@@ -83,7 +85,7 @@ function fold(run, m) {
     if (!run.trees.has(m.worker)) run.trees.set(m.worker, { direction: m.direction, edges: [] });
     run.trees.get(m.worker).edges.push(...m.edges);
   } else if (m.type === 'window') {
-    run.windows += 1;
+    run.windows += 1 + (m.skipped ?? 0);  // the stream samples windows; "skipped" counts the rest
     if (m.grid) run.lastWindow = m;
   }
   else if (m.type === 'connection') {
@@ -105,6 +107,7 @@ export function currentProblem() {
   if (s.start) p.start = s.start;
   if (s.goal) p.goal = s.goal;
   if (s.goalRadius) p.goal_radius = s.goalRadius;
+  if (s.timeLimit) p.time_limit_s = s.timeLimit;
   p.params = { ...(base.params ?? {}), ...s.params, deterministic: s.deterministic };
   if (s.paused) p.paused = true;
   return p;
@@ -122,4 +125,7 @@ export function applyScenarioDocument(doc) {
   if (!doc || doc.format !== 'bowconnect-studio-scenario' || !s || typeof s !== 'object' || Array.isArray(s))
     throw new Error('not a saved studio scenario (expected {"format": "bowconnect-studio-scenario", ...})');
   state.scenario = { ...state.scenario, ...s, params: { ...(s.params ?? {}) } };
+  // A scenario written before the time limit was a field, or by hand: its problem's limit holds.
+  const limit = Number(doc.problem?.time_limit_s);
+  if (s.timeLimit === undefined && limit > 0) state.scenario.timeLimit = limit;
 }

@@ -22,7 +22,7 @@ const CUSTOM = { kind: 'planar', bounds: [0, 0, 10, 10], obstacles: [{ type: 'ci
 
 test('a scenario saved to the query loads back equal, poses exactly (a rounded pose is another run)', () => {
   const saved = {
-    ...fresh(), map: 'maze', model: 'bicycle', planner: 'bow', seed: 42, deterministic: true, paused: true,
+    ...fresh(), map: 'maze', model: 'bicycle', planner: 'bow', seed: 42, timeLimit: 2.5, deterministic: true, paused: true,
     start: [1.23456, -2.0004, 3.14159], goal: [9.8765, 8], goalRadius: 0.75,
     params: { window_s: 2.5, max_control_steps: 7, use_gp: false }, customMap: CUSTOM,
   };
@@ -101,6 +101,31 @@ test('applyEvent folds the stream into trees, windows, the solution and done', (
   assert.equal(run.lastWindow, EVENTS[4]);  // the last window that carries a grid
   assert.deepEqual(run.solution, [[0, 0], [9, 9]]);
   assert.equal(run.done, EVENTS[8]);
+});
+
+test('the time limit: in the link, sent as time_limit_s, the map\'s own when empty, refused when not positive', () => {
+  assert.equal(new URLSearchParams(scenarioToQuery({ ...fresh(), timeLimit: 12.5 })).get('timeLimit'), '12.5');
+  assert.equal(scenarioFromQuery('?timeLimit=12.5', fresh()).timeLimit, 12.5);
+  for (const bad of ['0', '-3', 'abc', '']) assert.equal(scenarioFromQuery(`?timeLimit=${bad}`, fresh()).timeLimit, null, bad);
+  state.mapInfo = { problem: { map: 'bugtrap', time_limit_s: 5, params: {} } };
+  assert.equal(currentProblem().time_limit_s, 5);
+  state.scenario.timeLimit = 0.75;
+  assert.equal(currentProblem().time_limit_s, 0.75);
+});
+
+test('a saved scenario without a time limit field keeps its problem\'s time_limit_s', () => {
+  applyScenarioDocument({ format: 'bowconnect-studio-scenario', scenario: { map: 'forest' }, problem: { time_limit_s: 20 } });
+  assert.equal(state.scenario.timeLimit, 20);
+  assert.equal(currentProblem().time_limit_s, 20);
+  applyScenarioDocument({ format: 'bowconnect-studio-scenario', scenario: { map: 'forest', timeLimit: null }, problem: { time_limit_s: 20 } });
+  assert.equal(state.scenario.timeLimit, null);  // saved as "the map's own": stays so
+});
+
+test('windows the stream sampled out still count: each window message says how many it skipped', () => {
+  newRun('r');
+  applyEvent({ type: 'window', worker: 0, skipped: 0, candidates: [] });
+  applyEvent({ type: 'window', worker: 1, skipped: 41, candidates: [] });
+  assert.equal(state.run.windows, 43);
 });
 
 test('applyEvent without a run does nothing', () => {

@@ -1,0 +1,126 @@
+// Watching a run, in process: the run's recorder with the studio's stream settings. A watched
+// deterministic run returns the unwatched one's trajectory bit for bit and streams the same
+// messages every time; windows past the stream's rate are counted, not built.
+#include <gtest/gtest.h>
+
+#include "io/problem.hpp"
+#include "planners/plan_setup.hpp"
+#include "planners/planner_catalog.hpp"
+#include "run_recorder.hpp"
+#include "support/test_paths.hpp"
+
+namespace bowc {
+namespace {
+
+using server::EventLog;
+using server::RunRecorder;
+using server::StreamOptions;
+
+Problem load(const std::string& file, const std::string& model) {
+  ProblemOptions o;
+  o.model = model;
+  return std::move(load_problems(test::maps_dir() / file, o).problems.at(0));
+}
+
+struct Watched {
+  PlanResult result;
+  std::vector<nlohmann::json> messages;  // without their "t"
+  long skipped = 0;
+};
+
+PlanResult unwatched(const Problem& p, std::uint64_t seed, bool deterministic) {
+  PlanOverrides o;
+  o.seed = seed;
+  o.params["deterministic"] = param_flag(deterministic);
+  return plan_problem(p, o);
+}
+
+Watched watched(const Problem& p, std::uint64_t seed, bool deterministic, StreamOptions stream = {}) {
+  PlanOverrides o;
+  o.seed = seed;
+  o.params["deterministic"] = param_flag(deterministic);
+  const PlanSetup setup = prepare_plan(p, o);
+  stream.by_count = deterministic;  // as the server sets it
+  EventLog log;
+  Watched w;
+  {
+    RunRecorder recorder(log, stream, p.model->position_dim(), 256u << 20);
+    PlanRequest req = setup.request(p);
+    req.observer = &recorder;
+    w.result = plan(*setup.info, *setup.planner, req);
+    recorder.flush();
+    w.skipped = recorder.skipped_windows();
+  }
+  std::vector<std::string> text;
+  log.read(0, 1u << 30, std::size_t{1} << 40, text);
+  for (const auto& m : text) {
+    nlohmann::json j = nlohmann::json::parse(m);
+    j.erase("t");
+    w.messages.push_back(std::move(j));
+  }
+  return w;
+}
+
+std::vector<std::vector<double>> controls_of(const PlanResult& r) {
+  std::vector<std::vector<double>> out;
+  for (const auto& c : r.trajectory.controls) out.emplace_back(c.data(), c.data() + c.size());
+  return out;
+}
+
+TEST(Watching, AWatchedDeterministicRunReturnsTheUnwatchedTrajectoryBitForBit) {
+  for (const auto& [file, model] : std::vector<std::pair<std::string, std::string>>{
+           {"bugtrap.problem.json", "unicycle"}, {"bugtrap.problem.json", "bicycle"}, {"quad-1.problem.json", "quadrotor"}}) {
+    const Problem p = load(file, model);
+    const PlanResult a = unwatched(p, 3, true);
+    const Watched b = watched(p, 3, true);
+    ASSERT_TRUE(a.solved) << file << " " << model;
+    ASSERT_TRUE(b.result.solved) << file << " " << model;
+    EXPECT_EQ(controls_of(a), controls_of(b.result)) << file << " " << model;
+    EXPECT_FALSE(b.messages.empty());
+  }
+}
+
+TEST(Watching, ADeterministicRunStreamsTheSameMessagesEveryTime) {
+  const Problem p = load("bugtrap.problem.json", "unicycle");
+  const Watched a = watched(p, 5, true), b = watched(p, 5, true);
+  ASSERT_EQ(a.messages.size(), b.messages.size());
+  for (std::size_t i = 0; i < a.messages.size(); ++i) ASSERT_EQ(a.messages[i], b.messages[i]) << "message " << i;
+  int windows = 0;
+  for (const auto& m : a.messages) windows += m["type"] == "window";
+  EXPECT_GT(windows, 0);
+}
+
+TEST(Watching, WindowsPastTheStreamsRateAreCountedNotSent) {
+  // A goal walled off from the start: the run uses its whole second.
+  const nlohmann::json j = {{"map",
+                             {{"dimension", 2},
+                              {"bounds", {{"min", {0, 0}}, {"max", {10, 10}}}},
+                              {"obstacles", {{{"type", "rect"}, {"min", {6, 3}}, {"max", {10, 3.5}}},
+                                             {{"type", "rect"}, {"min", {6, 6.5}}, {"max", {10, 7}}},
+                                             {{"type", "rect"}, {"min", {6, 3}}, {"max", {6.5, 7}}}}}}},
+                            {"model", "unicycle"}, {"robot_radius", 0.3}, {"start", {2, 5, 0}}, {"goal", {8, 5}},
+                            {"goal_radius", 0.3}, {"time_limit_s", 1.0}};
+  WorldCache cache;
+  const Problem p = parse_problem(j, ".", ProblemOptions{}, cache);
+  StreamOptions stream;
+  stream.windows_per_s = 10;
+  const Watched w = watched(p, 1, false, stream);
+  ASSERT_FALSE(w.result.solved);
+  long sent = 0, counted = 0;
+  for (const auto& m : w.messages)
+    if (m["type"] == "window") {
+      ++sent;
+      counted += 1 + m["skipped"].get<long>();
+      EXPECT_TRUE(m.contains("grid"));  // the GP maps of the windows that are sent
+    }
+  long planned = 0;
+  for (const auto& ws : w.result.stats["workers"]) planned += ws["windows"].get<long>();
+  // 10 a second over the workers, each worker's first at once; a few of slack for the clock.
+  EXPECT_LE(sent, 10 + 2 + 4);
+  EXPECT_GT(planned, 20 * sent) << "the run was too slow to need sampling";
+  EXPECT_EQ(sent + w.skipped, planned);  // every window is either sent or counted
+  EXPECT_LE(counted, planned);
+}
+
+}  // namespace
+}  // namespace bowc
