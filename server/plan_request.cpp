@@ -105,9 +105,11 @@ PlanJob parse_plan_request(const std::string& body, const ServerConfig& cfg, Map
           job.stream.grid_size = static_cast<int>(v.get<std::int64_t>());
         else if (k == "windows_per_s" && v.is_number() && v.get<double>() >= 1.0 && v.get<double>() <= 1000.0)
           job.stream.windows_per_s = v.get<double>();
+        else if (k == "max_tree_bytes_per_s" && v.is_number() && v.get<double>() >= 1e4 && v.get<double>() <= 1e9)
+          job.stream.max_tree_bytes_per_s = v.get<double>();
         else
           throw ApiError(422, "invalid_value",
-                         "stream." + k + " is not an option here (windows: true/false, grid_size: 0 to 32, windows_per_s: 1 to 1000)",
+                         "stream." + k + " is not an option here (windows: true/false, grid_size: 0 to 32, windows_per_s: 1 to 1000, max_tree_bytes_per_s: 1e4 to 1e9)",
                          "stream." + k);
       }
       j.erase("stream");

@@ -22,6 +22,10 @@ struct StreamOptions {
   // Windows recorded per second over all workers (what a browser can show); the others are
   // counted in the next recorded window's "skipped", never built. A stepped window always is.
   double windows_per_s = 30.0;
+  // Past this many bytes of tree messages a second of the run (on average since it started),
+  // new edges are left out of the stream (GET /api/runs/{id}/tree keeps them): with the
+  // windows' share this is what a browser can take.
+  double max_tree_bytes_per_s = 600e3;
   // A deterministic run's stream is the same every time too (a shared link's timeline is an
   // event count): windows are sampled by count, every ceil(1000 / windows_per_s)-th of each
   // worker (a worker runs about a thousand windows a second here), not by the clock.

@@ -42,7 +42,7 @@ constexpr std::size_t kEdgesPerMessage = 64;
 // A streamed chain keeps a point where it is this far from the last one kept (and always its
 // end): a picture needs no more, and the tree's states (2 cm apart at 1 m/s) were most of a
 // stream's bytes. GET /api/runs/{id}/tree keeps every state.
-constexpr double kStreamPointSpacing = 0.05;
+constexpr double kStreamPointSpacing = 0.10;
 }  // namespace
 
 void RunRecorder::Buffer::clear() {
@@ -190,6 +190,11 @@ void RunRecorder::append_text_locked(std::string m, double t) {
   log_.append(std::move(m));
 }
 
+bool RunRecorder::over_budget(double seconds) const {
+  // A second's worth from the start, so that short runs are streamed in full.
+  return static_cast<double>(tree_bytes_) > options_.max_tree_bytes_per_s * std::max(1.0, seconds);
+}
+
 void RunRecorder::append_point(std::string& out, const Vec3& p) const {
   out += '[';
   for (int a = 0; a < dim_; ++a) {
@@ -213,6 +218,7 @@ void RunRecorder::flush_edges_locked() {
     m += "\",\"edges\":[";
     m += tr.pending;
     m += ']';
+    tree_bytes_ += m.size();
     append_text_locked(std::move(m), tr.pending_t);
     tr.pending.clear();
     tr.pending_edges = 0;
@@ -250,17 +256,32 @@ void RunRecorder::drain_locked() {
         if (tr.seen && tr.direction != e.direction) flush_edges_locked();  // one direction per message
         tr.seen = true;
         tr.direction = e.direction;
+        tr.points.insert(tr.points.end(), b.points.begin() + e.first, b.points.begin() + e.first + e.count);
+        tr.edges.push_back({e.parent, e.from, static_cast<std::uint32_t>(tr.points.size() - e.count), e.count, e.direction});
+        tree_points_ += e.count;
+        ++tree_edges_;
+        // A deterministic run's budget counts hooks (about a thousand a second), not the clock.
+        if (over_budget(options_.by_count ? static_cast<double>(seq) / 1000.0 : t)) {
+          // Kept for GET /api/runs/{id}/tree, not streamed; the stream says so once.
+          if (!edges_thinned_) {
+            edges_thinned_ = true;
+            append_locked({{"type", "notice"},
+                           {"code", "tree_thinned"},
+                           {"message", "this run's tree grows faster than its stream may carry; some edges are left out of "
+                                       "the stream (GET /api/runs/{id}/tree has them all)"}},
+                          t);
+          }
+          break;
+        }
         std::string& out = tr.pending;
         if (tr.pending_edges++ > 0) out += ',';
         out += "{\"parent\":" + std::to_string(e.parent) + ",\"from\":";
         append_point(out, e.from);
         out += ",\"states\":" + std::to_string(e.count) + ",\"points\":[";
-        const auto first = tr.points.size();
         Vec3 last = e.from;
         bool any = false;
         for (std::uint32_t i = 0; i < e.count; ++i) {
           const Vec3& p = b.points[e.first + i];
-          tr.points.push_back(p);
           if (i + 1 == e.count || (p - last).norm() >= kStreamPointSpacing) {
             if (any) out += ',';
             append_point(out, p);
@@ -269,9 +290,6 @@ void RunRecorder::drain_locked() {
           }
         }
         out += "]}";
-        tr.edges.push_back({e.parent, e.from, static_cast<std::uint32_t>(first), e.count, e.direction});
-        tree_points_ += e.count;
-        ++tree_edges_;
         tr.pending_t = t;
         if (tr.pending_edges >= kEdgesPerMessage) flush_edges_locked();
         break;
@@ -279,6 +297,7 @@ void RunRecorder::drain_locked() {
       case Kind::Window: {
         // Past the history cap, windows (the bulk of a stream) stop being recorded; the tree,
         // connections and the result still are, and the stream says so once.
+        const long skipped = b.skipped[static_cast<std::size_t>(r.index)];
         if (log_.bytes() > max_bytes_) {
           if (!windows_dropped_) {
             windows_dropped_ = true;
@@ -287,7 +306,7 @@ void RunRecorder::drain_locked() {
           break;
         }
         flush_edges_locked();  // the window's origin is in the tree before the window is
-        append_locked(window_json(b.windows[static_cast<std::size_t>(r.index)], b.skipped[static_cast<std::size_t>(r.index)]), t);
+        append_locked(window_json(b.windows[static_cast<std::size_t>(r.index)], skipped), t);
         break;
       }
       case Kind::Connection:

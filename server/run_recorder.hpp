@@ -107,7 +107,8 @@ class RunRecorder final : public PlanObserver {
   void append_text_locked(std::string object_without_t, double t);  // "{...": gets ,"t":...}
   void flush_edges_locked();
   nlohmann::json point(const Vec3& p) const;
-  void append_point(std::string& out, const Vec3& p) const;  // [x,y] or [x,y,z] to the millimetre
+  void append_point(std::string& out, const Vec3& p) const;
+  bool over_budget(double seconds) const;  // the tree's messages past max_tree_bytes_per_s  // [x,y] or [x,y,z] to the millimetre
   nlohmann::json window_json(const WindowEvent& e, long skipped) const;
   nlohmann::json connection_json(const ConnectionEvent& e) const;
 
@@ -127,7 +128,8 @@ class RunRecorder final : public PlanObserver {
   std::array<Buffer, kSlots> spare_;  // swapped with the slots' buffers
   std::array<WorkerTree, kSlots> trees_;
   std::size_t tree_points_ = 0, tree_edges_ = 0;
-  bool windows_dropped_ = false;
+  bool windows_dropped_ = false, edges_thinned_ = false;
+  std::size_t tree_bytes_ = 0;  // of the "tree" messages sent
   std::mutex solution_mutex_;
   std::optional<std::vector<Vec3>> solution_;
   double solution_t_ = 0.0;

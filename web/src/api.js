@@ -24,6 +24,7 @@ export const api = {
   plan: (problem) => request('POST', '/api/plan', problem),
   startRun: (problem) => request('POST', '/api/runs', problem),
   run: (id) => request('GET', `/api/runs/${id}`),
+  tree: (id) => request('GET', `/api/runs/${id}/tree`),
   control: (id, action) => request('POST', `/api/runs/${id}/${action}`),
   cancel: (id) => request('DELETE', `/api/runs/${id}`),
 };

@@ -1,7 +1,7 @@
 // Wires the panels, the API client, the state and the renderer together.
 import { api, openStream } from './api.js';
 import { state, loadScenarioFromUrl, saveScenarioToUrl, newRun, applyEvent, currentProblem, runAt,
-         scenarioDocument, applyScenarioDocument } from './state.js';
+         scenarioDocument, applyScenarioDocument, applyWholeTree, streamWasThinned } from './state.js';
 import { makeView, setMap, draw, toWorld } from './render.js';
 import { makeView3d, setMap3d, draw3d } from './view3d.js';
 import { drawGp } from './gp_view.js';
@@ -195,6 +195,8 @@ async function plan({ thenAt = null } = {}) {
           ? JSON.stringify(d.trajectory.metrics, null, 1)
           : d.message;
         if (thenAt !== null) setCursor(thenAt < state.run.events.length ? thenAt : null);
+        if (streamWasThinned(state.run))
+          api.tree(run.id).then((t) => { if (state.run?.id === t.id) { applyWholeTree(t.workers); scheduleDraw(); } }).catch(() => {});
       }
       scheduleDraw();
     });

@@ -60,6 +60,15 @@ export function scenarioToQuery(scenario) {
   return q.toString();
 }
 
+// The whole tree of a run whose stream left edges out (a "tree_thinned" notice), from
+// GET /api/runs/{id}/tree: the live view then shows every edge once the run is done.
+export function applyWholeTree(workers) {
+  if (!state.run) return;
+  state.run.trees = new Map(workers.map((w) => [w.worker, { direction: w.direction, edges: w.edges }]));
+}
+
+export const streamWasThinned = (run) => run?.events.some((e) => e.type === 'notice' && e.code === 'tree_thinned') ?? false;
+
 export function newRun(id) {
   state.run = { id, events: [], trees: new Map(), windows: 0, lastWindow: null, connections: [], solution: null, done: null };
 }

@@ -4,7 +4,7 @@ import { test as nodeTest } from 'node:test';
 import assert from 'node:assert/strict';
 import {
   state, loadScenarioFromUrl, saveScenarioToUrl, scenarioFromQuery, scenarioToQuery, newRun, applyEvent,
-  runAt, currentProblem, scenarioDocument, applyScenarioDocument,
+  runAt, currentProblem, scenarioDocument, applyScenarioDocument, applyWholeTree, streamWasThinned,
 } from '../../../web/src/state.js';
 
 const DEFAULTS = structuredClone(state.scenario);
@@ -126,6 +126,16 @@ test('windows the stream sampled out still count: each window message says how m
   applyEvent({ type: 'window', worker: 0, skipped: 0, candidates: [] });
   applyEvent({ type: 'window', worker: 1, skipped: 41, candidates: [] });
   assert.equal(state.run.windows, 43);
+});
+
+test('a stream that left edges out says so, and the whole tree replaces the streamed one', () => {
+  newRun('r');
+  applyEvent({ type: 'tree', worker: 0, direction: 'forward', edges: [{ parent: 0, from: [0, 0], states: 3, points: [[1, 1]] }] });
+  assert.equal(streamWasThinned(state.run), false);
+  applyEvent({ type: 'notice', code: 'tree_thinned', message: 'some edges are left out' });
+  assert.equal(streamWasThinned(state.run), true);
+  applyWholeTree([{ worker: 0, direction: 'forward', edges: [{ parent: 0, from: [0, 0], points: [[0.5, 0.5], [1, 1]] }, { parent: 2, from: [1, 1], points: [[2, 2]] }] }]);
+  assert.equal(state.run.trees.get(0).edges.length, 2);
 });
 
 test('applyEvent without a run does nothing', () => {
