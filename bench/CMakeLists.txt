@@ -16,5 +16,8 @@ target_compile_definitions(bowc_server_load PRIVATE BOWC_SOURCE_DIR="${PROJECT_S
 add_dependencies(bowc_server_load bowconnect-server)
 
 # What watching a run costs the planner (docs/MEASUREMENTS.md, issue 17's target).
-add_executable(bowc_watch_cost watch_cost.cpp)
+add_executable(bowc_watch_cost watch_cost.cpp ${PROJECT_SOURCE_DIR}/tests/support/server_process.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/test_paths.cpp)
+target_include_directories(bowc_watch_cost PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(bowc_watch_cost PRIVATE bowc_server_core bowc_planner)
+target_compile_definitions(bowc_watch_cost PRIVATE BOWC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BOWC_BINARY_DIR="${PROJECT_BINARY_DIR}")

@@ -24,6 +24,7 @@
 #include "planners/planner_catalog.hpp"
 #include "planners/plan_setup.hpp"
 #include "run_recorder.hpp"
+#include "support/server_process.hpp"
 
 namespace {
 
@@ -152,16 +153,7 @@ int main(int argc, char** argv) {
   std::printf("\n%d pairs, %d seeds each%s: geometric mean watched/unwatched %.3f, worst %.2f\n", pairs, seeds,
               deterministic ? ", deterministic" : "", std::exp(log_sum / std::max(1, pairs)), worst);
   if (volume_s > 0.0) {
-    // A goal in a pocket open only toward the map's edge: every run uses its whole limit.
-    const nlohmann::json j = {
-        {"map",
-         {{"dimension", 2},
-          {"bounds", {{"min", {0, 0}}, {"max", {10, 10}}}},
-          {"obstacles", {{{"type", "rect"}, {"min", {6, 3}}, {"max", {10, 3.5}}},
-                         {{"type", "rect"}, {"min", {6, 6.5}}, {"max", {10, 7}}},
-                         {{"type", "rect"}, {"min", {6, 3}}, {"max", {6.5, 7}}}}}}},
-        {"model", "unicycle"}, {"robot_radius", 0.3}, {"start", {2, 5, 0}}, {"goal", {8, 5}},
-        {"goal_radius", 0.3}, {"time_limit_s", volume_s}};
+    const nlohmann::json j = bowc::test::walled_off_problem(volume_s);
     bowc::WorldCache cache;
     const bowc::Problem p = bowc::parse_problem(j, ".", bowc::ProblemOptions{}, cache);
     const Outcome o = run_once(p, 1, true, stream, false);

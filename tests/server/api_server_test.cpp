@@ -39,15 +39,7 @@ std::string bugtrap_problem_text(const std::string& planner = "bowconnect") {
 
 // The goal walled in: no planner can solve it, so runs last their whole time limit.
 std::string unsolvable_problem(double limit, bool deterministic = false) {
-  return nlohmann::json({{"map",
-                          {{"dimension", 2},
-                           {"bounds", {{"min", {0, 0}}, {"max", {10, 10}}}},
-                           {"obstacles", {{{"type", "rect"}, {"min", {6, 3}}, {"max", {10, 3.5}}},
-                                          {{"type", "rect"}, {"min", {6, 6.5}}, {"max", {10, 7}}},
-                                          {{"type", "rect"}, {"min", {6, 3}}, {"max", {6.5, 7}}}}}}},
-                         {"model", "unicycle"}, {"robot_radius", 0.3}, {"start", {2, 5, 0}}, {"goal", {8, 5}},
-                         {"goal_radius", 0.3}, {"time_limit_s", limit}, {"params", {{"deterministic", deterministic}}}})
-      .dump();
+  return test::walled_off_problem(limit, deterministic).dump();
 }
 
 // The problem a request describes, loaded here, to check answers with our own checker.

@@ -7,6 +7,7 @@
 #include "planners/plan_setup.hpp"
 #include "planners/planner_catalog.hpp"
 #include "run_recorder.hpp"
+#include "support/server_process.hpp"
 #include "support/test_paths.hpp"
 
 namespace bowc {
@@ -91,15 +92,7 @@ TEST(Watching, ADeterministicRunStreamsTheSameMessagesEveryTime) {
 }
 
 TEST(Watching, WindowsPastTheStreamsRateAreCountedNotSent) {
-  // A goal walled off from the start: the run uses its whole second.
-  const nlohmann::json j = {{"map",
-                             {{"dimension", 2},
-                              {"bounds", {{"min", {0, 0}}, {"max", {10, 10}}}},
-                              {"obstacles", {{{"type", "rect"}, {"min", {6, 3}}, {"max", {10, 3.5}}},
-                                             {{"type", "rect"}, {"min", {6, 6.5}}, {"max", {10, 7}}},
-                                             {{"type", "rect"}, {"min", {6, 3}}, {"max", {6.5, 7}}}}}}},
-                            {"model", "unicycle"}, {"robot_radius", 0.3}, {"start", {2, 5, 0}}, {"goal", {8, 5}},
-                            {"goal_radius", 0.3}, {"time_limit_s", 1.0}};
+  const nlohmann::json j = test::walled_off_problem(1.0);
   WorldCache cache;
   const Problem p = parse_problem(j, ".", ProblemOptions{}, cache);
   StreamOptions stream;

@@ -101,6 +101,17 @@ std::string wall_problem(const std::string& planner, double limit, int seed, boo
       .dump();
 }
 
+nlohmann::json walled_off_problem(double limit, bool deterministic) {
+  return {{"map",
+           {{"dimension", 2},
+            {"bounds", {{"min", {0, 0}}, {"max", {10, 10}}}},
+            {"obstacles", {{{"type", "rect"}, {"min", {6, 3}}, {"max", {10, 3.5}}},
+                           {{"type", "rect"}, {"min", {6, 6.5}}, {"max", {10, 7}}},
+                           {{"type", "rect"}, {"min", {6, 3}}, {"max", {6.5, 7}}}}}}},
+          {"model", "unicycle"}, {"robot_radius", 0.3}, {"start", {2, 5, 0}}, {"goal", {8, 5}},
+          {"goal_radius", 0.3}, {"time_limit_s", limit}, {"params", {{"deterministic", deterministic}}}};
+}
+
 namespace {
 int connect_loopback(int port) {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);

@@ -30,6 +30,8 @@ class ServerProcess {
 // A problem that plans in milliseconds (a wall with a gap, inline map), as a request body.
 std::string wall_problem(const std::string& planner = "bowconnect", double limit = 10.0, int seed = 1,
                          bool deterministic = false);
+// A goal in a pocket open only toward the map's edge: every run uses its whole time limit.
+nlohmann::json walled_off_problem(double limit, bool deterministic = false);
 
 struct HttpReply {
   int status = 0;
