@@ -1,4 +1,6 @@
 // bowconnect-server: the planner as a service (REST + WebSocket streams + the studio).
+#include <malloc.h>
+
 #include <pthread.h>
 #include <signal.h>
 
@@ -11,6 +13,9 @@
 #include "io/json_text.hpp"
 
 int main(int argc, char** argv) {
+  // Every run's threads would otherwise get glibc arenas of their own, which keep what runs
+  // freed long after the runs expired (docs/MEASUREMENTS.md, "What watching costs").
+  mallopt(M_ARENA_MAX, 2);
   std::vector<std::string> args(argv + 1, argv + argc);
   for (const auto& a : args)
     if (a == "--help" || a == "-h") {

@@ -225,7 +225,7 @@ TEST_F(Hostile, ASlowStreamReaderStillGetsTheWholeRun) {
                                                 {{"type", "rect"}, {"min", {6, 3}}, {"max", {6.5, 7}}}}}};
   const auto c = http(port(), "POST", "/api/runs",
                       bugtrap({{"map", walled}, {"start", {2, 5, 0}}, {"goal", {8, 5}}, {"time_limit_s", 0.3},
-                                {"stream", {{"grid_size", 0}, {"windows_per_s", 1000}}}}));
+                                {"stream", {{"grid_size", 0}, {"windows_per_s", 1000}, {"max_tree_bytes_per_s", 1e9}}}}));
   ASSERT_EQ(c.status, 201) << c.body;
   const auto s = test::read_stream(server_->ws_port(), "/runs/" + c.json()["id"].get<std::string>(), 120.0, kReadBytesPerS);
   ASSERT_TRUE(s.upgraded);
