@@ -164,10 +164,13 @@ const std::vector<RouteInfo>& api_routes() {
 ApiServer::ApiServer(ServerConfig config)
     : config_(std::move(config)), http_(std::make_unique<httplib::Server>()),
       maps_(std::make_unique<MapLibrary>(config_.maps_dir)), runs_(std::make_unique<RunRegistry>(config_)) {
-  streams_ = std::make_unique<StreamServer>(config_.host, config_.ws_port, [this](const std::string& id) {
-    auto run = runs_->find(id);  // watching counts as access: a watched run does not expire
-    return run ? run->log() : nullptr;
-  });
+  streams_ = std::make_unique<StreamServer>(
+      config_.host, config_.ws_port,
+      [this](const std::string& id) {
+        auto run = runs_->find(id);  // watching a paused run counts as touching it
+        return run ? run->log() : nullptr;
+      },
+      StreamServer::Limits{config_.max_stream_clients, config_.max_run_watchers});
   routes();
 }
 
@@ -306,6 +309,8 @@ void ApiServer::install_information_routes() {
                       {"max_concurrent_plans", config_.max_concurrent_plans},
                       {"max_map_work", config_.max_map_work},
                       {"max_finished_runs", config_.max_finished_runs},
+                      {"max_stream_clients", config_.max_stream_clients},
+                      {"max_run_watchers", config_.max_run_watchers},
                       {"max_retained_bytes", config_.max_retained_bytes},
                       {"run_ttl_s", config_.run_ttl_s}}}});
   }));

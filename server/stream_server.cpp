@@ -25,6 +25,7 @@ struct StreamServer::Impl {
   std::string host;
   int port;
   Lookup lookup;
+  Limits limits;
   int period_ms;
   WsServer ws;
   std::thread io;
@@ -52,6 +53,19 @@ struct StreamServer::Impl {
       ws.send(h, R"js({"type":"batch","first":0,"messages":[{"type":"error","message":"no such run (streams are ws://HOST:PORT/runs/{id})"}]})js",
               websocketpp::frame::opcode::text, ec);
       ws.close(h, websocketpp::close::status::policy_violation, "no such run", ec);
+      return;
+    }
+    std::size_t on_this_run = 0;
+    for (const auto& [other, c] : clients) on_this_run += c.log == log ? 1 : 0;
+    if (clients.size() >= limits.max_clients || on_this_run >= limits.max_clients_per_run) {
+      const bool all = clients.size() >= limits.max_clients;
+      const std::string why = all ? "the server is streaming to " + std::to_string(clients.size()) + " clients, its maximum"
+                                  : "this run is streamed to " + std::to_string(on_this_run) + " clients, its maximum";
+      websocketpp::lib::error_code ec;
+      ws.send(h, R"({"type":"batch","first":0,"messages":[{"type":"error","code":"too_many_clients","message":")" + why +
+                     R"(; try again shortly"}]})",
+              websocketpp::frame::opcode::text, ec);
+      ws.close(h, websocketpp::close::status::try_again_later, "too many clients", ec);
       return;
     }
     clients[h] = Client{log, 0, false};
@@ -99,10 +113,12 @@ struct StreamServer::Impl {
   }
 };
 
-StreamServer::StreamServer(std::string host, int port, Lookup lookup, int frames_per_second) : impl_(new Impl) {
+StreamServer::StreamServer(std::string host, int port, Lookup lookup, Limits limits, int frames_per_second)
+    : impl_(new Impl) {
   impl_->host = std::move(host);
   impl_->port = port;
   impl_->lookup = std::move(lookup);
+  impl_->limits = limits;
   impl_->period_ms = std::max(1, 1000 / std::max(1, frames_per_second));
 }
 

@@ -5,7 +5,9 @@
 // "messages": [...]} holding every event since the last one (up to 1 MiB). A client whose
 // socket is backed up is skipped until it drains, so a slow browser never slows the planner
 // and a fast planner never floods a browser. When the run's history is complete and sent,
-// the server closes the stream (code 1000).
+// the server closes the stream (code 1000). Past `max_clients` streams at once, or
+// `max_clients_per_run` on one run, a new client gets an error message and close code 1013
+// (try again later): each client may hold some 5 MiB of frames queued.
 //
 // websocketpp 0.8 does not compile as C++20; this file's implementation is built as C++17
 // and its header uses nothing newer.
@@ -21,7 +23,11 @@ namespace bowc::server {
 class StreamServer {
  public:
   using Lookup = std::function<std::shared_ptr<EventLog>(const std::string& run_id)>;
-  StreamServer(std::string host, int port, Lookup lookup, int frames_per_second = 30);
+  struct Limits {
+    std::size_t max_clients = 64;
+    std::size_t max_clients_per_run = 16;
+  };
+  StreamServer(std::string host, int port, Lookup lookup, Limits limits, int frames_per_second = 30);
   ~StreamServer();
   StreamServer(const StreamServer&) = delete;
   StreamServer& operator=(const StreamServer&) = delete;
