@@ -25,7 +25,7 @@ struct ServerConfig {
   int max_concurrent_plans = 8;    // synchronous POST /api/plan at once
   int http_threads = 16;
   std::size_t max_stream_clients = 64;  // WebSocket streams at once (1013 past it)
-  std::size_t max_run_watchers = 16;    // streams of one run at once
+  std::size_t max_run_watchers = 32;    // streams of one run at once (a class, each on its own screen)
   // Finished runs are dropped this long after they finish (fetching one does not extend
   // it), and paused runs nobody touches for this long are cancelled.
   double run_ttl_s = 600.0;

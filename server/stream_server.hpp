@@ -25,7 +25,7 @@ class StreamServer {
   using Lookup = std::function<std::shared_ptr<EventLog>(const std::string& run_id)>;
   struct Limits {
     std::size_t max_clients = 64;
-    std::size_t max_clients_per_run = 16;
+    std::size_t max_clients_per_run = 32;
   };
   StreamServer(std::string host, int port, Lookup lookup, Limits limits, int frames_per_second = 30);
   ~StreamServer();
