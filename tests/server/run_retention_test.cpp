@@ -66,9 +66,14 @@ TEST(RunRetention, PastTheCountCapTheOldestFinishedRunsGoFirst) {
 TEST(RunRetention, PastTheByteCapOnlyTheNewestFinishedRunIsKept) {
   ServerProcess s({"--max-retained-bytes", "1048576"});
   std::vector<std::string> ids;
-  // GP maps of 32 x 32 make each run 0.2-1 MB (measured): eight do not fit in 1 MiB.
-  for (int seed = 1; seed <= 8; ++seed) ids.push_back(start_and_finish(s.http_port(), seed));
-  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  // GP maps of 32 x 32 make each run 0.05-1 MB (measured): runs are started until the cap
+  // drops one (at most 40, over 1 MiB however small each is), however fast the machine.
+  for (int seed = 1; seed <= 40; ++seed) {
+    ids.push_back(start_and_finish(s.http_port(), seed));
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));  // the janitor's turn
+    if (http(s.http_port(), "GET", "/api/health").json()["finished_runs"].get<std::size_t>() < ids.size()) break;
+  }
+  ASSERT_LT(ids.size(), 40u) << "40 runs never went past 1 MiB";
   EXPECT_EQ(status_of(s.http_port(), ids[0]), 404);
   const auto health = http(s.http_port(), "GET", "/api/health").json();
   ASSERT_GE(health["finished_runs"].get<int>(), 1);
