@@ -213,11 +213,11 @@ TEST_F(Hostile, AnInlineMapTooCostlyToBuildIsRefusedAtOnce) {
   EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 3.0);
 }
 
-// A reader slower than the run (100 KB/s) still gets every event and the final "done", then
+// A reader slower than the run (50 KB/s) still gets every event and the final "done", then
 // a normal close: the close waits for what is queued (websocketpp's close timer of 5 s used
 // to drop it).
 TEST_F(Hostile, ASlowStreamReaderStillGetsTheWholeRun) {
-  constexpr double kReadBytesPerS = 100e3;
+  constexpr double kReadBytesPerS = 50e3;
   const nlohmann::json walled = {{"dimension", 2},
                                  {"bounds", {{"min", {0, 0}}, {"max", {10, 10}}}},
                                  {"obstacles", {{{"type", "rect"}, {"min", {6, 3}}, {"max", {10, 3.5}}},
