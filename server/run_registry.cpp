@@ -93,9 +93,11 @@ std::string Run::state() const {
   return state_;
 }
 
+bool Run::over_locked() const { return state_ == "done" || state_ == "failed" || state_ == "cancelled"; }
+
 bool Run::finished() const {
   std::lock_guard lock(mutex_);
-  return state_ == "done" || state_ == "failed" || state_ == "cancelled";
+  return over_locked();
 }
 
 nlohmann::json Run::status_json() const {
@@ -173,8 +175,7 @@ void Run::execute() {
 
 double Run::finished_seconds_ago() const {
   std::lock_guard lock(mutex_);
-  const bool over = state_ == "done" || state_ == "failed" || state_ == "cancelled";
-  return over ? std::chrono::duration<double>(Clock::now() - finished_at_).count() : -1.0;
+  return over_locked() ? std::chrono::duration<double>(Clock::now() - finished_at_).count() : -1.0;
 }
 
 void Run::cancel() {

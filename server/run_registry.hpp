@@ -76,6 +76,7 @@ class Run {
  private:
   using Clock = std::chrono::steady_clock;
   void execute();
+  bool over_locked() const;  // done, failed or cancelled; under mutex_
 
   std::string id_;
   PlanJob job_;
