@@ -21,3 +21,11 @@ add_executable(bowc_watch_cost watch_cost.cpp ${PROJECT_SOURCE_DIR}/tests/suppor
 target_include_directories(bowc_watch_cost PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(bowc_watch_cost PRIVATE bowc_server_core bowc_planner)
 target_compile_definitions(bowc_watch_cost PRIVATE BOWC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BOWC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# What many clients watching one run cost its planner, against a real server (issue 17).
+add_executable(bowc_watchers_cost watchers_cost.cpp ${PROJECT_SOURCE_DIR}/tests/support/server_process.cpp
+  ${PROJECT_SOURCE_DIR}/tests/support/test_paths.cpp)
+target_include_directories(bowc_watchers_cost PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(bowc_watchers_cost PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
+target_compile_definitions(bowc_watchers_cost PRIVATE BOWC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BOWC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(bowc_watchers_cost bowconnect-server)

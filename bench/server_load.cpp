@@ -3,7 +3,9 @@
 //   sync plans per second and p50 / p99 latency on a small map at concurrency 1, 4 and 16;
 //   the server's overhead: its latency minus the planning time it reports (the CLI's
 //   planning time for the same problem, measured the same way, is the baseline);
-//   20 browsers' worth of WebSocket clients on one run: all get the whole history.
+//   20 browsers' worth of WebSocket clients on one run: all get the whole history;
+//   the latency of GET /api/health alone, and while 200 slow clients hold connections (100
+//   trickling their headers a byte a second, 100 idle).
 //
 // Usage: bowc_server_load [SECONDS_PER_LEVEL (5)]. Prints a Markdown report.
 #include <algorithm>
@@ -13,6 +15,9 @@
 #include <future>
 #include <thread>
 #include <vector>
+
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -94,5 +99,45 @@ int main(int argc, char** argv) {
   std::printf("\n20 WebSocket clients on one run: %zu of 20 received the whole run (%zu messages in %zu frames in all), "
               "last one done after %.2f s\n",
               complete, messages, frames, wall);
+
+  // /api/health, one request at a time, with and without 200 slow clients holding connections.
+  auto health = [&](int n) {
+    std::vector<double> ms;
+    int errors = 0;
+    for (int i = 0; i < n; ++i) {
+      const auto a = Clock::now();
+      const auto r = bowc::test::http(port, "GET", "/api/health");
+      ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - a).count());
+      errors += r.status != 200;
+    }
+    return std::make_pair(ms, errors);
+  };
+  std::printf("\n| GET /api/health | p50 (ms) | p99 (ms) | max (ms) | errors |\n|---|---:|---:|---:|---:|\n");
+  const auto [quiet, quiet_errors] = health(200);
+  std::printf("| alone | %.2f | %.2f | %.2f | %d |\n", pct(quiet, 0.5), pct(quiet, 0.99), pct(quiet, 1.0), quiet_errors);
+  std::vector<int> slow;
+  for (int i = 0; i < 200; ++i) {
+    const int fd = bowc::test::connect_to(port);
+    if (fd < 0) continue;
+    slow.push_back(fd);
+    if (i % 2 == 0) {
+      const std::string start = "GET /api/health HTTP/1.1\r\nHost: 127.0.0.1\r\nX-Slow: ";
+      send(fd, start.data(), start.size(), MSG_NOSIGNAL);
+    }
+  }
+  std::atomic<bool> trickling{true};
+  std::thread trickle([&] {
+    while (trickling) {
+      for (std::size_t i = 0; i < slow.size(); i += 2) send(slow[i], "x", 1, MSG_NOSIGNAL);
+      std::this_thread::sleep_for(std::chrono::seconds(1));
+    }
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(500));
+  const auto [busy, busy_errors] = health(200);
+  std::printf("| with %zu slow clients | %.2f | %.2f | %.2f | %d |\n", slow.size(), pct(busy, 0.5), pct(busy, 0.99), pct(busy, 1.0),
+              busy_errors);
+  trickling = false;
+  trickle.join();
+  for (int fd : slow) close(fd);
   return 0;
 }

@@ -8,8 +8,10 @@
 // --deterministic plans with params.deterministic (the same work watched or not, so the ratio
 // is the observer's cost alone); --volume S then watches a run that cannot succeed for S
 // seconds and reports the stream's size, what a browser receives for a run of that length.
+// --control plans both arms unwatched: the ratios it prints are the noise floor of the
+// comparison (free-running runs race, so their planning times vary from run to run).
 //
-// Usage: bowc_watch_cost [--seeds N (10)] [--grid-size G (12)] [--deterministic] [--volume S] SET.json...
+// Usage: bowc_watch_cost [--seeds N (10)] [--grid-size G (12)] [--deterministic] [--control] [--volume S] SET.json...
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -97,25 +99,26 @@ Outcome run_once(const bowc::Problem& p, std::uint64_t seed, bool watched, const
 
 int main(int argc, char** argv) {
   int seeds = 10;
-  bool deterministic = false;
+  bool deterministic = false, control = false;
   double volume_s = 0.0;
   StreamOptions stream;  // the studio sends none: the server's defaults
   std::vector<std::string> sets;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--seeds") && i + 1 < argc) seeds = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--deterministic")) deterministic = true;
+    else if (!std::strcmp(argv[i], "--control")) control = true;
     else if (!std::strcmp(argv[i], "--volume") && i + 1 < argc) volume_s = std::atof(argv[++i]);
     else if (!std::strcmp(argv[i], "--grid-size") && i + 1 < argc) stream.grid_size = std::atoi(argv[++i]);
     else sets.push_back(argv[i]);
   }
   if (sets.empty() || seeds < 1) {
-    std::fprintf(stderr, "usage: bowc_watch_cost [--seeds N] [--grid-size G] SET.json...\n");
+    std::fprintf(stderr, "usage: bowc_watch_cost [--seeds N] [--grid-size G] [--deterministic] [--control] [--volume S] SET.json...\n");
     return 2;
   }
   std::printf("| problem | model | unwatched median (ms) | watched median (ms) | ratio | solved (unwatched / watched) | stream (KB per s of planning) |\n");
   std::printf("|---|---|---:|---:|---:|---:|---:|\n");
   double log_sum = 0.0, worst = 0.0;
-  int pairs = 0;
+  int pairs = 0, over = 0;
   for (const auto& set : sets) {
     bowc::ProblemOptions po;
     po.every_fitting_model = true;
@@ -129,9 +132,9 @@ int main(int argc, char** argv) {
         Outcome a, b;
         if (s % 2) {
           a = run_once(p, static_cast<std::uint64_t>(s), false, stream, deterministic);
-          b = run_once(p, static_cast<std::uint64_t>(s), true, stream, deterministic);
+          b = run_once(p, static_cast<std::uint64_t>(s), !control, stream, deterministic);
         } else {
-          b = run_once(p, static_cast<std::uint64_t>(s), true, stream, deterministic);
+          b = run_once(p, static_cast<std::uint64_t>(s), !control, stream, deterministic);
           a = run_once(p, static_cast<std::uint64_t>(s), false, stream, deterministic);
         }
         plain.push_back(a.time_s);
@@ -144,14 +147,16 @@ int main(int argc, char** argv) {
       const double mp = median(plain), mw = median(watched), ratio = mw / mp;
       log_sum += std::log(ratio);
       worst = std::max(worst, ratio);
+      over += ratio > 1.10;
       ++pairs;
       std::printf("| %s | %s | %.1f | %.1f | %.2f | %d / %d | %.0f |\n", p.name.c_str(), std::string(p.model->name()).c_str(),
                   mp * 1e3, mw * 1e3, ratio, solved_plain, solved_watched, bytes / 1024.0 / std::max(1e-9, watched_time));
       std::fflush(stdout);
     }
   }
-  std::printf("\n%d pairs, %d seeds each%s: geometric mean watched/unwatched %.3f, worst %.2f\n", pairs, seeds,
-              deterministic ? ", deterministic" : "", std::exp(log_sum / std::max(1, pairs)), worst);
+  std::printf("\n%d pairs, %d seeds each%s%s: geometric mean watched/unwatched %.3f, worst %.2f, %d over 1.10\n", pairs, seeds,
+              deterministic ? ", deterministic" : "", control ? ", control (both arms unwatched)" : "",
+              std::exp(log_sum / std::max(1, pairs)), worst, over);
   if (volume_s > 0.0) {
     const nlohmann::json j = bowc::test::walled_off_problem(volume_s);
     bowc::WorldCache cache;

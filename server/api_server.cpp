@@ -24,6 +24,8 @@
 // Last: httplib pulls in <resolv.h>, whose `_res` macro breaks Eigen's headers.
 #include <httplib.h>
 
+#include "http_lobby.hpp"  // includes httplib.h too
+
 namespace bowc::server {
 
 namespace {
@@ -162,7 +164,13 @@ const std::vector<RouteInfo>& api_routes() {
 }
 
 ApiServer::ApiServer(ServerConfig config)
-    : config_(std::move(config)), http_(std::make_unique<httplib::Server>()),
+    : config_(std::move(config)),
+      http_(std::make_unique<LobbyServer>(LobbyLimits{.max_connections = config_.max_connections,
+                                                      .max_header_bytes = config_.max_header_bytes,
+                                                      .max_body_bytes = config_.max_body_bytes,
+                                                      .request_timeout_s = config_.request_timeout_s,
+                                                      .idle_timeout_s = config_.idle_timeout_s,
+                                                      .threads = config_.http_threads})),
       maps_(std::make_unique<MapLibrary>(config_.maps_dir)), runs_(std::make_unique<RunRegistry>(config_)) {
   streams_ = std::make_unique<StreamServer>(
       config_.host, config_.ws_port,
@@ -192,8 +200,6 @@ void ApiServer::routes() {
 // finds (404, 413, 400 on a broken request).
 void ApiServer::install_limits_and_logging() {
   httplib::Server& s = *http_;
-  const int threads = config_.http_threads;
-  s.new_task_queue = [threads] { return new httplib::ThreadPool(static_cast<std::size_t>(threads)); };
   s.set_payload_max_length(config_.max_body_bytes);
   s.set_pre_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
     request_started = Clock::now();
@@ -289,12 +295,15 @@ void ApiServer::install_information_routes() {
   httplib::Server& s = *http_;
   s.Get("/api/health", guarded([this](const httplib::Request&, httplib::Response& res) {
     const RunRegistry::Retained kept = runs_->retained();
+    const LobbyServer::Stats lobby = http_->stats();
     send_json(res, {{"status", "ok"},
                     {"active_runs", runs_->active()},
                     {"plans_in_flight", plans_in_flight_.load()},
                     {"finished_runs", kept.runs},
                     {"retained_bytes", kept.bytes},
-                    {"rss_bytes", resident_bytes()}});
+                    {"rss_bytes", resident_bytes()},
+                    {"http_connections", {{"open", lobby.connections}, {"waiting", lobby.waiting}, {"timed_out", lobby.timed_out},
+                                          {"refused", lobby.refused}}}});
   }));
 
   s.Get("/api/config", guarded([this](const httplib::Request& req, httplib::Response& res) {
@@ -438,7 +447,7 @@ void ApiServer::stop() {
   if (stopping_.exchange(true)) return;
   runs_->shutdown();
   streams_->stop();
-  http_->stop();
+  http_->shutdown();
 }
 
 }  // namespace bowc::server

@@ -18,6 +18,7 @@ struct Response;
 
 namespace bowc::server {
 
+class LobbyServer;
 class MapLibrary;
 class RunRegistry;
 class StreamServer;
@@ -61,7 +62,7 @@ class ApiServer {
   std::string stream_url(std::string host) const;
 
   ServerConfig config_;
-  std::unique_ptr<httplib::Server> http_;
+  std::unique_ptr<LobbyServer> http_;
   std::unique_ptr<MapLibrary> maps_;
   std::unique_ptr<RunRegistry> runs_;
   std::unique_ptr<StreamServer> streams_;

@@ -12,9 +12,18 @@
 
 namespace bowc::server {
 
-class EventLog {
+// Where a run's recorder puts its messages: the run's EventLog, or in a test a sink that
+// stalls, to show that a stalled reader never holds up the planner.
+class MessageSink {
  public:
-  void append(std::string message) {
+  virtual ~MessageSink() = default;
+  virtual void append(std::string message) = 0;
+  virtual std::size_t bytes() const = 0;  // appended so far
+};
+
+class EventLog final : public MessageSink {
+ public:
+  void append(std::string message) override {
     std::lock_guard<std::mutex> lock(mutex_);
     if (closed_) return;
     bytes_ += message.size();
@@ -42,7 +51,7 @@ class EventLog {
     std::lock_guard<std::mutex> lock(mutex_);
     return events_.size();
   }
-  std::size_t bytes() const {
+  std::size_t bytes() const override {
     std::lock_guard<std::mutex> lock(mutex_);
     return bytes_;
   }

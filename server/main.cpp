@@ -3,6 +3,7 @@
 
 #include <pthread.h>
 #include <signal.h>
+#include <sys/resource.h>
 
 #include <iostream>
 #include <thread>
@@ -16,6 +17,12 @@ int main(int argc, char** argv) {
   // Every run's threads would otherwise get glibc arenas of their own, which keep what runs
   // freed long after the runs expired (docs/MEASUREMENTS.md, "What watching costs").
   mallopt(M_ARENA_MAX, 2);
+  // A descriptor per HTTP connection (--max-connections) and per stream: the soft limit of
+  // 1024 would run out before the caps do.
+  if (rlimit r{}; getrlimit(RLIMIT_NOFILE, &r) == 0 && r.rlim_cur < r.rlim_max) {
+    r.rlim_cur = r.rlim_max;
+    setrlimit(RLIMIT_NOFILE, &r);
+  }
   std::vector<std::string> args(argv + 1, argv + argc);
   for (const auto& a : args)
     if (a == "--help" || a == "-h") {

@@ -54,7 +54,7 @@ void RunRecorder::Buffer::clear() {
   connections.clear();
 }
 
-RunRecorder::RunRecorder(EventLog& log, StreamOptions options, int position_dim, std::size_t max_bytes)
+RunRecorder::RunRecorder(MessageSink& log, StreamOptions options, int position_dim, std::size_t max_bytes)
     : log_(log), options_(options), dim_(position_dim), max_bytes_(max_bytes), t0_(Clock::now()),
       every_nth_(static_cast<long>(std::ceil(1000.0 / options.windows_per_s))), serialiser_([this] { serialise_loop(); }) {}
 
@@ -317,14 +317,19 @@ void RunRecorder::drain_locked() {
   }
   for (int w = 0; w < used; ++w) spare_[static_cast<std::size_t>(w)].clear();
   if (!solution_ready) return;
-  std::lock_guard lock(solution_mutex_);
+  // Copied out: the worker that found it must never wait for the sink.
+  std::vector<Vec3> positions;
+  double t = 0.0;
   {
-    flush_edges_locked();
-    nlohmann::json pts = nlohmann::json::array();
-    for (const auto& p : *solution_) pts.push_back(point(p));
-    append_locked({{"type", "solution"}, {"positions", pts}}, solution_t_);
+    std::lock_guard lock(solution_mutex_);
+    positions = *solution_;
+    t = solution_t_;
     solution_sent_ = true;
   }
+  flush_edges_locked();
+  nlohmann::json pts = nlohmann::json::array();
+  for (const auto& p : positions) pts.push_back(point(p));
+  append_locked({{"type", "solution"}, {"positions", pts}}, t);
 }
 
 nlohmann::json RunRecorder::window_json(const WindowEvent& e, long skipped) const {

@@ -24,7 +24,7 @@ namespace bowc::server {
 
 class RunRecorder final : public PlanObserver {
  public:
-  RunRecorder(EventLog& log, StreamOptions options, int position_dim, std::size_t max_bytes);
+  RunRecorder(MessageSink& log, StreamOptions options, int position_dim, std::size_t max_bytes);
   ~RunRecorder() override;
   RunRecorder(const RunRecorder&) = delete;
   RunRecorder& operator=(const RunRecorder&) = delete;
@@ -112,7 +112,7 @@ class RunRecorder final : public PlanObserver {
   nlohmann::json window_json(const WindowEvent& e, long skipped) const;
   nlohmann::json connection_json(const ConnectionEvent& e) const;
 
-  EventLog& log_;
+  MessageSink& log_;
   StreamOptions options_;
   int dim_;
   std::size_t max_bytes_;

@@ -23,7 +23,10 @@ struct ServerConfig {
   // Capacity (429 / 503 with Retry-After past it).
   int max_active_runs = 8;         // queued, running or paused asynchronous runs
   int max_concurrent_plans = 8;    // synchronous POST /api/plan at once
-  int http_threads = 16;
+  int http_threads = 16;           // requests answered at once (http_lobby.hpp)
+  std::size_t max_connections = 1024;  // HTTP connections open at once
+  double request_timeout_s = 10.0;  // from a request's first byte to its last (408 past it)
+  double idle_timeout_s = 5.0;      // an idle keep-alive connection
   std::size_t max_stream_clients = 64;  // WebSocket streams at once (1013 past it)
   std::size_t max_run_watchers = 32;    // streams of one run at once (a class, each on its own screen)
   // Finished runs are dropped this long after they finish (fetching one does not extend

@@ -1,7 +1,11 @@
 // Watching a run, in process: the run's recorder with the studio's stream settings. A watched
 // deterministic run returns the unwatched one's trajectory bit for bit and streams the same
-// messages every time; windows past the stream's rate are counted, not built.
+// messages every time; windows past the stream's rate are counted, not built; and a reader
+// that stalls never holds up the planner.
 #include <gtest/gtest.h>
+
+#include <condition_variable>
+#include <future>
 
 #include "io/problem.hpp"
 #include "planners/plan_setup.hpp"
@@ -36,6 +40,19 @@ PlanResult unwatched(const Problem& p, std::uint64_t seed, bool deterministic) {
   return plan_problem(p, o);
 }
 
+// The messages of a log, without their "t".
+std::vector<nlohmann::json> messages_of(const EventLog& log) {
+  std::vector<nlohmann::json> out;
+  std::vector<std::string> text;
+  log.read(0, 1u << 30, std::size_t{1} << 40, text);
+  for (const auto& m : text) {
+    nlohmann::json j = nlohmann::json::parse(m);
+    j.erase("t");
+    out.push_back(std::move(j));
+  }
+  return out;
+}
+
 Watched watched(const Problem& p, std::uint64_t seed, bool deterministic, StreamOptions stream = {}) {
   PlanOverrides o;
   o.seed = seed;
@@ -52,13 +69,7 @@ Watched watched(const Problem& p, std::uint64_t seed, bool deterministic, Stream
     recorder.flush();
     w.skipped = recorder.skipped_windows();
   }
-  std::vector<std::string> text;
-  log.read(0, 1u << 30, std::size_t{1} << 40, text);
-  for (const auto& m : text) {
-    nlohmann::json j = nlohmann::json::parse(m);
-    j.erase("t");
-    w.messages.push_back(std::move(j));
-  }
+  w.messages = messages_of(log);
   return w;
 }
 
@@ -113,6 +124,74 @@ TEST(Watching, WindowsPastTheStreamsRateAreCountedNotSent) {
   EXPECT_GT(planned, 20 * sent) << "the run was too slow to need sampling";
   EXPECT_EQ(sent + w.skipped, planned);  // every window is either sent or counted
   EXPECT_LE(counted, planned);
+}
+
+// A reader that stops reading: every append waits until the test lets it through, as a
+// serialiser stuck behind a slow client would.
+class StalledSink final : public server::MessageSink {
+ public:
+  void append(std::string message) override {
+    std::unique_lock lock(mutex_);
+    ++waiting_;
+    changed_.notify_all();
+    changed_.wait(lock, [&] { return !stalled_; });
+    --waiting_;
+    log_.append(std::move(message));
+  }
+  std::size_t bytes() const override { return log_.bytes(); }
+  void release() {
+    std::lock_guard lock(mutex_);
+    stalled_ = false;
+    changed_.notify_all();
+  }
+  int waiting() {
+    std::lock_guard lock(mutex_);
+    return waiting_;
+  }
+  const EventLog& log() const { return log_; }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  bool stalled_ = true;
+  int waiting_ = 0;
+  EventLog log_;
+};
+
+// The run is planned on another thread while the sink holds the serialiser: the planner must
+// finish with nothing delivered, and once released the stream is the one a reader that never
+// stalled gets.
+TEST(Watching, AStalledReaderNeverHoldsUpThePlanner) {
+  const Problem p = load("bugtrap.problem.json", "unicycle");
+  const Watched free = watched(p, 5, true);
+  PlanOverrides o;
+  o.seed = 5;
+  o.params["deterministic"] = param_flag(true);
+  const PlanSetup setup = prepare_plan(p, o);
+  StreamOptions stream;
+  stream.by_count = true;
+  StalledSink sink;
+  {
+    RunRecorder recorder(sink, stream, p.model->position_dim(), 256u << 20);
+    PlanRequest req = setup.request(p);
+    req.observer = &recorder;
+    auto planning = std::async(std::launch::async, [&] { return plan(*setup.info, *setup.planner, req); });
+    // Generous: the run takes well under a second; a worker waiting on the sink never ends.
+    const bool finished = planning.wait_for(std::chrono::seconds(120)) == std::future_status::ready;
+    const std::size_t delivered = sink.log().size();
+    const int stuck = sink.waiting();
+    sink.release();
+    ASSERT_TRUE(finished) << "the planner waited for a stalled reader";
+    EXPECT_EQ(delivered, 0u);
+    EXPECT_LE(stuck, 1);  // the serialiser, on its first message
+    const PlanResult r = planning.get();
+    ASSERT_TRUE(r.solved);
+    EXPECT_EQ(controls_of(r), controls_of(free.result));
+    recorder.flush();
+  }
+  const auto messages = messages_of(sink.log());
+  ASSERT_EQ(messages.size(), free.messages.size());
+  for (std::size_t i = 0; i < messages.size(); ++i) ASSERT_EQ(messages[i], free.messages[i]) << "message " << i;
 }
 
 }  // namespace

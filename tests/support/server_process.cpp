@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <stdexcept>
+#include <string_view>
 #include <thread>
 
 #include "support/test_paths.hpp"
@@ -127,6 +128,8 @@ int connect_loopback(int port) {
 }
 }  // namespace
 
+int connect_to(int port) { return connect_loopback(port); }
+
 HttpReply raw_http(int port, const std::string& req, double timeout_s) {
   HttpReply out;
   const int fd = connect_loopback(port);
@@ -184,68 +187,105 @@ HttpReply http(int port, const std::string& method, const std::string& path, con
   return raw_http(port, req, 180.0);
 }
 
-StreamRead read_stream(int port, const std::string& path, double timeout_s, double bytes_per_s) {
-  StreamRead out;
+namespace {
+// A WebSocket client of the stream server: the upgrade, then each frame's opcode and payload
+// to on_frame until the server closes (or timeout_s passes). Returns whether it upgraded.
+template <class OnFrame>
+bool websocket_frames(int port, const std::string& path, double timeout_s, double bytes_per_s, OnFrame on_frame) {
   const int fd = connect_loopback(port);
-  if (fd < 0) return out;
+  if (fd < 0) return false;
   const std::string hello = "GET " + path + " HTTP/1.1\r\nHost: 127.0.0.1:" + std::to_string(port) +
                             "\r\nUpgrade: websocket\r\nConnection: Upgrade\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n"
                             "Sec-WebSocket-Version: 13\r\n\r\n";
   if (write(fd, hello.data(), hello.size()) != static_cast<ssize_t>(hello.size())) {
     close(fd);
-    return out;
+    return false;
   }
   std::string buf;
+  std::size_t at = 0;  // where the next frame starts in buf
   const auto t0 = Clock::now();
   auto fill = [&](std::size_t need) {
-    while (buf.size() < need && since(t0) < timeout_s) {
+    while (buf.size() - at < need && since(t0) < timeout_s) {
       pollfd p{fd, POLLIN, 0};
       if (poll(&p, 1, 100) <= 0) continue;
       char tmp[65536];
       const std::size_t want = bytes_per_s > 0 ? 8192 : sizeof tmp;
       const ssize_t n = read(fd, tmp, want);
       if (n <= 0) return false;
+      if (at > (1u << 20)) {  // forget what was read, now and then rather than every frame
+        buf.erase(0, at);
+        at = 0;
+      }
       buf.append(tmp, static_cast<std::size_t>(n));
       if (bytes_per_s > 0) std::this_thread::sleep_for(std::chrono::duration<double>(static_cast<double>(n) / bytes_per_s));
     }
-    return buf.size() >= need;
+    return buf.size() - at >= need;
   };
   std::size_t header_end;
   while ((header_end = buf.find("\r\n\r\n")) == std::string::npos)
     if (!fill(buf.size() + 1)) {
       close(fd);
-      return out;
+      return false;
     }
-  out.upgraded = buf.compare(0, 12, "HTTP/1.1 101") == 0;
-  buf.erase(0, header_end + 4);
-  while (out.upgraded) {
+  const bool upgraded = buf.compare(0, 12, "HTTP/1.1 101") == 0;
+  at = header_end + 4;
+  while (upgraded) {
     if (!fill(2)) break;
-    const unsigned char b0 = static_cast<unsigned char>(buf[0]), b1 = static_cast<unsigned char>(buf[1]);
+    const unsigned char b0 = static_cast<unsigned char>(buf[at]), b1 = static_cast<unsigned char>(buf[at + 1]);
     std::size_t len = b1 & 0x7f, head = 2;
     if (len == 126) {
       if (!fill(4)) break;
-      len = (static_cast<unsigned char>(buf[2]) << 8) | static_cast<unsigned char>(buf[3]);
+      len = (static_cast<unsigned char>(buf[at + 2]) << 8) | static_cast<unsigned char>(buf[at + 3]);
       head = 4;
     } else if (len == 127) {
       if (!fill(10)) break;
       len = 0;
-      for (int i = 0; i < 8; ++i) len = (len << 8) | static_cast<unsigned char>(buf[2 + i]);
+      for (int i = 0; i < 8; ++i) len = (len << 8) | static_cast<unsigned char>(buf[at + 2 + i]);
       head = 10;
     }
     if (!fill(head + len)) break;
-    const std::string payload = buf.substr(head, len);
-    buf.erase(0, head + len);
+    const std::string_view payload(buf.data() + at + head, len);
     const int opcode = b0 & 0x0f;
+    const bool more = on_frame(opcode, payload);
+    at += head + len;
+    if (!more || opcode == 8) break;
+  }
+  close(fd);
+  return upgraded;
+}
+
+int close_code_of(std::string_view payload) {
+  return payload.size() >= 2 ? (static_cast<unsigned char>(payload[0]) << 8) | static_cast<unsigned char>(payload[1]) : 1005;
+}
+}  // namespace
+
+StreamRead read_stream(int port, const std::string& path, double timeout_s, double bytes_per_s) {
+  StreamRead out;
+  out.upgraded = websocket_frames(port, path, timeout_s, bytes_per_s, [&](int opcode, std::string_view payload) {
     if (opcode == 1) {
       auto frame = nlohmann::json::parse(payload);
       for (const auto& m : frame["messages"]) out.messages.push_back(m);
       out.frames.push_back(std::move(frame));
     } else if (opcode == 8) {
-      out.close_code = payload.size() >= 2 ? (static_cast<unsigned char>(payload[0]) << 8) | static_cast<unsigned char>(payload[1]) : 1005;
-      break;
+      out.close_code = close_code_of(payload);
     }
-  }
-  close(fd);
+    return true;
+  });
+  return out;
+}
+
+StreamCount count_stream(int port, const std::string& path, double timeout_s, std::atomic<int>* first_frames) {
+  StreamCount out;
+  websocket_frames(port, path, timeout_s, 0.0, [&](int opcode, std::string_view payload) {
+    if (opcode == 1) {
+      if (out.frames++ == 0 && first_frames) ++*first_frames;
+      out.bytes += payload.size();
+      out.done = out.done || payload.find("\"type\":\"done\"") != std::string_view::npos;
+    } else if (opcode == 8) {
+      out.close_code = close_code_of(payload);
+    }
+    return true;
+  });
   return out;
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 // The real server as a child process on loopback ports chosen by the OS, for API tests; and
 // a minimal WebSocket client (RFC 6455 client side: handshake, unmasked server frames) so the
 // tests need nothing beyond the sockets API.
@@ -45,6 +46,8 @@ HttpReply http(int port, const std::string& method, const std::string& path, con
 // Sends `request` as it is (any bytes, any framing) and parses whatever comes back; status 0
 // when the server closed without answering or sent no HTTP reply within timeout_s.
 HttpReply raw_http(int port, const std::string& request, double timeout_s = 30.0);
+// A TCP connection to 127.0.0.1:port, for tests that hold connections open (-1 on failure).
+int connect_to(int port);
 
 // Reads a stream until the server closes it (or timeout_s passes); returns the messages of
 // every batch frame, in order, and the close code.
@@ -56,5 +59,16 @@ struct StreamRead {
 };
 // bytes_per_s > 0: a slow reader, taking at most that many bytes a second.
 StreamRead read_stream(int port, const std::string& path, double timeout_s = 30.0, double bytes_per_s = 0.0);
+
+// A reader that only counts, as cheaply as a client can (a browser parses in its own process,
+// usually on another machine): frames and bytes, and whether the run's "done" came.
+struct StreamCount {
+  std::size_t frames = 0, bytes = 0;
+  bool done = false;
+  int close_code = 0;
+};
+// first_frames, when given, is incremented once the first frame arrives (the client is
+// attached to the run).
+StreamCount count_stream(int port, const std::string& path, double timeout_s, std::atomic<int>* first_frames = nullptr);
 
 }  // namespace bowc::test

@@ -79,13 +79,15 @@ export function suite(name, browser, server) {
       page.on('console', (m) => {
         if (m.type() === 'error' && !/status of 4\d\d/.test(m.text())) errors.push(`console: ${m.text()}`);
       });
+      const t0 = Date.now();
+      const took = () => `${((Date.now() - t0) / 1000).toFixed(1)} s`;
       try {
         await fn(page);
         assert.deepEqual(errors, [], 'uncaught page errors or console errors');
-        console.log(`ok: ${what}`);
+        console.log(`ok: ${what} (${took()})`);
       } catch (e) {
         failures++;
-        console.error(`FAIL: ${what}: ${e.message} (status: ${await statusOf(page).catch(() => '?')}; ` +
+        console.error(`FAIL: ${what} after ${took()}: ${e.message} (status: ${await statusOf(page).catch(() => '?')}; ` +
                       `url ${await href(page).catch(() => '?')}; page errors: ${errors.join(' | ') || 'none'})`);
       } finally {
         await page.close();

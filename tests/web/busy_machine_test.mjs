@@ -1,0 +1,59 @@
+// The studio on a busy machine: with two processes hogging both cores, the default scenario
+// and every map's default problem solve in the studio, watched as a user watches them (the
+// page's own stream settings, the trees drawn), 10 times out of 10 within the problem's own
+// time limit. The test starts its load and stops it; ctest runs it alone (RUN_SERIAL), so
+// the hogs are the only other work.
+//
+//   node tests/web/busy_machine_test.mjs SERVER_BINARY SOURCE_DIR [RUNS_PER_PROBLEM]
+import assert from 'node:assert/strict';
+import { spawn } from 'node:child_process';
+import { startServer, launchBrowser, suite, waitStatus, statusOf } from './support/harness.mjs';
+
+const [serverBin, src, runsArg] = process.argv.slice(2);
+const runs = Number(runsArg ?? 10);
+
+// Two busy loops at normal priority, one per core: the load a shared teaching machine has.
+const hogs = [0, 1].map(() => spawn(process.execPath, ['-e', 'for (;;) {}'], { stdio: 'ignore' }));
+const stopHogs = () => { for (const h of hogs) h.kill('SIGKILL'); };
+process.on('exit', stopHogs);
+
+const { server, base } = await startServer(serverBin, src);
+const browser = await launchBrowser(['--use-angle=swiftshader', '--enable-unsafe-swiftshader']);
+const { check, finish } = suite('studio on a busy machine', browser, server);
+
+const maps = await (await fetch(`${base}/api/maps`)).json();
+const problems = maps.filter((m) => m.has_default_problem).map((m) => m.name);
+
+// One run from a fresh page: its planning time, or why it did not solve.
+async function planOnce(page, query) {
+  await page.goto(`${base}/${query}`);
+  await waitStatus(page, /^ready$/);
+  await page.click('#plan');
+  await waitStatus(page, /(solved|failed)$|^error/, 180000);
+  const text = await statusOf(page);
+  const m = /done after ([\d.]+) s, (solved|failed)$/.exec(text);
+  return m ? { solved: m[2] === 'solved', seconds: Number(m[1]), text } : { solved: false, seconds: NaN, text };
+}
+
+const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
+
+async function tenOf(name, queries) {
+  await check(`${name}: ${runs} of ${runs} solve with both cores busy`, async (page) => {
+    const outcomes = [];
+    for (const q of queries) outcomes.push(await planOnce(page, q));
+    const solved = outcomes.filter((o) => o.solved);
+    console.log(`  ${name}: ${solved.length}/${outcomes.length} solved, median ${median(solved.map((o) => o.seconds))?.toFixed(2)} s, ` +
+                `slowest ${Math.max(...solved.map((o) => o.seconds)).toFixed(2)} s`);
+    const missed = outcomes.map((o, i) => (o.solved ? null : `'${queries[i]}': ${o.text}`)).filter(Boolean);
+    assert.deepEqual(missed, [], `${missed.length} of ${outcomes.length} runs did not solve`);
+  });
+}
+
+try {
+  // The default scenario exactly as a newcomer gets it: the bare address, Plan pressed again and again.
+  await tenOf('the default scenario', Array.from({ length: runs }, () => ''));
+  for (const name of problems) await tenOf(name, Array.from({ length: runs }, (_, k) => `?map=${encodeURIComponent(name)}&seed=${k + 1}`));
+} finally {
+  stopHogs();
+}
+await finish();
