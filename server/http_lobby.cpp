@@ -47,6 +47,28 @@ std::string_view header_value(std::string_view headers, std::string_view name) {
   return {};
 }
 
+// cpp-httplib compresses with Brotli at its highest quality whenever a client accepts it:
+// 5.9 s of a core for three.js (1.3 MB), every time a browser loads the studio. gzip (80 ms
+// for the same file, 20% larger) is left to be chosen.
+void without_brotli(httplib::Request& req) {
+  const auto [first, last] = req.headers.equal_range("Accept-Encoding");  // names compare case-blind
+  for (auto it = first; it != last; ++it) {
+    std::string kept;
+    std::string_view v = it->second;
+    while (!v.empty()) {
+      const std::size_t comma = v.find(',');
+      std::string_view token = v.substr(0, comma);
+      v = comma == std::string_view::npos ? std::string_view() : v.substr(comma + 1);
+      while (!token.empty() && token.front() == ' ') token.remove_prefix(1);
+      const std::string_view name = token.substr(0, token.find(';'));
+      if (name == "br" || name.empty()) continue;
+      if (!kept.empty()) kept += ", ";
+      kept += token;
+    }
+    it->second = kept.empty() ? "identity" : kept;
+  }
+}
+
 }  // namespace
 
 // What httplib reads a request from and writes its answer to: the lobby's buffer first, then
@@ -318,7 +340,7 @@ void LobbyServer::serve(Connection* c) {
     ConnectionStream stream(*c, limits_.io_timeout_s, deadline);
     bool client_closes = false;
     const bool last = c->served + 1 >= limits_.keep_alive_max || stopping_;
-    const bool ok = process_request(stream, last, client_closes, nullptr);
+    const bool ok = process_request(stream, last, client_closes, without_brotli);
     ++c->served;
     std::lock_guard lock(mutex_);
     const std::size_t consumed = c->at;

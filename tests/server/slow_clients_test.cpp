@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "support/server_process.hpp"
+#include "support/test_paths.hpp"
 
 namespace bowc {
 namespace {
@@ -138,6 +139,20 @@ TEST(SlowClients, KeepAliveAndPipelinedRequestsAreAnsweredInOrder) {
   ASSERT_NE(second, std::string::npos) << reply;
   ASSERT_NE(third, std::string::npos) << reply;
   EXPECT_LT(second, third);
+}
+
+// httplib would answer "br" at Brotli's top quality: seconds of a core per studio load.
+TEST(SlowClients, ABrowsersAcceptEncodingGetsGzipNotBrotli) {
+  ServerProcess server({"--web", test::source_dir().string() + "/web"});
+  const std::string get = "GET /vendor/three.module.js HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n"
+                          "Accept-Encoding: gzip, deflate, br\r\n\r\n";
+  const auto r = test::raw_http(server.http_port(), get, 30.0);
+  ASSERT_EQ(r.status, 200) << r.body.substr(0, 200);
+  EXPECT_EQ(r.content_encoding, "gzip");
+  const auto only_br = test::raw_http(server.http_port(), "GET /api/maps HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\nAccept-Encoding: br\r\n\r\n", 30.0);
+  ASSERT_EQ(only_br.status, 200);
+  EXPECT_EQ(only_br.content_encoding, "");
+  EXPECT_NO_THROW(only_br.json());
 }
 
 }  // namespace

@@ -173,6 +173,7 @@ HttpReply raw_http(int port, const std::string& req, double timeout_s) {
   };
   out.content_type = header("content-type");
   out.retry_after = header("retry-after");
+  out.content_encoding = header("content-encoding");
   out.body = resp.substr(head_end + 4);
   return out;
 }

@@ -39,6 +39,7 @@ struct HttpReply {
   std::string body;
   std::string content_type;
   std::string retry_after;
+  std::string content_encoding;
   nlohmann::json json() const { return nlohmann::json::parse(body); }
 };
 

@@ -24,35 +24,49 @@ const { check, finish } = suite('studio on a busy machine', browser, server);
 const maps = await (await fetch(`${base}/api/maps`)).json();
 const problems = maps.filter((m) => m.has_default_problem).map((m) => m.name);
 
-// One run from a fresh page: its planning time, or why it did not solve.
-async function planOnce(page, query) {
-  await page.goto(`${base}/${query}`);
-  await waitStatus(page, /^ready$/);
-  await page.click('#plan');
-  await waitStatus(page, /(solved|failed)$|^error/, 180000);
+// The page's outcome of its latest run, once a run other than `previous` is done.
+async function nextOutcome(page, previous) {
+  await page.waitForFunction((prev) => {
+    const m = /^run (\S+): done after .* (solved|failed)$|^error/.exec(document.getElementById('status').textContent);
+    return m && m[1] !== prev;
+  }, previous, { timeout: 180000 });
   const text = await statusOf(page);
-  const m = /done after ([\d.]+) s, (solved|failed)$/.exec(text);
-  return m ? { solved: m[2] === 'solved', seconds: Number(m[1]), text } : { solved: false, seconds: NaN, text };
+  const m = /^run (\S+): done after ([\d.]+) s, (solved|failed)$/.exec(text);
+  return m ? { id: m[1], solved: m[3] === 'solved', seconds: Number(m[2]), text } : { id: previous, solved: false, seconds: NaN, text };
 }
 
 const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s[Math.floor(s.length / 2)]; };
 
-async function tenOf(name, queries) {
+// `runs` presses of Plan on one page, as a teacher presses it again and again; with
+// `seeds`, each run with the next seed (typed into the seed field, as a user would).
+async function repeatedly(name, query, seeds) {
   await check(`${name}: ${runs} of ${runs} solve with both cores busy`, async (page) => {
+    await page.goto(`${base}/${query}`);
+    await waitStatus(page, /^ready$/);
     const outcomes = [];
-    for (const q of queries) outcomes.push(await planOnce(page, q));
+    let previous = null;
+    for (let k = 1; k <= runs; k++) {
+      if (seeds) {
+        await page.locator('#seed').fill(String(k));
+        await page.locator('#seed').dispatchEvent('change');
+      }
+      await page.click('#plan');
+      const o = await nextOutcome(page, previous);
+      previous = o.id;
+      outcomes.push(o);
+    }
     const solved = outcomes.filter((o) => o.solved);
     console.log(`  ${name}: ${solved.length}/${outcomes.length} solved, median ${median(solved.map((o) => o.seconds))?.toFixed(2)} s, ` +
-                `slowest ${Math.max(...solved.map((o) => o.seconds)).toFixed(2)} s`);
-    const missed = outcomes.map((o, i) => (o.solved ? null : `'${queries[i]}': ${o.text}`)).filter(Boolean);
+                `slowest ${Math.max(...solved.map((o) => o.seconds)).toFixed(2)} s of planning`);
+    const missed = outcomes.map((o, i) => (o.solved ? null : `run ${i + 1}: ${o.text}`)).filter(Boolean);
     assert.deepEqual(missed, [], `${missed.length} of ${outcomes.length} runs did not solve`);
   });
 }
 
 try {
   // The default scenario exactly as a newcomer gets it: the bare address, Plan pressed again and again.
-  await tenOf('the default scenario', Array.from({ length: runs }, () => ''));
-  for (const name of problems) await tenOf(name, Array.from({ length: runs }, (_, k) => `?map=${encodeURIComponent(name)}&seed=${k + 1}`));
+  await repeatedly('the default scenario', '', false);
+  for (const name of problems) await repeatedly(name, `?map=${encodeURIComponent(name)}`, true);
 } finally {
   stopHogs();
 }
