@@ -1,8 +1,8 @@
 // bowc_watch_cost: what watching a run costs the planner. Each (problem, model) pair of the
 // given problem sets is planned over seeds twice, interleaved: unwatched (no observer, as
 // the CLI and POST /api/plan plan) and watched (the server's RunRecorder with the stream
-// settings the studio sends, and one client thread reading the history as it grows, as a
-// browser does). Prints, per pair, the median planning time of each, their ratio, and the
+// settings the studio sends, and one client thread reading the history as it grows, as the
+// stream server's thread does for a browser, at the same nice 10). Prints, per pair, the median planning time of each, their ratio, and the
 // stream's bytes per second of planning; then the geometric mean and the worst ratio.
 //
 // --deterministic plans with params.deterministic (the same work watched or not, so the ratio
@@ -21,6 +21,9 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include "io/problem.hpp"
 #include "planners/planner_catalog.hpp"
@@ -66,6 +69,7 @@ Outcome run_once(const bowc::Problem& p, std::uint64_t seed, bool watched, const
     req.observer = recorder.get();
     // One client, reading what is there every few milliseconds, as the stream server does.
     reader = std::thread([&] {
+      setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);  // as the stream server's thread runs
       std::size_t cursor = 0;
       std::vector<std::string> batch;
       for (bool closed = false; !closed;) {

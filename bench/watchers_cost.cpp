@@ -1,8 +1,10 @@
 // bowc_watchers_cost: what many clients watching one run cost its planner, against a real
 // server process. Each problem of maps/ (its default model) is run through POST /api/runs
 // with the studio's stream settings over seeds, with no client, with one, and with N (20)
-// WebSocket clients attached as the run starts and reading it whole. The clients only count
-// what they receive (a browser parses in its own process, usually on another machine).
+// WebSocket clients reading it whole. Each run starts paused and is resumed once its clients
+// are attached; its planning time is the run's own less the time it was paused. The clients only count
+// what they receive, at nice 19 (they stand for browsers, which parse in their own process,
+// usually on another machine); the server's own cost of sending to each is what is measured.
 // Prints, per problem, the median planning time of each and the ratios against one client.
 //
 // Usage: bowc_watchers_cost [--seeds N (10)] [--clients C (20)] [--deterministic] NAME...
@@ -18,6 +20,9 @@
 #include <string>
 #include <thread>
 #include <vector>
+
+#include <sys/resource.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -42,6 +47,7 @@ struct Outcome {
 
 Outcome run_once(const bowc::test::ServerProcess& server, nlohmann::json body, std::uint64_t seed, int clients) {
   body["seed"] = seed;
+  body["paused"] = true;  // resumed once every client is attached: all of them watch it all
   const auto c = bowc::test::http(server.http_port(), "POST", "/api/runs", body.dump());
   Outcome out;
   if (c.status != 201 && c.status != 200) {
@@ -50,8 +56,15 @@ Outcome run_once(const bowc::test::ServerProcess& server, nlohmann::json body, s
   }
   const std::string id = c.json()["id"];
   std::vector<std::future<bowc::test::StreamCount>> readers;
+  std::atomic<int> attached{0};
   for (int i = 0; i < clients; ++i)
-    readers.push_back(std::async(std::launch::async, [&] { return bowc::test::count_stream(server.ws_port(), "/runs/" + id, 120); }));
+    readers.push_back(std::async(std::launch::async, [&] {
+      // Stand-ins for browsers on other machines: on this one they take only what is spare.
+      setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 19);
+      return bowc::test::count_stream(server.ws_port(), "/runs/" + id, 120, &attached);
+    }));
+  for (int waited = 0; attached < clients && waited < 10000; ++waited) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  bowc::test::http(server.http_port(), "POST", "/api/runs/" + id + "/resume");
   for (auto& r : readers) {
     const auto s = r.get();
     out.complete += s.done;
@@ -61,7 +74,7 @@ Outcome run_once(const bowc::test::ServerProcess& server, nlohmann::json body, s
     const nlohmann::json st = bowc::test::http(server.http_port(), "GET", "/api/runs/" + id).json();
     const std::string status = st.value("status", "");
     if (status == "done" || status == "failed" || status == "cancelled") {
-      out.planning_s = st.value("planning_time_s", NAN);
+      out.planning_s = st.value("planning_time_s", NAN) - st.value("paused_s", 0.0);
       out.solved = st.value("solved", false);
       break;
     }

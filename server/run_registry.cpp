@@ -115,6 +115,7 @@ nlohmann::json Run::status_json() const {
   j["trajectory"] = result_.is_object() ? result_ : nlohmann::json(nullptr);
   j["message"] = message_;
   j["planning_time_s"] = planning_time_s_;
+  j["paused_s"] = gate_.paused_seconds();
   return j;
 }
 

@@ -3,6 +3,10 @@
 // no Boost.
 #include "stream_server.hpp"
 
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+
 #include <atomic>
 #include <map>
 #include <mutex>
@@ -143,7 +147,11 @@ void StreamServer::start() {
   s.ws.set_timer(s.period_ms, [&s](const websocketpp::lib::error_code& e) {
     if (!e) s.tick();
   });
-  s.io = std::thread([&s] { s.ws.run(); });
+  s.io = std::thread([&s] {
+    // Below the planner's workers, as the recorder's serialiser is: viewers wait, planning does not.
+    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+    s.ws.run();
+  });
 }
 
 void StreamServer::stop() {
