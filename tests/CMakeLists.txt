@@ -32,7 +32,9 @@ find_program(BOWC_NODE node REQUIRED)
 function(bowc_browser_test name file)
   add_test(NAME ${name}
     COMMAND ${BOWC_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/web/${file} $<TARGET_FILE:bowconnect-server> ${PROJECT_SOURCE_DIR})
-  set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+  # Alone, the longest (studio_browser, studio_3d with software WebGL) take about two minutes;
+  # beside another test on CI's two cores they have taken 275 s. The timeout is for hangs.
+  set_tests_properties(${name} PROPERTIES TIMEOUT 900)
 endfunction()
 bowc_browser_test(studio_browser studio_test.mjs)
 bowc_browser_test(studio_bench_view bench_view_test.mjs)

@@ -172,12 +172,18 @@ TEST_F(Api, SyncPlanReturnsAFeasibleTrajectory) {
   EXPECT_TRUE(j.contains("metrics"));
   EXPECT_TRUE(j["stats"].contains("workers"));
   expect_feasible(j, bugtrap_problem_text());
-  // The baselines too, on an inline map.
+  // The baselines too, on an inline map. OMPL's samplers draw from a process-wide generator
+  // that a request's seed does not reach, and under CI's load KPIECE has used up its 10 s
+  // once: up to three seeds each, and every answer that says solved must be feasible.
   for (const std::string planner : {"rrt", "kpiece"}) {
-    auto b = http(port(), "POST", "/api/plan", small_problem(planner, 10.0));
-    ASSERT_EQ(b.status, 200);
-    ASSERT_TRUE(b.json()["solved"].get<bool>()) << planner;
-    expect_feasible(b.json());
+    bool solved = false;
+    for (int seed = 1; seed <= 3 && !solved; ++seed) {
+      auto b = http(port(), "POST", "/api/plan", small_problem(planner, 10.0, seed));
+      ASSERT_EQ(b.status, 200);
+      solved = b.json()["solved"].get<bool>();
+      if (solved) expect_feasible(b.json());
+    }
+    EXPECT_TRUE(solved) << planner << " solved none of three seeds";
   }
 }
 
