@@ -29,6 +29,7 @@
 #include "planners/planner_catalog.hpp"
 #include "planners/plan_setup.hpp"
 #include "run_recorder.hpp"
+#include "median.hpp"
 #include "support/server_process.hpp"
 
 namespace {
@@ -37,12 +38,7 @@ using bowc::server::EventLog;
 using bowc::server::RunRecorder;
 using bowc::server::StreamOptions;
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using bowc::bench::median;
 
 struct Outcome {
   double time_s;

@@ -26,17 +26,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "median.hpp"
 #include "support/server_process.hpp"
 #include "support/test_paths.hpp"
 
 namespace {
 
-double median(std::vector<double> v) {
-  if (v.empty()) return NAN;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using bowc::bench::median;
 
 struct Outcome {
   double planning_s = NAN;
