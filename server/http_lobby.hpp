@@ -8,6 +8,8 @@
 // within request_timeout_s of its first byte (else 408) and its headers within
 // max_header_bytes (else 431); an idle keep-alive connection is closed after idle_timeout_s;
 // past max_connections the longest-idle connection makes room, or the new one gets a 503.
+// Responses are never Brotli-compressed (httplib's quality 11 cost seconds per studio load);
+// gzip is offered instead.
 #include <httplib.h>
 
 #include <atomic>
