@@ -11,7 +11,7 @@ target_compile_definitions(bowc_bench PRIVATE BOWC_SOURCE_DIR="${PROJECT_SOURCE_
 function(bowc_server_bench name source)
   add_executable(${name} ${source} ${PROJECT_SOURCE_DIR}/tests/support/server_process.cpp
     ${PROJECT_SOURCE_DIR}/tests/support/test_paths.cpp)
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests ${PROJECT_SOURCE_DIR}/server)
   target_link_libraries(${name} PRIVATE nlohmann_json::nlohmann_json Threads::Threads)
   target_compile_definitions(${name} PRIVATE BOWC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BOWC_BINARY_DIR="${PROJECT_BINARY_DIR}")
   add_dependencies(${name} bowconnect-server)

@@ -2,8 +2,9 @@
 // given problem sets is planned over seeds twice, interleaved: unwatched (no observer, as
 // the CLI and POST /api/plan plan) and watched (the server's RunRecorder with the stream
 // settings the studio sends, and one client thread reading the history as it grows, as the
-// stream server's thread does for a browser, at the same nice 10). Prints, per pair, the median planning time of each, their ratio, and the
-// stream's bytes per second of planning; then the geometric mean and the worst ratio.
+// stream server's thread does for a browser, at the same priority). Prints, per pair, the
+// median planning time of each, their ratio, and the stream's bytes per second of planning;
+// then the geometric mean, the worst ratio and how many pairs are over 1.1.
 //
 // --deterministic plans with params.deterministic (the same work watched or not, so the ratio
 // is the observer's cost alone); --volume S then watches a run that cannot succeed for S
@@ -22,15 +23,13 @@
 #include <thread>
 #include <vector>
 
-#include <sys/resource.h>
-#include <unistd.h>
-
 #include "io/problem.hpp"
 #include "planners/planner_catalog.hpp"
 #include "planners/plan_setup.hpp"
 #include "run_recorder.hpp"
 #include "median.hpp"
 #include "support/server_process.hpp"
+#include "thread_priority.hpp"
 
 namespace {
 
@@ -65,7 +64,7 @@ Outcome run_once(const bowc::Problem& p, std::uint64_t seed, bool watched, const
     req.observer = recorder.get();
     // One client, reading what is there every few milliseconds, as the stream server does.
     reader = std::thread([&] {
-      setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10);  // as the stream server's thread runs
+      bowc::server::lower_this_thread();  // as the stream server's thread runs
       std::size_t cursor = 0;
       std::vector<std::string> batch;
       for (bool closed = false; !closed;) {

@@ -21,14 +21,12 @@
 #include <thread>
 #include <vector>
 
-#include <sys/resource.h>
-#include <unistd.h>
-
 #include <nlohmann/json.hpp>
 
 #include "median.hpp"
 #include "support/server_process.hpp"
 #include "support/test_paths.hpp"
+#include "thread_priority.hpp"
 
 namespace {
 
@@ -56,7 +54,7 @@ Outcome run_once(const bowc::test::ServerProcess& server, nlohmann::json body, s
   for (int i = 0; i < clients; ++i)
     readers.push_back(std::async(std::launch::async, [&] {
       // Stand-ins for browsers on other machines: on this one they take only what is spare.
-      setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 19);
+      bowc::server::lower_this_thread(19);
       return bowc::test::count_stream(server.ws_port(), "/runs/" + id, 120, &attached);
     }));
   for (int waited = 0; attached < clients && waited < 10000; ++waited) std::this_thread::sleep_for(std::chrono::milliseconds(1));

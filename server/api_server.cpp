@@ -196,8 +196,8 @@ void ApiServer::routes() {
   if (std::filesystem::is_directory(config_.web_dir)) http_->set_mount_point("/", config_.web_dir);
 }
 
-// Thread pool, framing checks, the request log, and the answers for errors httplib itself
-// finds (404, 413, 400 on a broken request).
+// Framing checks, the request log, and the answers for errors httplib itself finds (404,
+// 413, 400 on a broken request). Threads and connections are the lobby's (http_lobby.hpp).
 void ApiServer::install_limits_and_logging() {
   httplib::Server& s = *http_;
   s.set_payload_max_length(config_.max_body_bytes);

@@ -13,6 +13,9 @@
 #include <cstring>
 #include <string_view>
 
+#include "api_error.hpp"
+#include "io/json_text.hpp"
+
 namespace bowc::server {
 namespace {
 
@@ -167,7 +170,6 @@ LobbyServer::Stats LobbyServer::stats() const {
   Stats s;
   s.connections = connections_.size();
   for (const auto& [fd, c] : connections_) s.waiting += c->state == State::Waiting;
-  s.buffered_bytes = buffered_;
   s.timed_out = timed_out_;
   s.refused = refused_;
   return s;
@@ -185,7 +187,8 @@ bool LobbyServer::process_and_close_socket(socket_t sock) {
     close_locked(c);
   } else if (connections_.size() > limits_.max_connections && !make_room_locked()) {
     ++refused_;
-    refuse_locked(c, 503, "too_many_connections", "the server has as many connections open as it takes; try again shortly");
+    refuse_locked(c, ApiError(503, "too_many_connections", "the server has as many connections open as it takes; try again shortly",
+                              "", 1));
   } else {
     to_lobby_locked(c);
   }
@@ -225,12 +228,13 @@ void LobbyServer::close_locked(Connection* c) {
   connections_.erase(c->fd);
 }
 
-void LobbyServer::refuse_locked(Connection* c, int status, const char* code, const char* message) {
-  const std::string body = std::string("{\"error\":{\"code\":\"") + code + "\",\"message\":\"" + message + "\",\"field\":null}}";
-  const char* reason = status == 408 ? "Request Timeout" : status == 431 ? "Request Header Fields Too Large" : "Service Unavailable";
-  std::string reply = "HTTP/1.1 " + std::to_string(status) + " " + reason +
+// Written here rather than by httplib: no request exists yet. The API's error shape all the same.
+void LobbyServer::refuse_locked(Connection* c, const ApiError& e) {
+  const std::string body = dump_json(e.body());
+  const char* reason = e.status == 408 ? "Request Timeout" : e.status == 431 ? "Request Header Fields Too Large" : "Service Unavailable";
+  std::string reply = "HTTP/1.1 " + std::to_string(e.status) + " " + reason +
                       "\r\nContent-Type: application/json\r\nConnection: close\r\nContent-Length: " + std::to_string(body.size()) + "\r\n";
-  if (status == 503) reply += "Retry-After: 1\r\n";
+  if (e.retry_after_s > 0) reply += "Retry-After: " + std::to_string(e.retry_after_s) + "\r\n";
   reply += "\r\n" + body;
   // Best effort and never blocking: a client that does not read does not get it.
   [[maybe_unused]] const ssize_t n = send(c->fd, reply.data(), reply.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
@@ -290,7 +294,7 @@ void LobbyServer::lobby_loop() {
       const bool open = read_available(*c);
       const Arrival a = arrival(*c);
       if (a == Arrival::HeadersTooLarge)
-        refuse_locked(c, 431, "headers_too_large", "the request's headers are larger than this server takes");
+        refuse_locked(c, ApiError(431, "headers_too_large", "the request's headers are larger than this server takes"));
       else if (a == Arrival::Complete)
         queue_locked(c);
       else if (!open)
@@ -314,7 +318,7 @@ void LobbyServer::sweep_locked(Clock::time_point now) {
   }
   for (Connection* c : late) {
     ++timed_out_;
-    refuse_locked(c, 408, "request_timeout", "the request did not arrive in time");
+    refuse_locked(c, ApiError(408, "request_timeout", "the request did not arrive in time"));
   }
   for (Connection* c : idle) close_locked(c);
 }

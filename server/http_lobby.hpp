@@ -25,6 +25,8 @@
 
 namespace bowc::server {
 
+struct ApiError;
+
 struct LobbyLimits {
   std::size_t max_connections = 1024;
   std::size_t max_header_bytes = 64 * 1024;
@@ -51,7 +53,6 @@ class LobbyServer final : public httplib::Server {
   struct Stats {
     std::size_t connections = 0;  // open
     std::size_t waiting = 0;      // in the lobby (idle or with a request arriving)
-    std::size_t buffered_bytes = 0;
     long timed_out = 0, refused = 0;  // 408s, and 503s for want of a connection slot
   };
   Stats stats() const;
@@ -80,7 +81,7 @@ class LobbyServer final : public httplib::Server {
   void to_lobby_locked(Connection* c);
   void queue_locked(Connection* c);
   void close_locked(Connection* c);
-  void refuse_locked(Connection* c, int status, const char* code, const char* message);
+  void refuse_locked(Connection* c, const ApiError& e);
   void sweep_locked(Clock::time_point now);
   bool make_room_locked();
 

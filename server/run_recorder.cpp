@@ -1,14 +1,12 @@
 #include "run_recorder.hpp"
 
-#include <sys/resource.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <tuple>
 
 #include "io/json_text.hpp"
+#include "thread_priority.hpp"
 
 namespace bowc::server {
 
@@ -41,7 +39,6 @@ void append_fixed(std::string& out, double x, int decimals) {
 // for a smooth picture (a browser draws at most 60 frames a second), rarely enough that the
 // tree's edges go out in batches.
 constexpr auto kSerialisePeriod = std::chrono::milliseconds(20);
-constexpr int kSerialiserNice = 10;  // CFS weight 110 against a worker's 1024
 constexpr std::size_t kEdgesPerMessage = 64;
 // A streamed chain keeps a point where it is this far from the last one kept (and always its
 // end): a picture needs no more, and the tree's states (2 cm apart at 1 m/s) were most of a
@@ -150,9 +147,7 @@ long RunRecorder::skipped_windows() const {
 // ---- the serialiser ------------------------------------------------------------------------
 
 void RunRecorder::serialise_loop() {
-  // Below the workers: on a machine with no core to spare, planning goes first and the stream
-  // catches up (the buffers wait; a run's end flushes them). Linux takes a thread id here.
-  setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), kSerialiserNice);
+  lower_this_thread();  // below the workers: the buffers wait, and a run's end flushes them
   std::unique_lock wake(wake_mutex_);
   while (!stopping_) {
     wake_.wait_for(wake, kSerialisePeriod);

@@ -3,10 +3,6 @@
 // no Boost.
 #include "stream_server.hpp"
 
-#include <sys/resource.h>
-#include <sys/syscall.h>
-#include <unistd.h>
-
 #include <atomic>
 #include <map>
 #include <mutex>
@@ -15,6 +11,8 @@
 
 #include <websocketpp/config/asio_no_tls.hpp>
 #include <websocketpp/server.hpp>
+
+#include "thread_priority.hpp"
 
 namespace bowc::server {
 
@@ -148,8 +146,7 @@ void StreamServer::start() {
     if (!e) s.tick();
   });
   s.io = std::thread([&s] {
-    // Below the planner's workers, as the recorder's serialiser is: viewers wait, planning does not.
-    setpriority(PRIO_PROCESS, static_cast<id_t>(syscall(SYS_gettid)), 10);
+    lower_this_thread();  // below the planner's workers: viewers wait, planning does not
     s.ws.run();
   });
 }

@@ -33,12 +33,14 @@ struct Watched {
   long skipped = 0;
 };
 
-PlanResult unwatched(const Problem& p, std::uint64_t seed, bool deterministic) {
+PlanOverrides with_seed(std::uint64_t seed, bool deterministic) {
   PlanOverrides o;
   o.seed = seed;
   o.params["deterministic"] = param_flag(deterministic);
-  return plan_problem(p, o);
+  return o;
 }
+
+PlanResult unwatched(const Problem& p, std::uint64_t seed, bool deterministic) { return plan_problem(p, with_seed(seed, deterministic)); }
 
 // The messages of a log, without their "t".
 std::vector<nlohmann::json> messages_of(const EventLog& log) {
@@ -54,10 +56,7 @@ std::vector<nlohmann::json> messages_of(const EventLog& log) {
 }
 
 Watched watched(const Problem& p, std::uint64_t seed, bool deterministic, StreamOptions stream = {}) {
-  PlanOverrides o;
-  o.seed = seed;
-  o.params["deterministic"] = param_flag(deterministic);
-  const PlanSetup setup = prepare_plan(p, o);
+  const PlanSetup setup = prepare_plan(p, with_seed(seed, deterministic));
   stream.by_count = deterministic;  // as the server sets it
   EventLog log;
   Watched w;
@@ -164,10 +163,7 @@ class StalledSink final : public server::MessageSink {
 TEST(Watching, AStalledReaderNeverHoldsUpThePlanner) {
   const Problem p = load("bugtrap.problem.json", "unicycle");
   const Watched free = watched(p, 5, true);
-  PlanOverrides o;
-  o.seed = 5;
-  o.params["deterministic"] = param_flag(true);
-  const PlanSetup setup = prepare_plan(p, o);
+  const PlanSetup setup = prepare_plan(p, with_seed(5, true));
   StreamOptions stream;
   stream.by_count = true;
   StalledSink sink;

@@ -247,9 +247,9 @@ bool websocket_frames(int port, const std::string& path, double timeout_s, doubl
     if (!fill(head + len)) break;
     const std::string_view payload(buf.data() + at + head, len);
     const int opcode = b0 & 0x0f;
-    const bool more = on_frame(opcode, payload);
+    on_frame(opcode, payload);
     at += head + len;
-    if (!more || opcode == 8) break;
+    if (opcode == 8) break;
   }
   close(fd);
   return upgraded;
@@ -270,7 +270,6 @@ StreamRead read_stream(int port, const std::string& path, double timeout_s, doub
     } else if (opcode == 8) {
       out.close_code = close_code_of(payload);
     }
-    return true;
   });
   return out;
 }
@@ -285,7 +284,6 @@ StreamCount count_stream(int port, const std::string& path, double timeout_s, st
     } else if (opcode == 8) {
       out.close_code = close_code_of(payload);
     }
-    return true;
   });
   return out;
 }

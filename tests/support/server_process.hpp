@@ -1,8 +1,8 @@
 #pragma once
-#include <atomic>
 // The real server as a child process on loopback ports chosen by the OS, for API tests; and
 // a minimal WebSocket client (RFC 6455 client side: handshake, unmasked server frames) so the
 // tests need nothing beyond the sockets API.
+#include <atomic>
 #include <string>
 #include <vector>
 
