@@ -17,6 +17,12 @@ if(BOWC_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# The fuzz targets of tests/fuzz/ as libFuzzer binaries (clang; scripts/sanitizer-build asan).
+# libFuzzer's coverage goes only on the code that parses input (BOWC_FUZZ_COVERAGE, used by
+# planner/ and server/): on the numeric code it tripled the sanitizer tests' time.
+option(BOWC_FUZZ "Build the fuzz targets as libFuzzer binaries (clang only)" OFF)
+set(BOWC_FUZZ_COVERAGE $<$<BOOL:${BOWC_FUZZ}>:-fsanitize=fuzzer-no-link>)
+
 # Every dependency comes from Debian 12 (deps/debian-packages.txt).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)

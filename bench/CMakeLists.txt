@@ -18,6 +18,8 @@ function(bowc_server_bench name source)
 endfunction()
 # The server under load: throughput, latency, stream clients, slow clients.
 bowc_server_bench(bowc_server_load server_load.cpp)
+# Mixed load for minutes with the server's memory sampled (issue 19).
+bowc_server_bench(bowc_server_soak server_soak.cpp)
 # What watching a run costs the planner, in process (docs/MEASUREMENTS.md, issue 17).
 bowc_server_bench(bowc_watch_cost watch_cost.cpp)
 target_link_libraries(bowc_watch_cost PRIVATE bowc_server_core bowc_planner)

@@ -52,6 +52,11 @@ bowc_layer(io PUBLIC bowc_core bowc_plan nlohmann_json::nlohmann_json)
 bowc_layer(render PUBLIC bowc_world PRIVATE PNG::PNG)
 bowc_layer(benchmark PUBLIC bowc_io bowc_planners PRIVATE bowc_render)
 
+# The readers of user input, for the fuzz targets (top-level BOWC_FUZZ).
+target_compile_options(bowc_io PRIVATE ${BOWC_FUZZ_COVERAGE})
+set_source_files_properties(world/mesh_io.cpp world/grey_image.cpp world/pgm_grey.cpp world/png_grey.cpp
+  world/occupancy_map.cpp PROPERTIES COMPILE_OPTIONS "${BOWC_FUZZ_COVERAGE}")
+
 # Everything a program that plans needs (the CLI, the server): the catalog, the formats,
 # the benchmark (with its OMPL log format) and the pictures.
 add_library(bowc_planner INTERFACE)

@@ -26,5 +26,7 @@ add_library(bowc_server_core STATIC
 target_include_directories(bowc_server_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(bowc_server_core PUBLIC bowc_planner bowc_stream PkgConfig::HTTPLIB)
 
+set_source_files_properties(plan_request.cpp map_library.cpp PROPERTIES COMPILE_OPTIONS "${BOWC_FUZZ_COVERAGE}")
+
 add_executable(bowconnect-server main.cpp)
 target_link_libraries(bowconnect-server PRIVATE bowc_server_core)

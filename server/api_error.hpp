@@ -6,11 +6,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "util/input_error.hpp"  // printable()
+
 namespace bowc::server {
 
 struct ApiError : std::runtime_error {
   ApiError(int status, std::string code, std::string message, std::string field = "", int retry_after_s = 0)
-      : std::runtime_error(message), status(status), code(std::move(code)), field(std::move(field)),
+      : std::runtime_error(printable(message)), status(status), code(std::move(code)), field(std::move(field)),
         retry_after_s(retry_after_s) {}
   int status;
   std::string code;

@@ -1,6 +1,12 @@
 # One GoogleTest binary for the whole suite (one link on a 2-core machine); test files
 # mirror the planner's layout: tests/model/unicycle_test.cpp tests planner/model/unicycle.*.
 file(GLOB_RECURSE BOWC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# A build that runs only some of the tests compiles only their files (the TSan build of
+# scripts/test-sanitizers: a third of the suite's compile time).
+set(BOWC_TEST_FILES "" CACHE STRING "Only these test files (paths under tests/, ;-separated); empty: all")
+if(BOWC_TEST_FILES)
+  list(TRANSFORM BOWC_TEST_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/ OUTPUT_VARIABLE BOWC_TEST_SOURCES)
+endif()
 add_executable(bowc_tests ${BOWC_TEST_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/support/test_paths.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/support/server_process.cpp
   ${PROJECT_SOURCE_DIR}/cli/run_pool.cpp)  # the bench's process pool, tested directly
@@ -17,6 +23,8 @@ target_compile_definitions(bowc_tests PRIVATE
   BOWC_BINARY_DIR="${PROJECT_BINARY_DIR}")
 include(GoogleTest)
 gtest_discover_tests(bowc_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+add_subdirectory(fuzz)
 
 # End-to-end checks through the CLI and the independent Python checker.
 add_test(NAME cli_end_to_end

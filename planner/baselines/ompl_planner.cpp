@@ -32,11 +32,34 @@ template <class P>
 class Seeded final : public P {
  public:
   Seeded(const oc::SpaceInformationPtr& si, std::uint32_t seed) : P(si) { this->rng_.setLocalSeed(seed); }
+  ~Seeded() override { free_witnesses(); }
+  void clear() override {
+    free_witnesses();
+    P::clear();
+  }
   // SST keeps its best solution to itself until its time is up (prevSolution_ is not empty
   // before the first one; its cost is infinite until then).
   bool has_solution() const {
     if constexpr (std::is_same_v<P, oc::SST>) return std::isfinite(this->prevSolutionCost_.value());
     else return this->getProblemDefinition()->hasExactSolution();
+  }
+
+ private:
+  // OMPL 1.5's SST deletes its witnesses without freeing the state and control that each one
+  // allocated (160-700 KB a run; LeakSanitizer): they are freed here first, and SST's own
+  // clean-up then deletes what is left of them.
+  void free_witnesses() {
+    if constexpr (std::is_same_v<P, oc::SST>) {
+      if (!this->witnesses_) return;
+      std::vector<typename P::Motion*> witnesses;
+      this->witnesses_->list(witnesses);
+      for (auto* w : witnesses) {
+        if (w->state_) this->si_->freeState(w->state_);
+        if (w->control_) this->siC_->freeControl(w->control_);
+        w->state_ = nullptr;
+        w->control_ = nullptr;
+      }
+    }
   }
 };
 

@@ -8,7 +8,11 @@ namespace bowc {
 Trajectory trajectory_from_json(const nlohmann::json& j, const MotionModel& model) {
   if (!j.is_object()) throw InputError("", "a trajectory must be a JSON object");
   Trajectory t;
-  t.solved = j.value("solved", false);
+  if (j.contains("solved")) {
+    if (!j["solved"].is_boolean())
+      throw InputError("solved", "solved must be true or false (got " + describe(j["solved"]) + ")", true);
+    t.solved = j["solved"].get<bool>();
+  }
   if (j.contains("planner") && j["planner"].is_string()) t.planner = j["planner"];
   if (j.contains("model") && j["model"].is_string()) t.model = j["model"];
   if (j.contains("dt")) t.dt = require_finite(j["dt"], "dt");

@@ -53,6 +53,19 @@ TEST(ProblemValidation, MalformedJsonSaysWhere) {
   EXPECT_EQ(parse_json_text(R"({"name": "NaN"})", "t")["name"], "NaN");
 }
 
+// Found by fuzz_trajectory: a key holding a NUL, echoed into the message, cut what() short
+// (here to nothing). Control characters are written out instead.
+TEST(ProblemValidation, ControlCharactersInEchoedKeysDoNotCutTheMessage) {
+  std::string text = std::string("{\"a") + '\0' + "b\": " + std::string(100, '[');
+  try {
+    parse_json_text(text, "p.json");
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_EQ(m.rfind("a\\u0000b[0][0][0][0][0]: JSON nested deeper than 64 levels in p.json", 0), 0u) << m;
+  }
+}
+
 TEST(ProblemValidation, StartAndGoalMustBeFreeAndOnTheMap) {
   const nlohmann::json wall = {{"obstacles", {{{"type", "rect"}, {"min", {-1.0, -1.0}}, {"max", {0.12, 1.0}}}}}};
   expect_error([&] { test::make_problem({{"map", wall}}); }, "start", "start is inside an obstacle (clearance -0.42 m");
