@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "api_error.hpp"
 #include "io/json_fields.hpp"
@@ -13,6 +14,13 @@
 namespace bowc::server {
 
 namespace {
+
+// A cell count for a message: it may be far past any integer (a resolution of 1e-100).
+std::string format_count(double cells) {
+  char b[32];
+  std::snprintf(b, sizeof b, cells < 1e15 ? "%.0f" : "%.3g", cells);
+  return b;
+}
 
 // Cells of a grid at `res` over the map's bounds (its first `axes` axes, `pad` more per axis),
 // or 0 when the resolution or the bounds are not there to say (parse_problem will).
@@ -55,7 +63,7 @@ void check_inline_map(const nlohmann::json& map, const ServerConfig& cfg) {
   const auto cap = [&](double cells, const std::string& what, const std::string& fix, const std::string& field) {
     if (cells > static_cast<double>(cfg.max_map_cells))
       throw ApiError(422, "map_too_large",
-                     what + " would need " + std::to_string(static_cast<long long>(cells)) +
+                     what + " would need " + format_count(cells) +
                          " grid cells; this server takes at most " + std::to_string(cfg.max_map_cells) + " (" + fix + ")",
                      field);
   };

@@ -94,7 +94,9 @@ void reject_unknown_keys(const nlohmann::json& j, const std::string& prefix) {
 }  // namespace
 
 std::shared_ptr<const World> WorldCache::file(const std::filesystem::path& path) {
-  const auto key = std::filesystem::weakly_canonical(path);
+  std::error_code ec;  // a name the system refuses (too long, say) is the user's to fix
+  const auto key = std::filesystem::weakly_canonical(path, ec);
+  if (ec) throw InputError("map", "map file '" + path.filename().string() + "' cannot be read: " + ec.message());
   std::lock_guard lock(mutex_);  // one load at a time: concurrent requests for a map share it
   if (auto it = worlds_.find(key); it != worlds_.end()) return it->second;
   auto w = std::make_shared<const World>(load_map_file(path));
