@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "util/input_error.hpp"  // printable()
+#include "util/utf8.hpp"  // printable()
 
 namespace bowc::server {
 

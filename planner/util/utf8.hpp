@@ -2,6 +2,7 @@
 // Text that users sent, made safe to echo: error messages quote it, and JSON output (the
 // server's error bodies, its request log) refuses a string that is not valid UTF-8.
 #include <cstddef>
+#include <cstdio>
 #include <string>
 #include <string_view>
 
@@ -49,6 +50,24 @@ inline std::string clip_utf8(std::string_view s, std::size_t max = 40) {
   std::size_t end = max >= 3 ? max - 3 : 0;
   while (end > 0 && (static_cast<unsigned char>(s[end]) & 0xC0) == 0x80) --end;  // not mid-character
   return std::string(s.substr(0, end)) + "...";
+}
+
+// A message fit to print: control characters a user sent (a NUL in a key, an escape code in a
+// name) written as \u00XX. what() is a C string, so a NUL would cut the sentence short.
+inline std::string printable(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u >= 0x20 && u != 0x7f) {
+      out += c;
+    } else {
+      char b[7];
+      std::snprintf(b, sizeof b, "\\u%04x", u);
+      out += b;
+    }
+  }
+  return out;
 }
 
 }  // namespace bowc

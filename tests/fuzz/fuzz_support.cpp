@@ -24,12 +24,16 @@ void check_refusal(const InputError& e) {
 std::filesystem::path maps_dir() { return std::filesystem::path(BOWC_SOURCE_DIR) / "maps"; }
 
 const std::filesystem::path& scratch_dir() {
-  static const std::filesystem::path dir = [] {
-    auto d = std::filesystem::temp_directory_path() / ("bowc-fuzz-" + std::to_string(::getpid()));
-    std::filesystem::create_directories(d);
-    return d;
-  }();
-  return dir;
+  // Removed when the process exits, so that replaying seeds in every test run leaves nothing.
+  static const struct Scratch {
+    std::filesystem::path dir = std::filesystem::temp_directory_path() / ("bowc-fuzz-" + std::to_string(::getpid()));
+    Scratch() { std::filesystem::create_directories(dir); }
+    ~Scratch() {
+      std::error_code ec;
+      std::filesystem::remove_all(dir, ec);
+    }
+  } scratch;
+  return scratch.dir;
 }
 
 std::filesystem::path write_scratch(const std::string& name, std::string_view bytes) {

@@ -31,7 +31,8 @@ void refusing_is_fine(F&& f) {
 // The project's maps (the targets resolve relative map and mesh paths against it).
 std::filesystem::path maps_dir();
 
-// A directory of this process's own, for readers that take a path; made on first use.
+// A directory of this process's own, for readers that take a path; made on first use and
+// removed at exit.
 const std::filesystem::path& scratch_dir();
 // The bytes as scratch_dir()/name; returns its path.
 std::filesystem::path write_scratch(const std::string& name, std::string_view bytes);
