@@ -13,6 +13,7 @@
 #include "io/json_text.hpp"
 #include "map_library.hpp"
 #include "io/plan_json.hpp"
+#include "isolated_plan.hpp"
 #include "model/model_registry.hpp"
 #include "plan_request.hpp"
 #include "planners/planner_catalog.hpp"
@@ -381,6 +382,10 @@ void ApiServer::install_planning_routes() {
     // The slot first: building an inline map is part of what a plan costs.
     PlanSlot slot(plans_in_flight_, config_.max_concurrent_plans);
     PlanJob job = parse_plan_request(body, config_, *maps_, false);
+    if (config_.isolate_planners) {
+      res.set_content(plan_isolated(job, stopping_), "application/json");
+      return;
+    }
     PlanRequest pr = job.setup.request(*job.problem);
     pr.cancel = &stopping_;
     const PlanResult r = plan(*job.setup.info, *job.setup.planner, pr);

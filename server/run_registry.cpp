@@ -3,9 +3,12 @@
 #include <malloc.h>
 
 #include <algorithm>
+#include <iostream>
+#include <optional>
 #include <random>
 
 #include "api_error.hpp"
+#include "io/json_text.hpp"
 #include "io/plan_json.hpp"
 #include "model/motion_model.hpp"
 #include "planners/planner_catalog.hpp"
@@ -74,10 +77,85 @@ bool PauseGate::paused() const {
 
 // ---- Run -------------------------------------------------------------------------------
 
+namespace {
+
+// Plans one run, telling `recorder` everything as it goes: the same on the server's thread
+// and in a planner process.
+RunOutcome perform_run(const std::string& id, const PlanJob& job, RunRecorder& recorder, PauseGate& gate,
+                       std::atomic<bool>& cancel) {
+  const Problem& p = *job.problem;
+  recorder.emit({{"type", "run"},
+                 {"id", id},
+                 {"planner", job.planner()},
+                 {"model", std::string(p.model->name())},
+                 {"seed", job.setup.seed},
+                 {"time_limit_s", job.setup.time_limit_s},
+                 {"paused", job.start_paused},
+                 {"problem", job.problem_json}});
+  RunOutcome o;
+  nlohmann::json done = {{"type", "done"}};
+  try {
+    PlanRequest req = job.setup.request(p);
+    req.cancel = &cancel;
+    if (job.setup.info->observable) req.observer = &recorder;
+    if (job.setup.info->supports_gate) req.gate = &gate;
+    const PlanResult r = plan(*job.setup.info, *job.setup.planner, req);
+    recorder.flush();
+    if (r.solved) o.trajectory = plan_result_json(r, p, job.setup.seed);
+    o.status = cancel ? "cancelled" : "done";
+    o.message = r.solved ? "" : r.message;
+    o.planning_time_s = r.trajectory.planning_time_s;
+    done["stats"] = r.stats;
+  } catch (const std::exception& e) {
+    recorder.emit({{"type", "error"}, {"message", std::string("the run failed: ") + e.what()}});
+    o.status = "failed";
+    o.message = e.what();
+  }
+  done["status"] = o.status;
+  done["solved"] = o.trajectory.is_object();
+  done["message"] = o.message;
+  done["planning_time_s"] = o.planning_time_s;
+  done["trajectory"] = o.trajectory.is_object() ? o.trajectory : nlohmann::json(nullptr);
+  done["windows_skipped"] = recorder.skipped_windows();
+  recorder.emit(done);
+  return o;
+}
+
+nlohmann::json outcome_json(const RunOutcome& o) {
+  return {{"status", o.status}, {"trajectory", o.trajectory}, {"message", o.message}, {"planning_time_s", o.planning_time_s}};
+}
+
+RunOutcome outcome_from_json(const nlohmann::json& j) {
+  RunOutcome o;
+  o.status = j.at("status").get<std::string>();
+  o.trajectory = j.at("trajectory");
+  o.message = j.at("message").get<std::string>();
+  o.planning_time_s = j.at("planning_time_s").get<double>();
+  return o;
+}
+
+// The planner process's recorder writes the stream's messages into its channel.
+class ChannelSink final : public MessageSink {
+ public:
+  explicit ChannelSink(ChildChannel& channel) : channel_(channel) {}
+  void append(std::string message) override {
+    bytes_ += message.size();
+    channel_.send(Frame::Event, message);
+  }
+  std::size_t bytes() const override { return bytes_; }
+
+ private:
+  ChildChannel& channel_;
+  std::atomic<std::size_t> bytes_{0};
+};
+
+}  // namespace
+
 Run::Run(std::string id, PlanJob job, const ServerConfig& config)
-    : id_(std::move(id)), job_(std::move(job)), log_(std::make_shared<EventLog>()),
-      recorder_(*log_, job_.stream, job_.problem->model->position_dim(), config.max_run_history_bytes),
-      last_access_(Clock::now()), created_(Clock::now()) {
+    : id_(std::move(id)), job_(std::move(job)), max_history_bytes_(config.max_run_history_bytes),
+      log_(std::make_shared<EventLog>()), last_access_(Clock::now()), created_(Clock::now()) {
+  if (config.isolate_planners) process_ = std::make_unique<PlannerProcess>();
+  else recorder_ = std::make_unique<RunRecorder>(*log_, job_.stream, job_.problem->model->position_dim(), max_history_bytes_);
   if (job_.start_paused) gate_.pause();
 }
 
@@ -110,6 +188,8 @@ nlohmann::json Run::status_json() const {
                       {"stream_path", "/runs/" + id_},
                       {"events", log_->size()},
                       {"age_s", std::chrono::duration<double>(Clock::now() - created_).count()}};
+  const pid_t pid = process_ ? process_->pid() : 0;
+  j["planner_pid"] = pid > 0 ? nlohmann::json(pid) : nlohmann::json(nullptr);
   std::lock_guard lock(mutex_);
   j["solved"] = result_.is_object();
   j["trajectory"] = result_.is_object() ? result_ : nlohmann::json(nullptr);
@@ -119,59 +199,143 @@ nlohmann::json Run::status_json() const {
   return j;
 }
 
-void Run::start() {
-  thread_ = std::thread([this] { execute(); });
+nlohmann::json Run::tree() const {
+  if (recorder_) return recorder_->tree();
+  std::unique_lock lock(mutex_);
+  if (over_locked()) return child_tree_;
+  const long wanted = child_trees_ + 1;
+  process_->command(Command::Tree);
+  // The planner process answers between windows; a paused one at once.
+  if (!tree_arrived_.wait_for(lock, std::chrono::seconds(10), [&] { return child_trees_ >= wanted || over_locked(); }))
+    throw ApiError(503, "busy", "run " + id_ + "'s planner did not send its tree within 10 s; retry shortly", "", 1);
+  return child_tree_;
 }
 
-void Run::execute() {
-  {
-    std::lock_guard lock(mutex_);
-    if (state_ == "queued") state_ = "running";
-  }
-  const Problem& p = *job_.problem;
-  recorder_.emit({{"type", "run"},
-                  {"id", id_},
-                  {"planner", job_.planner()},
-                  {"model", std::string(p.model->name())},
-                  {"seed", job_.setup.seed},
-                  {"time_limit_s", job_.setup.time_limit_s},
-                  {"paused", job_.start_paused},
-                  {"problem", job_.problem_json}});
-  std::string status = "failed";
-  nlohmann::json done = {{"type", "done"}};
-  try {
-    PlanRequest req = job_.setup.request(p);
-    req.cancel = &cancel_;
-    if (job_.setup.info->observable) req.observer = &recorder_;
-    if (job_.setup.info->supports_gate) req.gate = &gate_;
-    const PlanResult r = plan(*job_.setup.info, *job_.setup.planner, req);
-    recorder_.flush();
-    nlohmann::json traj;
-    if (r.solved) traj = plan_result_json(r, p, job_.setup.seed);
-    status = cancel_ ? "cancelled" : "done";
-    std::lock_guard lock(mutex_);
-    result_ = traj;
-    message_ = r.solved ? "" : r.message;
-    planning_time_s_ = r.trajectory.planning_time_s;
-    done["solved"] = r.solved;
-    done["message"] = message_;
-    done["planning_time_s"] = planning_time_s_;
-    done["trajectory"] = r.solved ? traj : nlohmann::json(nullptr);
-    done["stats"] = r.stats;
-  } catch (const std::exception& e) {
-    recorder_.emit({{"type", "error"}, {"message", std::string("the run failed: ") + e.what()}});
-    std::lock_guard lock(mutex_);
-    message_ = e.what();
-    done["solved"] = false;
-    done["message"] = message_;
-  }
-  done["status"] = status;
-  done["windows_skipped"] = recorder_.skipped_windows();
-  recorder_.emit(done);
+std::size_t Run::retained_bytes() const {
+  if (recorder_) return log_->bytes() + recorder_->retained_bytes();
+  std::lock_guard lock(mutex_);
+  return log_->bytes() + child_tree_bytes_;
+}
+
+void Run::start() {
+  thread_ = std::thread([this] {
+    {
+      std::lock_guard lock(mutex_);
+      if (state_ == "queued") state_ = "running";
+    }
+    if (process_) execute_isolated();
+    else execute_here();
+  });
+}
+
+void Run::finish(RunOutcome o) {
   log_->close();
   std::lock_guard lock(mutex_);
-  state_ = status;
+  result_ = std::move(o.trajectory);
+  message_ = std::move(o.message);
+  planning_time_s_ = o.planning_time_s;
+  state_ = o.status;
   finished_at_ = Clock::now();
+  tree_arrived_.notify_all();
+}
+
+void Run::execute_here() { finish(perform_run(id_, job_, *recorder_, gate_, cancel_)); }
+
+// In the planner process: touches only what the run was made with (job_, id_) and what it
+// makes itself, never the server's objects (a server thread may have held their locks at the
+// fork).
+void Run::plan_in_child(ChildChannel& channel) const {
+  ChannelSink sink(channel);
+  RunRecorder recorder(sink, job_.stream, job_.problem->model->position_dim(), max_history_bytes_);
+  PauseGate gate;
+  if (job_.start_paused) gate.pause();
+  std::atomic<bool> cancel{false};
+  RunOutcome o;
+  {
+    CommandThread commands(channel, [&](Command c) {
+      switch (c) {
+        case Command::Cancel: cancel = true; gate.release(); break;
+        case Command::Pause: gate.pause(); break;
+        case Command::Resume: gate.resume(); break;
+        case Command::Step: recorder.record_next_windows(); gate.step(); break;
+        case Command::Tree: channel.send(Frame::Tree, dump_json(recorder.tree())); break;
+      }
+    });
+    o = perform_run(id_, job_, recorder, gate, cancel);
+  }
+  channel.send(Frame::Tree, dump_json(recorder.tree()));
+  channel.send(Frame::Result, dump_json(outcome_json(o)));
+}
+
+void Run::execute_isolated() {
+  std::string why;
+  try {
+    process_->start([this](ChildChannel& channel) { plan_in_child(channel); });
+  } catch (const std::exception& e) {
+    why = e.what();
+  }
+  if (why.empty()) read_child();
+  else {
+    RunOutcome o;
+    o.message = "the run could not start: " + why;
+    const double t = std::chrono::duration<double>(Clock::now() - created_).count();
+    log_->append(dump_json({{"type", "error"}, {"message", o.message}, {"t", t}}));
+    log_->append(dump_json({{"type", "done"}, {"status", "failed"}, {"solved", false}, {"message", o.message},
+                            {"planning_time_s", 0.0}, {"trajectory", nullptr}, {"windows_skipped", 0}, {"t", t}}));
+    finish(std::move(o));
+  }
+}
+
+void Run::read_child() {
+  const Clock::time_point started = Clock::now();
+  auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  std::optional<RunOutcome> outcome;
+  std::optional<Clock::time_point> cancelled_at;
+  std::string hung;
+  Frame kind{};
+  std::string payload;
+  for (;;) {
+    const PlannerProcess::Read r = process_->read(kind, payload, 250);
+    if (r == PlannerProcess::Read::End) break;
+    if (r == PlannerProcess::Read::Timeout) {
+      if (cancel_ && !cancelled_at) cancelled_at = Clock::now();
+      if (cancelled_at && seconds_since(*cancelled_at) > kCancelGraceS)
+        hung = "did not stop within " + std::to_string(static_cast<int>(kCancelGraceS)) + " s of being cancelled";
+      else if (seconds_since(started) - gate_.paused_seconds() > job_.setup.time_limit_s + kPlannerGraceS)
+        hung = "was still running " + std::to_string(static_cast<int>(kPlannerGraceS)) + " s past its time limit";
+      if (!hung.empty()) break;
+      continue;
+    }
+    if (kind == Frame::Event) {
+      log_->append(std::move(payload));
+    } else if (kind == Frame::Tree) {
+      nlohmann::json tree = nlohmann::json::parse(payload, nullptr, false);
+      std::lock_guard lock(mutex_);
+      if (!tree.is_discarded()) child_tree_ = std::move(tree);
+      child_tree_bytes_ = payload.size();
+      ++child_trees_;
+      tree_arrived_.notify_all();
+    } else if (kind == Frame::Result) {
+      const nlohmann::json j = nlohmann::json::parse(payload, nullptr, false);
+      try {
+        outcome = outcome_from_json(j);
+      } catch (const std::exception&) {
+      }
+    }
+    payload = std::string();
+  }
+  const std::string ended = process_->wait(!hung.empty());
+  if (outcome && hung.empty() && ended.empty()) return finish(std::move(*outcome));
+  // The planner process died (or hung): the history ends here, as the stream's contract says.
+  RunOutcome o;
+  o.message = "the planner process " + (hung.empty() ? ended.empty() ? std::string("ended without a result") : ended
+                                                     : hung + " and was killed");
+  const double t = seconds_since(started);
+  log_->append(dump_json({{"type", "error"}, {"message", "the run failed: " + o.message}, {"t", t}}));
+  log_->append(dump_json({{"type", "done"}, {"status", "failed"}, {"solved", false}, {"message", o.message},
+                          {"planning_time_s", 0.0}, {"trajectory", nullptr}, {"windows_skipped", 0}, {"t", t}}));
+  std::cerr << dump_json({{"event", "planner_process_failed"}, {"run", id_}, {"what", o.message}}) << std::endl;
+  finish(std::move(o));
 }
 
 double Run::finished_seconds_ago() const {
@@ -182,12 +346,20 @@ double Run::finished_seconds_ago() const {
 void Run::cancel() {
   cancel_ = true;
   gate_.release();
+  if (process_) process_->command(Command::Cancel);
 }
-void Run::pause() { gate_.pause(); }
-void Run::resume() { gate_.resume(); }
+void Run::pause() {
+  gate_.pause();
+  if (process_) process_->command(Command::Pause);
+}
+void Run::resume() {
+  gate_.resume();
+  if (process_) process_->command(Command::Resume);
+}
 void Run::step() {
-  recorder_.record_next_windows();  // a stepped window is always shown, whatever the rate
+  if (recorder_) recorder_->record_next_windows();  // a stepped window is always shown, whatever the rate
   gate_.step();
+  if (process_) process_->command(Command::Step);
 }
 void Run::join() {
   if (thread_.joinable()) thread_.join();

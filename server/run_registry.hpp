@@ -1,8 +1,10 @@
 #pragma once
 // Asynchronous runs. A run is an id, a state (queued, running, paused, done, failed,
-// cancelled), a cancel flag, a pause gate and an event history; it plans on its own thread,
-// so the HTTP threads only ever start, inspect or signal it. A failure inside one run is
-// caught in that run and becomes its "failed" state. Finished runs expire --run-ttl after
+// cancelled), a cancel flag, a pause gate and an event history; it has a thread of its own,
+// so the HTTP threads only ever start, inspect or signal it. That thread plans, or (the
+// default, --isolation process) waits for a planner process that plans (planner_process.hpp).
+// A failure inside one run, a crash of its planner process included, becomes its "failed"
+// state. Finished runs expire --run-ttl after
 // they finish, and the oldest go first past --max-finished-runs or --max-retained-bytes.
 #include <atomic>
 #include <chrono>
@@ -18,6 +20,7 @@
 
 #include "event_log.hpp"
 #include "plan_request.hpp"
+#include "planner_process.hpp"
 #include "run_recorder.hpp"
 #include "plan/run_gate.hpp"
 #include "server_config.hpp"
@@ -46,6 +49,14 @@ class PauseGate final : public RunGate {
   double paused_total_ = 0.0;
 };
 
+// What a run came to, however it ran.
+struct RunOutcome {
+  std::string status = "failed";  // done, cancelled or failed
+  nlohmann::json trajectory;       // null unless solved
+  std::string message;
+  double planning_time_s = 0.0;
+};
+
 class Run {
  public:
   Run(std::string id, PlanJob job, const ServerConfig& config);
@@ -55,7 +66,7 @@ class Run {
   std::string state() const;
   bool finished() const;
   nlohmann::json status_json() const;  // GET /api/runs/{id}
-  nlohmann::json tree() const { return recorder_.tree(); }
+  nlohmann::json tree() const;         // every edge so far, per worker
   std::shared_ptr<EventLog> log() const { return log_; }
   const PlanJob& job() const { return job_; }
 
@@ -71,24 +82,35 @@ class Run {
   // Seconds since the run finished; negative while it has not.
   double finished_seconds_ago() const;
   // What keeping this run costs: its event history and its tree.
-  std::size_t retained_bytes() const { return log_->bytes() + recorder_.retained_bytes(); }
+  std::size_t retained_bytes() const;
 
  private:
   using Clock = std::chrono::steady_clock;
-  void execute();
+  void execute_here();      // --isolation thread: plans on this run's thread
+  void execute_isolated();  // --isolation process: a planner process plans, this thread reads it
+  void plan_in_child(ChildChannel& channel) const;  // in the planner process
+  void read_child();        // execute_isolated's loop over the child's frames
+  void finish(RunOutcome outcome);
   bool over_locked() const;  // done, failed or cancelled; under mutex_
 
   std::string id_;
   PlanJob job_;
+  std::size_t max_history_bytes_;
   std::shared_ptr<EventLog> log_;
-  RunRecorder recorder_;
+  std::unique_ptr<RunRecorder> recorder_;    // thread isolation
+  std::unique_ptr<PlannerProcess> process_;  // process isolation
+  // In process isolation this gate only mirrors the child's (what state() and paused_s say).
   PauseGate gate_;
   std::atomic<bool> cancel_{false};
   mutable std::mutex mutex_;
+  mutable std::condition_variable tree_arrived_;
   std::string state_ = "queued";
   nlohmann::json result_;  // the trajectory JSON (with metrics) once done
   std::string message_;
   double planning_time_s_ = 0.0;
+  nlohmann::json child_tree_ = nlohmann::json::array();  // the planner process's latest tree
+  std::size_t child_tree_bytes_ = 0;
+  long child_trees_ = 0;  // trees received
   std::atomic<Clock::time_point> last_access_;
   Clock::time_point created_, finished_at_;
   std::thread thread_;

@@ -68,6 +68,10 @@ const std::map<std::string, Flag>& flags() {
       {"--run-ttl", {"seconds a finished run is kept after it finished, and an untouched paused run before it is cancelled (600)", [](ServerConfig& c, const std::string& v) { c.run_ttl_s = to_double("--run-ttl", v, 1, 86400 * 7); }}},
       {"--max-finished-runs", {"most finished runs kept; the oldest go first (64)", [](ServerConfig& c, const std::string& v) { c.max_finished_runs = static_cast<int>(to_long("--max-finished-runs", v, 1, 100000)); }}},
       {"--max-retained-bytes", {"most bytes of finished runs' histories and trees kept; the oldest go first (536870912)", [](ServerConfig& c, const std::string& v) { c.max_retained_bytes = static_cast<std::size_t>(to_long("--max-retained-bytes", v, 1 << 20, 1L << 40)); }}},
+      {"--isolation", {"where plans run: process (each plan and run in a process of its own, so that a planner crash fails only that plan) or thread (on the server's threads, for a debugger or ThreadSanitizer) (process)", [](ServerConfig& c, const std::string& v) {
+         if (v != "process" && v != "thread") throw std::invalid_argument("--isolation must be process or thread (got '" + v + "')");
+         c.isolate_planners = v == "process";
+       }}},
       {"--quiet", {"no request log", [](ServerConfig& c, const std::string& v) { c.quiet = v != "0" && v != "false"; }}},
   };
   return f;

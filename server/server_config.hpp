@@ -38,6 +38,9 @@ struct ServerConfig {
   std::size_t max_retained_bytes = 512 * 1024 * 1024;
   std::size_t max_run_history_bytes = 256 * 1024 * 1024;  // a run's stream stops recording past this
   bool quiet = false;              // no request log
+  // Each plan and run in a process of its own (planner_process.hpp), so that a planner crash
+  // fails only that plan; false: on the server's threads (for a debugger or ThreadSanitizer).
+  bool isolate_planners = true;
 };
 
 // Parses argv (without the program name) over the environment's BOWC_* values. Throws

@@ -1,0 +1,87 @@
+#include "isolated_plan.hpp"
+
+#include <chrono>
+#include <iostream>
+
+#include "api_error.hpp"
+#include "io/json_text.hpp"
+#include "io/plan_json.hpp"
+#include "planner_process.hpp"
+#include "planners/planner_catalog.hpp"
+#include "util/input_error.hpp"
+
+namespace bowc::server {
+
+namespace {
+
+// In the planner process: the answer, or the error the request earned.
+void plan_in_child(const PlanJob& job, ChildChannel& channel) {
+  std::atomic<bool> cancel{false};
+  CommandThread commands(channel, [&](Command c) {
+    if (c == Command::Cancel) cancel = true;
+  });
+  try {
+    PlanRequest pr = job.setup.request(*job.problem);
+    pr.cancel = &cancel;
+    const PlanResult r = plan(*job.setup.info, *job.setup.planner, pr);
+    channel.send(Frame::Result, dump_json(plan_result_json(r, *job.problem, job.setup.seed)));
+  } catch (const ApiError& e) {
+    channel.send(Frame::Error, dump_json({{"status", e.status}, {"code", e.code}, {"message", e.what()}, {"field", e.field}}));
+  } catch (const InputError& e) {
+    channel.send(Frame::Error, dump_json({{"status", e.wrong_type() ? 400 : 422},
+                                          {"code", e.wrong_type() ? "bad_request" : "invalid_value"},
+                                          {"message", e.what()},
+                                          {"field", e.field()}}));
+  } catch (const std::exception& e) {
+    channel.send(Frame::Error, dump_json({{"status", 422}, {"code", "unprocessable"},
+                                          {"message", std::string("the request could not be processed: ") + e.what()},
+                                          {"field", ""}}));
+  }
+}
+
+}  // namespace
+
+std::string plan_isolated(const PlanJob& job, const std::atomic<bool>& stop) {
+  using Clock = std::chrono::steady_clock;
+  PlannerProcess process;
+  process.start([&job](ChildChannel& channel) { plan_in_child(job, channel); });
+  const Clock::time_point started = Clock::now();
+  auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  std::optional<Clock::time_point> cancelled_at;
+  std::string answer, hung;
+  std::optional<ApiError> refused;
+  Frame kind{};
+  std::string payload;
+  for (;;) {
+    const PlannerProcess::Read r = process.read(kind, payload, 250);
+    if (r == PlannerProcess::Read::End) break;
+    if (r == PlannerProcess::Read::Timeout) {
+      if (stop && !cancelled_at) {
+        cancelled_at = Clock::now();
+        process.command(Command::Cancel);
+      }
+      if (cancelled_at && seconds_since(*cancelled_at) > kCancelGraceS) hung = "did not stop when the server did";
+      else if (seconds_since(started) > job.setup.time_limit_s + kPlannerGraceS)
+        hung = "was still running " + std::to_string(static_cast<int>(kPlannerGraceS)) + " s past its time limit";
+      if (!hung.empty()) break;
+      continue;
+    }
+    if (kind == Frame::Result) answer = std::move(payload);
+    else if (kind == Frame::Error) {
+      const nlohmann::json e = nlohmann::json::parse(payload, nullptr, false);
+      if (e.is_object())
+        refused.emplace(e.value("status", 422), e.value("code", "unprocessable"), e.value("message", ""), e.value("field", ""));
+    }
+  }
+  const std::string ended = process.wait(!hung.empty());
+  if (hung.empty() && ended.empty()) {
+    if (refused) throw *refused;
+    if (!answer.empty()) return answer;
+  }
+  const std::string what = "the planner process " + (hung.empty() ? ended.empty() ? std::string("ended without an answer") : ended
+                                                                   : hung + " and was killed");
+  std::cerr << dump_json({{"event", "planner_process_failed"}, {"what", what}}) << std::endl;
+  throw ApiError(500, "planner_failed", what + " while planning this request; the server is unaffected. This is a bug in the planner: please report it with the request");
+}
+
+}  // namespace bowc::server
