@@ -2,6 +2,8 @@
 
 #include <chrono>
 #include <iostream>
+#include <memory>
+#include <system_error>
 
 #include "api_error.hpp"
 #include "io/json_text.hpp"
@@ -43,8 +45,13 @@ void plan_in_child(const PlanJob& job, ChildChannel& channel) {
 
 std::string plan_isolated(const PlanJob& job, const std::atomic<bool>& stop) {
   using Clock = std::chrono::steady_clock;
-  PlannerProcess process;
-  process.start([&job](ChildChannel& channel) { plan_in_child(job, channel); });
+  std::unique_ptr<PlannerProcess> process;
+  try {
+    process = std::make_unique<PlannerProcess>();
+    process->start([&job](ChildChannel& channel) { plan_in_child(job, channel); });
+  } catch (const std::system_error& e) {  // out of processes or memory: capacity, not the request
+    throw ApiError(503, "no_planner_process", std::string("the server could not start a planner process (") + e.what() + "); retry shortly", "", 2);
+  }
   const Clock::time_point started = Clock::now();
   auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   std::optional<Clock::time_point> cancelled_at;
@@ -53,12 +60,12 @@ std::string plan_isolated(const PlanJob& job, const std::atomic<bool>& stop) {
   Frame kind{};
   std::string payload;
   for (;;) {
-    const PlannerProcess::Read r = process.read(kind, payload, 250);
+    const PlannerProcess::Read r = process->read(kind, payload, 250);
     if (r == PlannerProcess::Read::End) break;
     if (r == PlannerProcess::Read::Timeout) {
       if (stop && !cancelled_at) {
         cancelled_at = Clock::now();
-        process.command(Command::Cancel);
+        process->command(Command::Cancel);
       }
       if (cancelled_at && seconds_since(*cancelled_at) > kCancelGraceS) hung = "did not stop when the server did";
       else if (seconds_since(started) > job.setup.time_limit_s + kPlannerGraceS)
@@ -66,18 +73,24 @@ std::string plan_isolated(const PlanJob& job, const std::atomic<bool>& stop) {
       if (!hung.empty()) break;
       continue;
     }
-    if (kind == Frame::Result) answer = std::move(payload);
-    else if (kind == Frame::Error) {
+    if (kind == Frame::Result) {
+      answer = std::move(payload);
+      break;
+    }
+    if (kind == Frame::Error) {
       const nlohmann::json e = nlohmann::json::parse(payload, nullptr, false);
       if (e.is_object())
         refused.emplace(e.value("status", 422), e.value("code", "unprocessable"), e.value("message", ""), e.value("field", ""));
+      break;
     }
   }
-  const std::string ended = process.wait(!hung.empty());
-  if (hung.empty() && ended.empty()) {
+  if (!answer.empty() || refused) {
+    // The answer need not wait for the child's exit (3-6 ms of unmapping here).
+    reap_in_background(std::move(process));
     if (refused) throw *refused;
-    if (!answer.empty()) return answer;
+    return answer;
   }
+  const std::string ended = process->wait(!hung.empty());
   const std::string what = "the planner process " + (hung.empty() ? ended.empty() ? std::string("ended without an answer") : ended
                                                                    : hung + " and was killed");
   std::cerr << dump_json({{"event", "planner_process_failed"}, {"what", what}}) << std::endl;

@@ -1,6 +1,7 @@
 #include "planner_process.hpp"
 
 #include <dirent.h>
+#include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/socket.h>
@@ -76,14 +77,14 @@ bool ChildChannel::send(Frame kind, std::string_view payload) {
   return !server_gone_;
 }
 
-std::optional<Command> ChildChannel::next_command(const std::atomic<bool>& stop) {
-  while (!stop) {
-    pollfd p{fd_, POLLIN, 0};
-    const int r = ::poll(&p, 1, 20);
+std::optional<Command> ChildChannel::next_command(int wake) {
+  for (;;) {
+    pollfd p[2] = {{fd_, POLLIN, 0}, {wake, POLLIN, 0}};
+    const int r = ::poll(p, 2, -1);
     if (r < 0 && errno == EINTR) continue;
-    if (r == 0) continue;
+    if (r < 0 || p[1].revents != 0) return std::nullopt;
     char c = 0;
-    const ssize_t got = r < 0 ? -1 : ::recv(fd_, &c, 1, 0);
+    const ssize_t got = ::recv(fd_, &c, 1, 0);
     if (got < 0 && errno == EINTR) continue;
     if (got <= 0) return Command::Cancel;  // the server is gone: stop planning
     switch (c) {
@@ -95,20 +96,24 @@ std::optional<Command> ChildChannel::next_command(const std::atomic<bool>& stop)
       default: continue;
     }
   }
-  return std::nullopt;
 }
 
-CommandThread::CommandThread(ChildChannel& channel, std::function<void(Command)> handle)
-    : thread_([this, &channel, handle = std::move(handle)] {
-        while (auto c = channel.next_command(stop_)) {
-          handle(*c);
-          if (*c == Command::Cancel) return;
-        }
-      }) {}
+CommandThread::CommandThread(ChildChannel& channel, std::function<void(Command)> handle) {
+  if (::pipe2(wake_, O_CLOEXEC) != 0) throw std::system_error(errno, std::generic_category(), "cannot make a pipe");
+  thread_ = std::thread([this, &channel, handle = std::move(handle)] {
+    while (auto c = channel.next_command(wake_[0])) {
+      handle(*c);
+      if (*c == Command::Cancel) return;
+    }
+  });
+}
 
 CommandThread::~CommandThread() {
-  stop_ = true;
+  const char b = 0;
+  if (::write(wake_[1], &b, 1) < 0) {}  // the thread may have stopped already (Cancel)
   thread_.join();
+  close(wake_[0]);
+  close(wake_[1]);
 }
 
 // ---- server side -------------------------------------------------------------------------
@@ -197,6 +202,18 @@ std::string PlannerProcess::wait(bool kill) {
   while (r < 0 && errno == EINTR);
   pid_ = 0;
   return r == pid ? describe_status(status) : "could not be waited for";
+}
+
+void reap_in_background(std::unique_ptr<PlannerProcess> process) {
+  std::thread([p = std::move(process)] {
+    const auto t0 = PlannerProcess::Clock::now();
+    Frame kind{};
+    std::string payload;
+    bool late = false;
+    while (p->read(kind, payload, 250) != PlannerProcess::Read::End)
+      if ((late = std::chrono::duration<double>(PlannerProcess::Clock::now() - t0).count() > kCancelGraceS)) break;
+    p->wait(late);
+  }).detach();
 }
 
 }  // namespace bowc::server

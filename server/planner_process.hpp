@@ -17,6 +17,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -43,8 +44,8 @@ class ChildChannel {
   // Any thread. Returns false when the server is gone.
   bool send(Frame kind, std::string_view payload);
   // Waits for the next command: Cancel once the server has closed its end (or died), nothing
-  // once `stop` is set (checked every few milliseconds).
-  std::optional<Command> next_command(const std::atomic<bool>& stop);
+  // once `wake` (a descriptor) becomes readable.
+  std::optional<Command> next_command(int wake);
 
  private:
   int fd_;
@@ -60,7 +61,7 @@ class CommandThread {
   ~CommandThread();
 
  private:
-  std::atomic<bool> stop_{false};
+  int wake_[2] = {-1, -1};  // a pipe: the destructor writes to stop the thread at once
   std::thread thread_;
 };
 
@@ -94,6 +95,10 @@ class PlannerProcess {
   std::atomic<pid_t> pid_{0};
   std::mutex command_mutex_;
 };
+
+// Reaps, on a thread of its own, a child that has sent all it will: waits for it to close its
+// channel (killing it if that takes kCancelGraceS), so that its caller need not.
+void reap_in_background(std::unique_ptr<PlannerProcess> process);
 
 // How long a child may take past its time limit (and the time it spent paused) before it is
 // killed as hung, and how long it has to stop once cancelled.

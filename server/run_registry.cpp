@@ -6,6 +6,7 @@
 #include <iostream>
 #include <optional>
 #include <random>
+#include <system_error>
 
 #include "api_error.hpp"
 #include "io/json_text.hpp"
@@ -411,7 +412,11 @@ std::shared_ptr<Run> RunRegistry::create(PlanJob job) {
     std::size_t n = 0;
     for (const auto& [id, r] : runs_) n += r->finished() ? 0 : 1;
     refuse_past(n, config_.max_active_runs);
-    run = std::make_shared<Run>(new_id(), std::move(job), config_);
+    try {
+      run = std::make_shared<Run>(new_id(), std::move(job), config_);
+    } catch (const std::system_error& e) {  // no socket for a planner process: capacity, not the request
+      throw ApiError(503, "no_planner_process", std::string("the server could not prepare a planner process (") + e.what() + "); retry shortly", "", 2);
+    }
     runs_[run->id()] = run;
   }
   run->start();
