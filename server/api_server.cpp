@@ -310,6 +310,7 @@ void ApiServer::install_information_routes() {
   s.Get("/api/config", guarded([this](const httplib::Request& req, httplib::Response& res) {
     send_json(res, {{"ws_url", stream_url(req.get_header_value("Host"))},
                     {"stream_path_template", "/runs/{id}"},
+                    {"isolation", config_.isolate_planners ? "process" : "thread"},
                     {"limits",
                      {{"max_body_bytes", config_.max_body_bytes},
                       {"max_workers", config_.max_workers},

@@ -44,7 +44,6 @@ void plan_in_child(const PlanJob& job, ChildChannel& channel) {
 }  // namespace
 
 std::string plan_isolated(const PlanJob& job, const std::atomic<bool>& stop) {
-  using Clock = std::chrono::steady_clock;
   std::unique_ptr<PlannerProcess> process;
   try {
     process = std::make_unique<PlannerProcess>();
@@ -52,9 +51,8 @@ std::string plan_isolated(const PlanJob& job, const std::atomic<bool>& stop) {
   } catch (const std::system_error& e) {  // out of processes or memory: capacity, not the request
     throw ApiError(503, "no_planner_process", std::string("the server could not start a planner process (") + e.what() + "); retry shortly", "", 2);
   }
-  const Clock::time_point started = Clock::now();
-  auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
-  std::optional<Clock::time_point> cancelled_at;
+  Watchdog watchdog(job.setup.time_limit_s);
+  bool cancelled = false;
   std::string answer, hung;
   std::optional<ApiError> refused;
   Frame kind{};
@@ -63,14 +61,8 @@ std::string plan_isolated(const PlanJob& job, const std::atomic<bool>& stop) {
     const PlannerProcess::Read r = process->read(kind, payload, 250);
     if (r == PlannerProcess::Read::End) break;
     if (r == PlannerProcess::Read::Timeout) {
-      if (stop && !cancelled_at) {
-        cancelled_at = Clock::now();
-        process->command(Command::Cancel);
-      }
-      if (cancelled_at && seconds_since(*cancelled_at) > kCancelGraceS) hung = "did not stop when the server did";
-      else if (seconds_since(started) > job.setup.time_limit_s + kPlannerGraceS)
-        hung = "was still running " + std::to_string(static_cast<int>(kPlannerGraceS)) + " s past its time limit";
-      if (!hung.empty()) break;
+      if (stop && !cancelled) cancelled = process->command(Command::Cancel);
+      if (!(hung = watchdog.overdue(stop, 0.0)).empty()) break;
       continue;
     }
     if (kind == Frame::Result) {

@@ -204,6 +204,16 @@ std::string PlannerProcess::wait(bool kill) {
   return r == pid ? describe_status(status) : "could not be waited for";
 }
 
+std::string Watchdog::overdue(bool cancelled, double paused_s) {
+  auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  if (cancelled && !cancelled_at_) cancelled_at_ = Clock::now();
+  if (cancelled_at_ && since(*cancelled_at_) > kCancelGraceS)
+    return "did not stop within " + std::to_string(static_cast<int>(kCancelGraceS)) + " s of being cancelled";
+  if (since(started_) - paused_s > limit_s_ + kPlannerGraceS)
+    return "was still running " + std::to_string(static_cast<int>(kPlannerGraceS)) + " s past its time limit";
+  return "";
+}
+
 void reap_in_background(std::unique_ptr<PlannerProcess> process) {
   std::thread([p = std::move(process)] {
     const auto t0 = PlannerProcess::Clock::now();

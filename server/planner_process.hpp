@@ -4,8 +4,8 @@
 // request as before, then fork()s: the child inherits the parsed problem, its map and the
 // planner in memory (nothing is parsed or built twice, and a fork costs a few milliseconds),
 // plans, and talks to the server over one socket in frames; the server reads them on the
-// thread that waits for that plan. The child closes every descriptor but that socket and
-// stderr first, so a client connection the server closes is closed.
+// thread that waits for that plan. The child first closes every descriptor but stdio and that
+// socket, so that a client connection the server closes is closed.
 //
 // fork() in a threaded process copies only the calling thread. The child therefore touches
 // only what it inherited for its own plan and what the planner makes afresh (its workers,
@@ -104,5 +104,19 @@ void reap_in_background(std::unique_ptr<PlannerProcess> process);
 // killed as hung, and how long it has to stop once cancelled.
 inline constexpr double kPlannerGraceS = 60.0;
 inline constexpr double kCancelGraceS = 10.0;
+
+// Whether a child counts as hung, asked whenever a read times out.
+class Watchdog {
+ public:
+  explicit Watchdog(double time_limit_s) : limit_s_(time_limit_s) {}
+  // "" while the child is in time, else what it failed to do ("did not stop within ...").
+  std::string overdue(bool cancelled, double paused_s);
+
+ private:
+  using Clock = PlannerProcess::Clock;
+  Clock::time_point started_ = Clock::now();
+  std::optional<Clock::time_point> cancelled_at_;
+  double limit_s_;
+};
 
 }  // namespace bowc::server

@@ -289,9 +289,8 @@ void Run::execute_isolated() {
 
 void Run::read_child() {
   const Clock::time_point started = Clock::now();
-  auto seconds_since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
+  Watchdog watchdog(job_.setup.time_limit_s);
   std::optional<RunOutcome> outcome;
-  std::optional<Clock::time_point> cancelled_at;
   std::string hung;
   Frame kind{};
   std::string payload;
@@ -299,12 +298,7 @@ void Run::read_child() {
     const PlannerProcess::Read r = process_->read(kind, payload, 250);
     if (r == PlannerProcess::Read::End) break;
     if (r == PlannerProcess::Read::Timeout) {
-      if (cancel_ && !cancelled_at) cancelled_at = Clock::now();
-      if (cancelled_at && seconds_since(*cancelled_at) > kCancelGraceS)
-        hung = "did not stop within " + std::to_string(static_cast<int>(kCancelGraceS)) + " s of being cancelled";
-      else if (seconds_since(started) - gate_.paused_seconds() > job_.setup.time_limit_s + kPlannerGraceS)
-        hung = "was still running " + std::to_string(static_cast<int>(kPlannerGraceS)) + " s past its time limit";
-      if (!hung.empty()) break;
+      if (!(hung = watchdog.overdue(cancel_, gate_.paused_seconds())).empty()) break;
       continue;
     }
     if (kind == Frame::Event) {
@@ -331,7 +325,7 @@ void Run::read_child() {
   RunOutcome o;
   o.message = "the planner process " + (hung.empty() ? ended.empty() ? std::string("ended without a result") : ended
                                                      : hung + " and was killed");
-  const double t = seconds_since(started);
+  const double t = std::chrono::duration<double>(Clock::now() - started).count();
   log_->append(dump_json({{"type", "error"}, {"message", "the run failed: " + o.message}, {"t", t}}));
   log_->append(dump_json({{"type", "done"}, {"status", "failed"}, {"solved", false}, {"message", o.message},
                           {"planning_time_s", 0.0}, {"trajectory", nullptr}, {"windows_skipped", 0}, {"t", t}}));

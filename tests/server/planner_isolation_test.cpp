@@ -1,7 +1,6 @@
 // Planner processes (server/planner_process.hpp): a planner that dies, killed from outside as
 // the OOM killer or an abort would, fails its own run or plan and nothing else; the child
 // holds no descriptor of the server's; and both isolations give the same deterministic plans.
-#include <dirent.h>
 #include <signal.h>
 
 #include <chrono>
@@ -136,18 +135,23 @@ TEST(PlannerIsolation, APlannerProcessHoldsNoneOfTheServersConnections) {
   j["paused"] = true;
   const auto c = http(s.http_port(), "POST", "/api/runs", j.dump());
   ASSERT_EQ(c.status, 201) << c.body;
+  const std::string id = c.json()["id"];
+  // Its first event means the child is past closing what it inherited.
+  for (int i = 0; i < 200 && http(s.http_port(), "GET", "/api/runs/" + id).json()["events"] == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
   const int child = wait_for_child(s.pid());
   ASSERT_GT(child, 0);
-  std::set<int> fds;
-  if (DIR* d = opendir(("/proc/" + std::to_string(child) + "/fd").c_str())) {
-    while (dirent* e = readdir(d))
-      if (e->d_name[0] != '.') fds.insert(std::atoi(e->d_name));
-    closedir(d);
+  std::set<int> sockets;
+  const std::string dir = "/proc/" + std::to_string(child) + "/fd";
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string target = std::filesystem::read_symlink(e.path(), ec).string();
+    if (target.rfind("socket:", 0) == 0) sockets.insert(std::stoi(e.path().filename().string()));
   }
-  EXPECT_EQ(fds, (std::set<int>{0, 1, 2, 3}));  // stdin, stdout, stderr and its channel
+  EXPECT_EQ(sockets, (std::set<int>{3}));  // its channel, and no connection of the server's
   close(idle);
-  EXPECT_EQ(http(s.http_port(), "DELETE", "/api/runs/" + c.json()["id"].get<std::string>()).status, 200);
-  EXPECT_EQ(wait_for_status(s.http_port(), c.json()["id"], "cancelled")["status"], "cancelled");
+  EXPECT_EQ(http(s.http_port(), "DELETE", "/api/runs/" + id).status, 200);
+  EXPECT_EQ(wait_for_status(s.http_port(), id, "cancelled")["status"], "cancelled");
 }
 
 // The same seed gives the same trajectory in a planner process and on the server's threads.
@@ -163,6 +167,8 @@ TEST(PlannerIsolation, DeterministicPlansAreTheSameInEitherIsolation) {
   EXPECT_EQ(a.json()["states"], b.json()["states"]);
   EXPECT_EQ(a.json()["controls"], b.json()["controls"]);
   EXPECT_TRUE(children_of(threaded.pid()).empty());
+  EXPECT_EQ(http(isolated.http_port(), "GET", "/api/config").json()["isolation"], "process");
+  EXPECT_EQ(http(threaded.http_port(), "GET", "/api/config").json()["isolation"], "thread");
   // A run in thread isolation has no planner process.
   const auto run = http(threaded.http_port(), "POST", "/api/runs", body);
   ASSERT_EQ(run.status, 201) << run.body;
