@@ -21,7 +21,7 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/openapi_text.cpp.in ${CMAKE_CURRENT_B
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/openapi.json)
 
 add_library(bowc_server_core STATIC
-  api_server.cpp http_lobby.cpp isolated_plan.cpp map_library.cpp plan_request.cpp planner_process.cpp run_recorder.cpp
+  api_error.cpp api_server.cpp http_lobby.cpp isolated_plan.cpp map_library.cpp plan_request.cpp planner_process.cpp run_recorder.cpp
   run_registry.cpp server_config.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_text.cpp)
 target_include_directories(bowc_server_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,6 +1,7 @@
 #pragma once
 // The one error shape of the API: {"error": {"code", "message", "field"}} with an HTTP
 // status chosen by what the client can do about it (see openapi.json).
+#include <exception>
 #include <stdexcept>
 #include <string>
 
@@ -25,5 +26,11 @@ struct ApiError : std::runtime_error {
     return {{"error", e}};
   }
 };
+
+// What an exception that escaped a handler (or a planner process) means to the client.
+// Validation throws ApiError or InputError; a JSON access of the wrong type that validation
+// missed is still the request's shape (400); running out of memory is capacity (503); anything
+// else is refused as this request's (422) and logged, so that no request earns a 500.
+ApiError as_api_error(std::exception_ptr ep);
 
 }  // namespace bowc::server

@@ -10,13 +10,13 @@
 #include "io/plan_json.hpp"
 #include "planner_process.hpp"
 #include "planners/planner_catalog.hpp"
-#include "util/input_error.hpp"
 
 namespace bowc::server {
 
 namespace {
 
-// In the planner process: the answer, or the error the request earned.
+// In the planner process: the answer, or the error the request earned (as_api_error's, as on
+// the server's thread).
 void plan_in_child(const PlanJob& job, ChildChannel& channel) {
   std::atomic<bool> cancel{false};
   CommandThread commands(channel, [&](Command c) {
@@ -27,17 +27,10 @@ void plan_in_child(const PlanJob& job, ChildChannel& channel) {
     pr.cancel = &cancel;
     const PlanResult r = plan(*job.setup.info, *job.setup.planner, pr);
     channel.send(Frame::Result, dump_json(plan_result_json(r, *job.problem, job.setup.seed)));
-  } catch (const ApiError& e) {
-    channel.send(Frame::Error, dump_json({{"status", e.status}, {"code", e.code}, {"message", e.what()}, {"field", e.field}}));
-  } catch (const InputError& e) {
-    channel.send(Frame::Error, dump_json({{"status", e.wrong_type() ? 400 : 422},
-                                          {"code", e.wrong_type() ? "bad_request" : "invalid_value"},
-                                          {"message", e.what()},
-                                          {"field", e.field()}}));
-  } catch (const std::exception& e) {
-    channel.send(Frame::Error, dump_json({{"status", 422}, {"code", "unprocessable"},
-                                          {"message", std::string("the request could not be processed: ") + e.what()},
-                                          {"field", ""}}));
+  } catch (...) {
+    const ApiError e = as_api_error(std::current_exception());
+    channel.send(Frame::Error, dump_json({{"status", e.status}, {"code", e.code}, {"message", e.what()}, {"field", e.field},
+                                          {"retry_after_s", e.retry_after_s}}));
   }
 }
 
@@ -72,7 +65,8 @@ std::string plan_isolated(const PlanJob& job, const std::atomic<bool>& stop) {
     if (kind == Frame::Error) {
       const nlohmann::json e = nlohmann::json::parse(payload, nullptr, false);
       if (e.is_object())
-        refused.emplace(e.value("status", 422), e.value("code", "unprocessable"), e.value("message", ""), e.value("field", ""));
+        refused.emplace(e.value("status", 422), e.value("code", "unprocessable"), e.value("message", ""), e.value("field", ""),
+                        e.value("retry_after_s", 0));
       break;
     }
   }
@@ -83,8 +77,7 @@ std::string plan_isolated(const PlanJob& job, const std::atomic<bool>& stop) {
     return answer;
   }
   const std::string ended = process->wait(!hung.empty());
-  const std::string what = "the planner process " + (hung.empty() ? ended.empty() ? std::string("ended without an answer") : ended
-                                                                   : hung + " and was killed");
+  const std::string what = describe_failure(hung, ended, "ended without an answer");
   std::cerr << dump_json({{"event", "planner_process_failed"}, {"what", what}}) << std::endl;
   throw ApiError(500, "planner_failed", what + " while planning this request; the server is unaffected. This is a bug in the planner: please report it with the request");
 }

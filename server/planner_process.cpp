@@ -204,6 +204,10 @@ std::string PlannerProcess::wait(bool kill) {
   return r == pid ? describe_status(status) : "could not be waited for";
 }
 
+std::string describe_failure(const std::string& hung, const std::string& ended, const std::string& otherwise) {
+  return "the planner process " + (!hung.empty() ? hung + " and was killed" : ended.empty() ? otherwise : ended);
+}
+
 std::string Watchdog::overdue(bool cancelled, double paused_s) {
   auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
   if (cancelled && !cancelled_at_) cancelled_at_ = Clock::now();

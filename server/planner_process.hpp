@@ -96,6 +96,11 @@ class PlannerProcess {
   std::mutex command_mutex_;
 };
 
+// How a child that ended without what it owed ended, from the Watchdog's word (`hung`, empty
+// if it was in time) and wait()'s: e.g. "the planner process was killed by signal 9 (Killed)";
+// `otherwise` for a clean exit ("ended without an answer").
+std::string describe_failure(const std::string& hung, const std::string& ended, const std::string& otherwise);
+
 // Reaps, on a thread of its own, a child that has sent all it will: waits for it to close its
 // channel (killing it if that takes kCancelGraceS), so that its caller need not.
 void reap_in_background(std::unique_ptr<PlannerProcess> process);

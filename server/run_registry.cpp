@@ -276,15 +276,19 @@ void Run::execute_isolated() {
     why = e.what();
   }
   if (why.empty()) read_child();
-  else {
-    RunOutcome o;
-    o.message = "the run could not start: " + why;
-    const double t = std::chrono::duration<double>(Clock::now() - created_).count();
-    log_->append(dump_json({{"type", "error"}, {"message", o.message}, {"t", t}}));
-    log_->append(dump_json({{"type", "done"}, {"status", "failed"}, {"solved", false}, {"message", o.message},
-                            {"planning_time_s", 0.0}, {"trajectory", nullptr}, {"windows_skipped", 0}, {"t", t}}));
-    finish(std::move(o));
-  }
+  else fail_without_child("the run could not start: " + why, "the run could not start: " + why, created_);
+}
+
+// The history ends as the stream's contract says, with an error and done, when no planner
+// process is there to say it.
+void Run::fail_without_child(std::string message, const std::string& error, Clock::time_point since) {
+  const double t = std::chrono::duration<double>(Clock::now() - since).count();
+  log_->append(dump_json({{"type", "error"}, {"message", error}, {"t", t}}));
+  log_->append(dump_json({{"type", "done"}, {"status", "failed"}, {"solved", false}, {"message", message},
+                          {"planning_time_s", 0.0}, {"trajectory", nullptr}, {"windows_skipped", 0}, {"t", t}}));
+  RunOutcome o;
+  o.message = std::move(message);
+  finish(std::move(o));
 }
 
 void Run::read_child() {
@@ -321,16 +325,9 @@ void Run::read_child() {
   }
   const std::string ended = process_->wait(!hung.empty());
   if (outcome && hung.empty() && ended.empty()) return finish(std::move(*outcome));
-  // The planner process died (or hung): the history ends here, as the stream's contract says.
-  RunOutcome o;
-  o.message = "the planner process " + (hung.empty() ? ended.empty() ? std::string("ended without a result") : ended
-                                                     : hung + " and was killed");
-  const double t = std::chrono::duration<double>(Clock::now() - started).count();
-  log_->append(dump_json({{"type", "error"}, {"message", "the run failed: " + o.message}, {"t", t}}));
-  log_->append(dump_json({{"type", "done"}, {"status", "failed"}, {"solved", false}, {"message", o.message},
-                          {"planning_time_s", 0.0}, {"trajectory", nullptr}, {"windows_skipped", 0}, {"t", t}}));
-  std::cerr << dump_json({{"event", "planner_process_failed"}, {"run", id_}, {"what", o.message}}) << std::endl;
-  finish(std::move(o));
+  const std::string what = describe_failure(hung, ended, "ended without a result");
+  std::cerr << dump_json({{"event", "planner_process_failed"}, {"run", id_}, {"what", what}}) << std::endl;
+  fail_without_child(what, "the run failed: " + what, started);
 }
 
 double Run::finished_seconds_ago() const {

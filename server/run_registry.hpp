@@ -91,6 +91,7 @@ class Run {
   void plan_in_child(ChildChannel& channel) const;  // in the planner process
   void read_child();        // execute_isolated's loop over the child's frames
   void finish(RunOutcome outcome);
+  void fail_without_child(std::string message, const std::string& error, Clock::time_point since);
   bool over_locked() const;  // done, failed or cancelled; under mutex_
 
   std::string id_;
