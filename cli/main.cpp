@@ -1,4 +1,6 @@
 // bowconnect: the command-line face of the planner library.
+#include <malloc.h>
+
 #include <cstdio>
 #include <cstring>
 #include <iostream>
@@ -51,7 +53,19 @@ exit codes: 0 success, 1 ran but did not succeed, 2 bad input (message on stderr
 
 }  // namespace
 
+// A command plans right after loading its map. Memory the loading freed stays in the heap (no
+// trimming, no separate mappings for large blocks, one arena for every thread) so that the plan
+// reuses pages already touched: a first touch costs about 10 us on the virtual machines we
+// measure on, a fifth of a short plan's time (docs/MEASUREMENTS.md, "Fresh pages").
+void keep_freed_memory() {
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  mallopt(M_TOP_PAD, 16 << 20);
+  mallopt(M_ARENA_MAX, 1);
+}
+
 int main(int argc, char** argv) {
+  keep_freed_memory();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     std::fputs(kUsage, args.empty() ? stderr : stdout);

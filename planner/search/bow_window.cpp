@@ -23,7 +23,7 @@ BowWindow::BowWindow(const Problem& problem, const BowParams& params, Direction 
       reach_speed_(problem.model->capabilities().max_speed),
       reward_gp_(kernel_for(problem.model->control_dim(), params.length_scale), 1e-6),
       constraint_gp_(kernel_for(problem.model->control_dim(), params.length_scale), 1e-6),
-      rollouts_(static_cast<std::size_t>(params.initial_samples + params.bo_samples)),
+      rollouts_(static_cast<std::size_t>(params.initial_samples + params.bo_samples), Rollout(window_steps_)),
       zs_(static_cast<std::size_t>(params.initial_samples + params.bo_samples)) {}
 
 Control BowWindow::maximise_acquisition(Rng& rng, const ConstrainedEi& acq, WindowStats& stats) const {

@@ -1,7 +1,6 @@
 #include "search/bowconnect.hpp"
 
-#include <pthread.h>
-#include <sched.h>
+#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -18,6 +17,7 @@
 #include "search/lattice_frontier.hpp"
 #include "search/motion_tree.hpp"
 #include "search/planner_params.hpp"
+#include "search/worker_threads.hpp"
 #include "plan/solution.hpp"
 
 namespace bowc {
@@ -27,34 +27,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-// Spreads a plan's threads over distinct cores while it runs, when the process may use at least
-// as many cores as there are workers; the calling thread's own set is restored afterwards.
-class CoreAffinity {
- public:
-  explicit CoreAffinity(int workers) {
-    CPU_ZERO(&saved_);
-    if (pthread_getaffinity_np(pthread_self(), sizeof saved_, &saved_) != 0) return;
-    for (int c = 0; c < CPU_SETSIZE; ++c)
-      if (CPU_ISSET(c, &saved_)) cores_.push_back(c);
-    active_ = static_cast<int>(cores_.size()) >= workers && workers > 1;
-  }
-  ~CoreAffinity() {
-    if (active_) pthread_setaffinity_np(pthread_self(), sizeof saved_, &saved_);
-  }
-  void pin(int worker) const {
-    if (!active_) return;
-    cpu_set_t one;
-    CPU_ZERO(&one);
-    CPU_SET(cores_[static_cast<std::size_t>(worker) % cores_.size()], &one);
-    pthread_setaffinity_np(pthread_self(), sizeof one, &one);
-  }
-
- private:
-  cpu_set_t saved_;
-  std::vector<int> cores_;
-  bool active_ = false;
-};
 
 // How this model's trees grow and join, chosen once at set-up from what the model declares
 // (MotionModel::capabilities(), steering()), never from its name.
@@ -103,7 +75,20 @@ struct Worker {
   long failed_windows = 0;
   long rejected_solutions = 0;  // goal arrivals whose replay failed a check (should stay 0)
   long lattice_nodes = 0;       // nodes added by the lattice (lattice_frontier.hpp)
+  long iterations = 0;          // calls of iterate()
+  // A forward tree rooted mid-way (turn_forward with split_from_frontier): the controls from
+  // the start to its root. Written under the tree's lock (others read it for bridges).
+  std::vector<Control> prefix;
   long turned_forward_at = -1;  // the window at which this backward worker turned forward (adaptive_split)
+  // Bumped when the tree starts over (turn_forward), so that others' cursors into it restart.
+  std::atomic<int> generation{0};
+  // backward_connects: per forward worker (by id), how far this backward worker has looked
+  // up that tree's nodes, and in which of its generations.
+  struct Cursor {
+    int generation = -1;
+    int next = 0;
+  };
+  std::vector<Cursor> cursors;
   PhaseTimes times;
   std::vector<Candidate> candidates;  // try_connections' scratch, reused window after window
   EdgeEvent edges;                    // add_chain's scratch for the observer, likewise
@@ -267,7 +252,10 @@ Vec3 sample_target(Search& s, Worker& w, double& arrival) {
     }
     return p.model->position(p.start_state());
   }
-  if (u < s.params.goal_bias + s.params.connect_bias) {
+  // With backward_connects a forward tree grows as BOW's one tree does: the backward trees
+  // aim at it, not it at them.
+  const bool aims = w.dir == Direction::Backward || !s.params.backward_connects;
+  if (aims && u < s.params.goal_bias + s.params.connect_bias) {
     // Steer at a random node of a random opposite tree (reading its size is racy but only
     // picks an index that exists: trees never shrink).
     std::vector<Worker*> others;
@@ -297,9 +285,12 @@ struct ConnectBudget {
   int gate_calls = 384;
 };
 
-// The opposite tree's nodes near `pos` that pass the gate, easiest first, in w.candidates.
-// Scored under that tree's read lock, which is then released.
-void gather_candidates(Search& s, Worker& w, Worker& o, const State& mine, const Vec3& pos, int cells, ConnectBudget& budget) {
+// The nodes of tree o near `pos` that pass the gate with `query` (a state of a forward tree
+// when query_forward, else of a backward one), easiest first, in w.candidates (w: the worker
+// doing the work, whose scratch and counters these are). Scored under o's read lock, which is
+// then released.
+void gather_candidates(Search& s, Worker& w, const Worker& o, const State& query, bool query_forward, const Vec3& pos,
+                       int cells, ConnectBudget& budget) {
   const MotionModel& m = *s.problem.model;
   const SteeringFunction* steering = s.policy.steering;
   w.candidates.clear();
@@ -308,8 +299,8 @@ void gather_candidates(Search& s, Worker& w, Worker& o, const State& mine, const
     std::shared_lock lock(o.tree.mutex());
     o.tree.for_each_near(pos, cells, [&](int j) {
       const State& theirs = o.tree.node(j).state;
-      const State& f = w.dir == Direction::Forward ? mine : theirs;
-      const State& b = w.dir == Direction::Forward ? theirs : mine;
+      const State& f = query_forward ? query : theirs;
+      const State& b = query_forward ? theirs : query;
       const double score = steering ? ((m.position(f) - m.position(b)).norm() <= s.connect_radius ? steering->score(f, b) : -1.0)
                                     : kinematic_gate(m, s.policy.holonomic, f, b, s.connect_radius);
       ++w.gate_calls;
@@ -328,26 +319,34 @@ void gather_candidates(Search& s, Worker& w, Worker& o, const State& mine, const
   });
 }
 
-// Bridges worker w's node i to node j of tree o and, when the bridge is free and the whole
-// answer passes its checks, offers it. Returns whether a solution was offered.
-bool try_bridge(Search& s, Worker& w, Worker& o, int i, const State& mine, int j) {
+// The controls from the start to node i of forward tree fw, under its lock: its prefix (a tree
+// rooted mid-way) and its own controls.
+std::vector<Control> forward_controls(const Worker& fw, int i) {
+  std::shared_lock lock(fw.tree.mutex());
+  std::vector<Control> c = fw.prefix;
+  const std::vector<Control> own = fw.tree.controls_along(i);
+  c.insert(c.end(), own.begin(), own.end());
+  return c;
+}
+
+// Bridges node fi (state f) of forward tree fw to node bj of backward tree bw and, when the
+// bridge is free and the whole answer passes its checks, offers it; w is the worker doing the
+// work (one of the two). Returns whether a solution was offered.
+bool try_bridge(Search& s, Worker& w, const Worker& fw, int fi, const State& f, const Worker& bw, int bj) {
   const MotionModel& m = *s.problem.model;
   ++w.connection_attempts;
-  State theirs;
-  std::vector<Control> other_controls;
+  State b;
+  std::vector<Control> back_controls;
   {
-    std::shared_lock lock(o.tree.mutex());
-    theirs = o.tree.node(j).state;
-    other_controls = o.tree.controls_along(j);
+    std::shared_lock lock(bw.tree.mutex());
+    b = bw.tree.node(bj).state;
+    back_controls = bw.tree.controls_along(bj);
   }
-  const bool fwd = w.dir == Direction::Forward;
-  const State& f = fwd ? mine : theirs;
-  const State& b = fwd ? theirs : mine;
   const SteeringFunction* steering = s.policy.steering;
   auto bridge = steering ? steering->steer(f, b, w.bridges) : solve_bridge_auto(m, f, b, BridgeOptions{}, w.bridges);
   ++s.bridge_attempts;
   if (bridge) ++s.bridges_joined;
-  ConnectionEvent ev{w.id, fwd ? w.id : o.id, fwd ? o.id : w.id, m.position(f), m.position(b), false, -1.0, {}};
+  ConnectionEvent ev{w.id, fw.id, bw.id, m.position(f), m.position(b), false, -1.0, {}};
   if (bridge) {
     ev.bridge_error = bridge->error;
     if (s.request.observer)
@@ -356,10 +355,9 @@ bool try_bridge(Search& s, Worker& w, Worker& o, int i, const State& mine, int j
     for (std::size_t k = 0; k + 1 < bridge->states.size() && free; ++k)
       free = s.problem.world->motion_free(m.position(bridge->states[k]), m.position(bridge->states[k + 1]), s.radius);
     if (free) {
-      std::vector<Control> controls = fwd ? w.tree.controls_along(i) : other_controls;
+      std::vector<Control> controls = forward_controls(fw, fi);
       controls.insert(controls.end(), bridge->controls.begin(), bridge->controls.end());
-      const std::vector<Control> back = fwd ? other_controls : w.tree.controls_along(i);
-      controls.insert(controls.end(), back.begin(), back.end());
+      controls.insert(controls.end(), back_controls.begin(), back_controls.end());
       std::string why;
       if (auto t = assemble_solution(s.problem, std::move(controls), &why)) {
         ev.accepted = true;
@@ -374,34 +372,86 @@ bool try_bridge(Search& s, Worker& w, Worker& o, int i, const State& mine, int j
   return false;
 }
 
-// Tries to join the new nodes of worker w to the opposite trees: every third new state (a
-// window's states are 0.1 s apart), newest first, each against the gated neighbours of each
-// opposite tree, within the window's budget.
+// Node j's state, read under its tree's lock (another worker may be growing it).
+State state_of(const Worker& o, int j) {
+  std::shared_lock lock(o.tree.mutex());
+  return o.tree.node(j).state;
+}
+
+// Up to tries_per_tree of w.candidates (nodes of tree o near pos) bridged to query, a state
+// of worker q's tree at node qi, within the budget. Returns whether a solution was offered.
+bool bridge_candidates(Search& s, Worker& w, const Worker& q, int qi, const State& query, const Vec3& pos, const Worker& o,
+                       ConnectBudget& budget) {
+  const bool query_forward = q.dir == Direction::Forward;
+  int tried = 0;
+  for (std::size_t c = 0; c < w.candidates.size() && tried < budget.tries_per_tree && budget.attempts > 0; ++c) {
+    // The spatial hash reaches across walls and floors, and a shooting bridge runs about
+    // straight: a pair without line of sight is skipped before the costly solve. Not with
+    // a steering function, whose bridges are cheap and curve round corners.
+    if (!s.policy.steering && !s.problem.world->motion_free(pos, w.candidates[c].position, s.radius)) {
+      ++w.sight_rejections;
+      continue;
+    }
+    ++tried;
+    --budget.attempts;
+    const int j = w.candidates[c].node;
+    if (query_forward ? try_bridge(s, w, q, qi, query, o, j) : try_bridge(s, w, o, j, state_of(o, j), q, qi)) return true;
+  }
+  return false;
+}
+
+constexpr int kConnectStride = 3;  // every third new state is looked up (states are 0.1 s apart)
+
+int hash_rings(const Search& s) { return std::max(1, static_cast<int>(std::ceil(s.connect_radius / s.cell))); }
+
+// Tries to join the new nodes of worker w to the opposite trees: every third new state,
+// newest first, each against the gated neighbours of each opposite tree, within the window's
+// budget.
 void try_connections(Search& s, Worker& w, int first_new, int last_new) {
-  constexpr int kStride = 3;
   ConnectBudget budget(s.policy.steering != nullptr);
-  const int cells = std::max(1, static_cast<int>(std::ceil(s.connect_radius / s.cell)));
-  for (int i = last_new; i >= first_new && budget.attempts > 0 && budget.gate_calls > 0 && !s.stop; i -= kStride) {
+  const int cells = hash_rings(s);
+  for (int i = last_new; i >= first_new && budget.attempts > 0 && budget.gate_calls > 0 && !s.stop; i -= kConnectStride) {
     const State mine = w.tree.node(i).state;
     const Vec3 pos = w.tree.position(i);
     for (auto& optr : s.workers) {
       Worker& o = *optr;
       if (o.dir == w.dir) continue;
-      gather_candidates(s, w, o, mine, pos, cells, budget);
-      int tried = 0;
-      for (std::size_t c = 0; c < w.candidates.size() && tried < budget.tries_per_tree && budget.attempts > 0; ++c) {
-        // The spatial hash reaches across walls and floors, and a shooting bridge runs about
-        // straight: a pair without line of sight is skipped before the costly solve. Not with
-        // a steering function, whose bridges are cheap and curve round corners.
-        if (!s.policy.steering && !s.problem.world->motion_free(pos, w.candidates[c].position, s.radius)) {
-          ++w.sight_rejections;
-          continue;
-        }
-        ++tried;
-        --budget.attempts;
-        if (try_bridge(s, w, o, i, mine, w.candidates[c].node)) return;
-      }
+      gather_candidates(s, w, o, mine, w.dir == Direction::Forward, pos, cells, budget);
+      if (bridge_candidates(s, w, w, i, mine, pos, o, budget)) return;
     }
+  }
+}
+
+// backward_connects: backward worker w looks up the forward trees' nodes added since it last
+// looked in its own tree (every third, newest first, within a window's budget), so that the
+// forward workers spend no time on connecting and grow as BOW's one tree does.
+void try_forward_connections(Search& s, Worker& w) {
+  if (w.cursors.size() < s.workers.size()) w.cursors.resize(s.workers.size());
+  const int cells = hash_rings(s);
+  for (auto& fptr : s.workers) {
+    Worker& f = *fptr;
+    if (f.dir != Direction::Forward || &f == &w) continue;
+    Worker::Cursor& cursor = w.cursors[static_cast<std::size_t>(f.id)];
+    const int generation = f.generation.load();
+    int last;
+    {
+      std::shared_lock lock(f.tree.mutex());
+      last = f.tree.size() - 1;
+    }
+    if (cursor.generation != generation) cursor = {generation, 0};
+    ConnectBudget budget(s.policy.steering != nullptr);
+    for (int i = last; i >= cursor.next && budget.attempts > 0 && budget.gate_calls > 0 && !s.stop; i -= kConnectStride) {
+      State theirs;
+      Vec3 pos;
+      {
+        std::shared_lock lock(f.tree.mutex());
+        theirs = f.tree.node(i).state;
+        pos = f.tree.position(i);
+      }
+      gather_candidates(s, w, w, theirs, true, pos, cells, budget);
+      if (bridge_candidates(s, w, f, i, theirs, pos, w, budget)) return;
+    }
+    cursor.next = last + 1;
   }
 }
 
@@ -424,7 +474,7 @@ bool add_chain(Search& s, Worker& w, int parent, const Rollout& r, int count) {
     if (s.request.observer) edges.positions.push_back(p);
     if (w.dir == Direction::Forward && (p - s.problem.goal).norm() <= s.problem.goal_radius * (1 - 1e-9)) {
       std::string why;
-      if (auto sol = assemble_solution(s.problem, w.tree.controls_along(parent), &why)) {
+      if (auto sol = assemble_solution(s.problem, forward_controls(w, parent), &why)) {
         if (s.request.observer) s.request.observer->on_edges(edges);
         s.offer(std::move(*sol), "forward");
         return false;
@@ -447,6 +497,19 @@ bool may_connect(const Search& s, const Worker& w) {
              : w.times.connect_s <= 0.5 * (w.times.window_s + w.times.sample_s);
 }
 
+// Looks for bridges from worker w's new nodes first_new..last_new (none: -1, 0) within its
+// share of time. With backward_connects a forward worker leaves this to the backward ones,
+// which also look up the forward trees' new nodes.
+void connect_new_nodes(Search& s, Worker& w, int first_new, int last_new) {
+  const bool forward = w.dir == Direction::Forward;
+  const bool scan_forward = !forward && s.params.backward_connects;
+  if ((forward && s.params.backward_connects) || (first_new > last_new && !scan_forward) || s.stop || !may_connect(s, w)) return;
+  const auto t = Clock::now();
+  if (first_new <= last_new) try_connections(s, w, first_new, last_new);
+  if (scan_forward && !s.stop) try_forward_connections(s, w);
+  w.times.connect_s += seconds_since(t);
+}
+
 // Grows a forward car tree by one lattice expansion (lattice_frontier.hpp) and looks for
 // connections from what it added. False when the lattice is exhausted.
 bool grow_lattice(Search& s, Worker& w) {
@@ -460,10 +523,8 @@ bool grow_lattice(Search& s, Worker& w) {
   w.times.window_s += seconds_since(t);
   if (w.guide)
     for (int k = first_new; k < w.tree.size(); ++k) w.guide->add(k, w.tree.node(k).state, w.tree.position(k));
-  if (!more || s.stop || w.tree.size() == first_new || !may_connect(s, w)) return more;
-  t = Clock::now();
-  try_connections(s, w, first_new, w.tree.size() - 1);
-  w.times.connect_s += seconds_since(t);
+  if (!more || s.stop || w.tree.size() == first_new) return more;
+  connect_new_nodes(s, w, first_new, w.tree.size() - 1);
   return true;
 }
 
@@ -473,17 +534,49 @@ bool grow_lattice(Search& s, Worker& w) {
 // by counts, not time, so deterministic runs stay so.
 void turn_forward(Search& s, Worker& w) {
   const Problem& p = s.problem;
+  const MotionModel& m = *p.model;
+  // Where the new tree starts: the start, or (split_from_frontier) the first forward tree's
+  // node with the least path left on the field, so that it does not start 40-odd windows
+  // behind the tree it races, with that node's controls from the start as its prefix.
+  State root = p.start_state();
+  std::vector<Control> prefix;
+  const Worker* ahead = nullptr;
+  for (const auto& o : s.workers)
+    if (o.get() != &w && o->dir == Direction::Forward) {
+      ahead = o.get();
+      break;
+    }
+  if (s.params.split_from_frontier && ahead && s.to_goal) {
+    std::shared_lock lock(ahead->tree.mutex());
+    int best = -1;
+    double best_cost = CostToGo::kUnreachable;
+    for (int i = 0; i < ahead->tree.size(); ++i) {
+      if (!ahead->tree.selectable(i)) continue;
+      const double c = s.to_goal->at(ahead->tree.position(i));
+      if (c < best_cost) best_cost = c, best = i;
+    }
+    if (best >= 0) {
+      root = ahead->tree.node(best).state;
+      prefix = ahead->prefix;
+      const std::vector<Control> own = ahead->tree.controls_along(best);
+      prefix.insert(prefix.end(), own.begin(), own.end());
+    }
+  }
   w.tree.reset(Direction::Forward);
+  {
+    std::unique_lock lock(w.tree.mutex());
+    w.prefix = std::move(prefix);
+  }
   w.window.emplace(p, s.params, Direction::Forward, s.radius);
   if (s.params.car_lattice && s.policy.heading_aware)
     w.lattice.emplace(p, Direction::Forward, s.radius, w.window->commit_steps(), w.window->required_steps());
-  const State start = p.start_state();
-  w.tree.add_root(start, p.model->position(start));
+  w.tree.add_root(root, m.position(root));
   if (s.to_goal) {
-    w.guide.emplace(*s.to_goal, *p.model, s.guide_ahead, false);
-    w.guide->add(0, start, p.model->position(start));
+    w.guide.emplace(*s.to_goal, m, s.guide_ahead, false);
+    w.guide->add(0, root, m.position(root));
   }
   w.turned_forward_at = w.stats.windows;
+  ++w.generation;
   w.dir = Direction::Forward;
 }
 
@@ -498,6 +591,7 @@ bool bridges_do_not_close(const Search& s) {
 // One iteration of worker w: sample, extend by one BOW window, look for the goal and for
 // connections.
 void iterate(Search& s, Worker& w) {
+  ++w.iterations;
   if (s.request.gate) {
     s.request.gate->before_window(w.id);
     if (s.should_stop()) return;
@@ -568,6 +662,7 @@ void iterate(Search& s, Worker& w) {
     if (guided_from < CostToGo::kUnreachable) w.guide->record_failure(w.tree.position(near));
     ++w.failed_windows;
     w.tree.record_failure(near);
+    connect_new_nodes(s, w, 0, -1);  // the forward trees' new nodes still get looked up
     return;
   }
   const Rollout& r = w.window->rollout(res.chosen);
@@ -610,10 +705,7 @@ void iterate(Search& s, Worker& w) {
     turn_forward(s, w);
     return;
   }
-  if (!may_connect(s, w)) return;
-  t = Clock::now();
-  try_connections(s, w, first_new, w.tree.size() - 1);
-  w.times.connect_s += seconds_since(t);
+  connect_new_nodes(s, w, first_new, w.tree.size() - 1);
 }
 
 nlohmann::json worker_stats(const Worker& w) {
@@ -635,6 +727,7 @@ nlohmann::json worker_stats(const Worker& w) {
           {"lattice_nodes", w.lattice_nodes},
           {"guided_windows", w.guided_windows},
           {"turned_forward_at_window", w.turned_forward_at},
+          {"prefix_steps", w.prefix.size()},
           {"time_s", {{"sample", w.times.sample_s}, {"window", w.times.window_s}, {"connect", w.times.connect_s}, {"grow", w.times.grow_s}}}};
 }
 
@@ -663,6 +756,9 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   int n = params.workers > 0 ? params.workers : std::max(2, static_cast<int>(std::thread::hardware_concurrency()));
   if (one_tree_) n = 1;
 
+  // First touches of fresh pages cost about 10 us each on our VMs: counted for the stats.
+  rusage ru0;
+  getrusage(RUSAGE_THREAD, &ru0);
   Search s(p, params, req);
   const double cell = std::max(p.robot_radius, 0.15);
   s.connect_radius = params.connect_radius > 0 ? params.connect_radius : std::max(1.0, 3.0 * cell);
@@ -687,6 +783,7 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
     s.guide_ahead = params.guide_ahead_m > 0 ? params.guide_ahead_m : 0.5 * s.policy.max_speed * params.window_s;
   }
   const double guidance_s = seconds_since(guidance_t0);
+  const auto workers_t0 = Clock::now();
   for (int i = 0; i < n; ++i) {
     const Direction d = i < n_forward ? Direction::Forward : Direction::Backward;
     auto w = std::make_unique<Worker>(i, d, p, params, s.policy, s.radius, s.cell, coarse, Rng::for_worker(req.seed, i));
@@ -708,36 +805,60 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   // A backward worker's guide, on its own thread.
   auto prepare = [&s, &p, &params, start](Worker& w) {
     if (!params.guidance || w.dir != Direction::Backward || w.guide) return;
-    std::call_once(s.to_start_once, [&] { s.to_start = cost_to_go(p.world, p.model->position(start), p.robot_radius, s.radius, p.goal); });
+    // Stoppable: a plan solved meanwhile should not wait for the rest of this field.
+    std::call_once(s.to_start_once, [&] {
+      s.to_start = cost_to_go(p.world, p.model->position(start), p.robot_radius, s.radius, p.goal, [&s] { return s.should_stop(); });
+    });
+    if (!s.to_start) return;  // stopped
     w.guide.emplace(*s.to_start, *p.model, s.guide_ahead, true);
     w.guide->add(0, w.tree.node(0).state, w.tree.position(0));
   };
 
+  double join_s = 0.0;
+  const double setup_s = seconds_since(s.t0);
+  const double workers_s = seconds_since(workers_t0);
+  // Worker 0 grows alone until it has run stagger_windows iterations; then the others join.
+  auto may_join = [&s, &params] { return s.workers[0]->iterations >= params.stagger_windows; };
   if (params.deterministic || s.workers.size() == 1) {
-    for (auto& w : s.workers) prepare(*w);
+    std::vector<char> joined(s.workers.size(), 0);
     while (!s.should_stop())
-      for (auto& w : s.workers) {
+      for (std::size_t i = 0; i < s.workers.size(); ++i) {
         if (s.should_stop()) break;
-        iterate(s, *w);
+        if (!joined[i]) {
+          if (i > 0 && !may_join()) continue;
+          prepare(*s.workers[i]);
+          joined[i] = 1;
+        }
+        iterate(s, *s.workers[i]);
       }
   } else {
     // Worker 0 on this thread, the others on their own, each kept on its own core when there
     // are enough: a new thread otherwise often starts on its parent's core, and for the few
     // milliseconds a plan lasts both run at half speed (docs/MEASUREMENTS.md, "Cores").
-    auto grow = [&s, &prepare](Worker* w) {
-      prepare(*w);
-      while (!s.should_stop()) iterate(s, *w);
+    CoreAffinity cores(static_cast<int>(s.workers.size()));
+    std::vector<std::unique_ptr<WorkerThread>> threads;
+    auto start_others = [&] {
+      cores.pin(0);
+      for (std::size_t i = 1; i < s.workers.size(); ++i) {
+        cpu_set_t core;
+        threads.push_back(std::make_unique<WorkerThread>(
+            [&s, &prepare, i] {
+              Worker& w = *s.workers[i];
+              prepare(w);
+              while (!s.should_stop()) iterate(s, w);
+            },
+            cores.core_of(static_cast<int>(i), core)));
+      }
     };
-    const CoreAffinity cores(static_cast<int>(s.workers.size()));
-    std::vector<std::thread> threads;
-    for (std::size_t i = 1; i < s.workers.size(); ++i)
-      threads.emplace_back([&, i] {
-        cores.pin(static_cast<int>(i));
-        grow(s.workers[i].get());
-      });
-    cores.pin(0);
-    grow(s.workers[0].get());
-    for (auto& t : threads) t.join();
+    Worker& first = *s.workers[0];
+    prepare(first);
+    while (!s.should_stop()) {
+      if (threads.empty() && may_join()) start_others();
+      iterate(s, first);
+    }
+    const auto join_t0 = Clock::now();
+    for (auto& t : threads) t->finish();
+    join_s = seconds_since(join_t0);
   }
 
   PlanResult out;
@@ -745,6 +866,12 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   for (const auto& w : s.workers) out.stats["workers"].push_back(worker_stats(*w));
   out.stats["deterministic"] = params.deterministic;
   out.stats["guidance_s"] = guidance_s;
+  out.stats["setup_s"] = setup_s;
+  out.stats["join_s"] = join_s;
+  out.stats["workers_s"] = workers_s;
+  rusage ru1;
+  getrusage(RUSAGE_THREAD, &ru1);
+  out.stats["page_faults"] = ru1.ru_minflt - ru0.ru_minflt;  // this (the calling) thread's: set-up and worker 0
   out.stats["bridge_attempts"] = s.bridge_attempts.load();
   out.stats["bridges_joined"] = s.bridges_joined.load();
   out.stats["gate_calls"] = s.gate_calls.load();

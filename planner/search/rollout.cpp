@@ -1,5 +1,6 @@
 #include "search/rollout.hpp"
 
+#include <algorithm>
 #include <limits>
 
 namespace bowc {
@@ -10,6 +11,7 @@ void roll_out(const Problem& problem, Direction dir, const State& from, const Co
   const MotionModel& m = *problem.model;
   const World& w = *problem.world;
   ++counters.rollouts;
+  steps = std::min(steps, static_cast<int>(out.controls.size()));
   out.steps = 0;
   out.collided = false;
   out.states[0] = from;

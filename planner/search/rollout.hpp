@@ -2,7 +2,7 @@
 // One BOW candidate: a control held over the window (forward), or steered backwards in time
 // (MotionModel::reverse_step), integrated step by step with the collision checks the final
 // trajectory will face. Fixed capacity: evaluating a candidate never allocates.
-#include <array>
+#include <vector>
 
 #include "core/problem.hpp"
 #include "plan/direction.hpp"
@@ -13,15 +13,19 @@ namespace bowc {
 inline constexpr int kMaxWindowSteps = 100;  // window_s <= 10 s at dt = 0.1 s
 
 struct Rollout {
+  // Room for max_steps steps, allocated once: a worker's rollouts are its largest scratch, and
+  // a page first touched costs a plan about 10 us on the machines we measure on.
+  explicit Rollout(int max_steps = kMaxWindowSteps)
+      : states(static_cast<std::size_t>(max_steps) + 1), controls(static_cast<std::size_t>(max_steps)) {}
   int steps = 0;                 // states beyond the origin
   bool collided = false;         // hit an obstacle (or left the map) within the required horizon
   int cut = 0;                   // index (>= 1) of the state closest to the target; 0: no step
   double cut_distance = 0.0;
   double min_margin = 0.0;       // min over the required horizon of clearance - radius (m)
-  std::array<State, kMaxWindowSteps + 1> states;
+  std::vector<State> states;
   // Forward: states[k+1] = step(states[k], controls[k]). Backward: states[k] = step(states[k+1],
   // controls[k]) — states run back in time.
-  std::array<Control, kMaxWindowSteps> controls;
+  std::vector<Control> controls;
 };
 
 struct RolloutCounters {

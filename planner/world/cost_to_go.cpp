@@ -7,7 +7,7 @@
 namespace bowc {
 
 CostToGo::CostToGo(const World& world, const Vec3& target, double target_radius, double robot_radius, const Vec3* until,
-                   bool strict)
+                   bool strict, const std::function<bool()>& stop)
     : dim_(world.dimension()) {
   const SdfGrid& sdf = world.sdf();
   // An odd number of distance-grid cells per cost cell, so that its centre is a fine cell's
@@ -20,54 +20,71 @@ CostToGo::CostToGo(const World& world, const Vec3& target, double target_radius,
   int k = std::max(1, static_cast<int>(std::lround(want / sdf.resolution())));
   if (k % 2 == 0) ++k;
   cell_ = k * sdf.resolution();
-  origin_ = sdf.origin();
+  // The grid is padded by one blocked cell on every side (its costs stay kUnreachable), so
+  // that no step of the search needs a bounds check.
   const int fine[3] = {sdf.nx(), sdf.ny(), sdf.nz()};
-  for (int a = 0; a < 3; ++a) n_[a] = a < dim_ ? (fine[a] + k - 1) / k : 1;
+  int inner[3];
+  for (int a = 0; a < 3; ++a) {
+    inner[a] = a < dim_ ? (fine[a] + k - 1) / k : 1;
+    n_[a] = a < dim_ ? inner[a] + 2 : 1;
+    origin_[a] = a < dim_ ? sdf.origin()[a] - cell_ : 0.0;
+  }
+  const int zp = dim_ == 3 ? 1 : 0;  // the padding's offset along z
   cost_.assign(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2], kUnreachable);
 
-  // Whether a cell is passable, read at the fine cell at its centre, when the search first
-  // reaches it: cells beyond where it stops are never read (the distance grid is large, and
-  // its reads are cache misses).
-  std::vector<std::uint8_t> known(cost_.size(), 0);  // 0 unknown, 1 passable, 2 blocked
-  std::vector<float> factor(cost_.size(), 1.0f);     // what a step into the cell costs per metre
+  // Per cell, what a step into it costs per metre in units of 1/kFactorScale, negated where it
+  // is blocked; 16 bits, since fresh memory is what a first plan pays for
+  // most. Read at the fine cell at its centre, row by row: in the order the distance grid is
+  // laid out, so that its reads stream (read in the search's order they were cache misses,
+  // and cost twice the search itself).
+  constexpr float kFactorScale = 10000.0f;  // factors up to 1 + kTightWeight fit in 16 bits
+  static_assert(kFactorScale * (1.0f + static_cast<float>(kTightWeight)) < 32767.0f);
+  std::vector<std::int16_t> factor(cost_.size(), static_cast<std::int16_t>(-kFactorScale));
   const float threshold = static_cast<float>(strict ? robot_radius + 0.5 * cell_ * std::sqrt(double(dim_)) : robot_radius - 0.5 * cell_);
   const Aabb& bounds = world.bounds();
-  auto open = [&](int x, int y, int z, std::size_t i) {
-    if (known[i]) return known[i] == 1;
-    const int fx = std::min(fine[0] - 1, x * k + k / 2), fy = std::min(fine[1] - 1, y * k + k / 2);
-    const int fz = dim_ == 3 ? std::min(fine[2] - 1, z * k + k / 2) : 0;
-    const Vec3 c = centre(x, y, z);
-    bool inside = true;
-    for (int a = 0; a < dim_; ++a) inside = inside && c[a] >= bounds.min[a] && c[a] <= bounds.max[a];
-    const float sd = sdf.value(fx, fy, fz);
-    const bool ok = inside && sd >= threshold;
-    known[i] = ok ? 1 : 2;
-    factor[i] = static_cast<float>(tightness_factor(sd - robot_radius, robot_radius));
-    passable_ += ok ? 1 : 0;
-    return ok;
+  auto inside = [&](int a, int c) {
+    const double x = origin_[a] + (c + 0.5) * cell_;
+    return x >= bounds.min[a] && x <= bounds.max[a];
   };
+  for (int z = 0; z < inner[2]; ++z) {
+    const int fz = dim_ == 3 ? std::min(fine[2] - 1, z * k + k / 2) : 0;
+    const bool in_z = dim_ < 3 || inside(2, z + zp);
+    for (int y = 0; y < inner[1]; ++y) {
+      const int fy = std::min(fine[1] - 1, y * k + k / 2);
+      const bool in_yz = in_z && inside(1, y + 1);
+      std::int16_t* row = &factor[index(1, y + 1, z + zp)];
+      for (int x = 0; x < inner[0]; ++x) {
+        const float sd = sdf.value(std::min(fine[0] - 1, x * k + k / 2), fy, fz);
+        const auto f = static_cast<std::int16_t>(std::lround(kFactorScale * tightness_factor(sd - robot_radius, robot_radius)));
+        row[x] = in_yz && inside(0, x + 1) && sd >= threshold ? f : static_cast<std::int16_t>(-f);
+      }
+    }
+  }
 
-  // The neighbour offsets and their lengths.
+  // The neighbour offsets and their lengths (per factor unit).
   struct Step {
-    int dx, dy, dz;
+    long offset;
     float length;
   };
+  const long sx = 1, sy = n_[0], sz = static_cast<long>(n_[0]) * n_[1];
   std::vector<Step> steps;
   for (int dz = (dim_ == 3 ? -1 : 0); dz <= (dim_ == 3 ? 1 : 0); ++dz)
     for (int dy = -1; dy <= 1; ++dy)
       for (int dx = -1; dx <= 1; ++dx)
         if ((dx || dy || dz) && std::abs(dx) + std::abs(dy) + std::abs(dz) <= 2)  // 3-D: 18, not 26 (the corners add little)
-          steps.push_back({dx, dy, dz, static_cast<float>(cell_ * std::sqrt(double(dx * dx + dy * dy + dz * dz)))});
+          steps.push_back({dx * sx + dy * sy + dz * sz,
+                           static_cast<float>(cell_ * std::sqrt(double(dx * dx + dy * dy + dz * dz)) / kFactorScale)});
 
   // Dijkstra with a bucket queue (Dial's): buckets one cell wide, the shortest step, so every
   // entry of the bucket being drained is final (a step from it lands in a later bucket) and
   // no heap is needed. Entries made stale by a later improvement are skipped.
-  const double width = cell_;
+  const float inv_width = static_cast<float>(1.0 / cell_);
+  auto bucket_of = [&](float c) { return static_cast<std::size_t>(c * inv_width); };
   std::vector<std::vector<std::uint32_t>> buckets(16);  // circular; the longest step spans < 16 buckets
   std::size_t first = 0;  // the bucket index of buckets[first % size]
   std::size_t pending = 0;
-  auto push = [&](std::uint32_t i, float c) {
-    buckets[static_cast<std::size_t>(c / width) % buckets.size()].push_back(i);
+  auto push = [&](std::size_t i, float c) {
+    buckets[bucket_of(c) % buckets.size()].push_back(static_cast<std::uint32_t>(i));
     ++pending;
   };
 
@@ -76,19 +93,19 @@ CostToGo::CostToGo(const World& world, const Vec3& target, double target_radius,
   const double reach = target_radius + cell_;
   int lo[3], hi[3];
   for (int a = 0; a < 3; ++a) {
-    lo[a] = a < dim_ ? std::max(0, static_cast<int>(std::floor((target[a] - reach - origin_[a]) / cell_))) : 0;
-    hi[a] = a < dim_ ? std::min(n_[a] - 1, static_cast<int>(std::floor((target[a] + reach - origin_[a]) / cell_))) : 0;
+    lo[a] = a < dim_ ? std::max(1, static_cast<int>(std::floor((target[a] - reach - origin_[a]) / cell_))) : 0;
+    hi[a] = a < dim_ ? std::min(n_[a] - 2, static_cast<int>(std::floor((target[a] + reach - origin_[a]) / cell_))) : 0;
   }
   for (int z = lo[2]; z <= hi[2]; ++z)
     for (int y = lo[1]; y <= hi[1]; ++y)
       for (int x = lo[0]; x <= hi[0]; ++x) {
         const std::size_t i = index(x, y, z);
         const double d = (centre(x, y, z) - target).norm();
-        if (d > reach || !open(x, y, z, i)) continue;
+        if (d > reach || factor[i] < 0) continue;
         const float c = static_cast<float>(std::max(0.0, d - target_radius));
         if (c < cost_[i]) {
           cost_[i] = c;
-          push(static_cast<std::uint32_t>(i), c);
+          push(i, c);
         }
       }
 
@@ -101,7 +118,6 @@ CostToGo::CostToGo(const World& world, const Vec3& target, double target_radius,
   }
   double stop_at = std::numeric_limits<double>::infinity();
 
-  const long sx = 1, sy = n_[0], sz = static_cast<long>(n_[0]) * n_[1];
   std::vector<std::uint32_t> drain;
   while (pending > 0) {
     auto& bucket = buckets[first % buckets.size()];
@@ -109,29 +125,37 @@ CostToGo::CostToGo(const World& world, const Vec3& target, double target_radius,
       ++first;
       continue;
     }
-    if (static_cast<double>(first) * width > stop_at) break;
+    if (static_cast<double>(first) * cell_ > stop_at) break;
+    if (stop && stop()) {
+      complete_ = false;
+      break;
+    }
     drain.swap(bucket);
     pending -= drain.size();
     for (const std::uint32_t i : drain) {
       const float c = cost_[i];
-      if (static_cast<std::size_t>(c / width) != first) continue;  // stale: improved into an earlier bucket
+      if (bucket_of(c) != first) continue;  // stale: improved into an earlier bucket
       if (i == until_cell) stop_at = 1.3 * c + 1.0;
-      const int x = static_cast<int>(i % n_[0]), y = static_cast<int>((i / n_[0]) % n_[1]), z = static_cast<int>(i / sz);
       for (const Step& st : steps) {
-        const int X = x + st.dx, Y = y + st.dy, Z = z + st.dz;
-        if (X < 0 || Y < 0 || Z < 0 || X >= n_[0] || Y >= n_[1] || Z >= n_[2]) continue;
-        const std::size_t j = static_cast<std::size_t>(static_cast<long>(i) + st.dx * sx + st.dy * sy + st.dz * sz);
-        const bool passable = open(X, Y, Z, j);
-        const float nc = c + st.length * factor[j];
+        const std::size_t j = static_cast<std::size_t>(static_cast<long>(i) + st.offset);
+        const int f = factor[j];
+        const float nc = c + st.length * static_cast<float>(f < 0 ? -f : f);
         if (nc >= cost_[j]) continue;
         cost_[j] = nc;
         // A blocked neighbour gets the cost but is not expanded: a robot hugging a wall may
         // stand where the grid says blocked, and should still read the way out.
-        if (passable) push(static_cast<std::uint32_t>(j), nc);
+        if (f > 0) push(j, nc);
       }
     }
     drain.clear();
   }
+  // The padding read no cost: it is off the map.
+  for (int z = 0; z < n_[2]; ++z)
+    for (int y = 0; y < n_[1]; ++y) {
+      const bool face = (dim_ == 3 && (z == 0 || z == n_[2] - 1)) || y == 0 || y == n_[1] - 1;
+      for (int x = 0; x < n_[0]; x += face ? 1 : n_[0] - 1) cost_[index(x, y, z)] = kUnreachable;
+    }
+  for (std::size_t i = 0; i < cost_.size(); ++i) passable_ += factor[i] > 0 && cost_[i] < kUnreachable ? 1 : 0;
 }
 
 Vec3 CostToGo::centre(int i, int j, int k) const {
@@ -231,7 +255,8 @@ struct CacheEntry {
 }  // namespace
 
 std::shared_ptr<const CostToGo> cost_to_go(const std::shared_ptr<const World>& world, const Vec3& target,
-                                           double target_radius, double robot_radius, const std::optional<Vec3>& until) {
+                                           double target_radius, double robot_radius, const std::optional<Vec3>& until,
+                                           const std::function<bool()>& stop) {
   static std::mutex mutex;
   static std::vector<CacheEntry> cache;  // a few fields: the maps and goals of recent problems
   constexpr std::size_t kKeep = 16;
@@ -243,7 +268,8 @@ std::shared_ptr<const CostToGo> cost_to_go(const std::shared_ptr<const World>& w
           e.until == until)
         return e.field;
   }
-  auto field = std::make_shared<const CostToGo>(*world, target, target_radius, robot_radius, until ? &*until : nullptr);
+  auto field = std::make_shared<const CostToGo>(*world, target, target_radius, robot_radius, until ? &*until : nullptr, false, stop);
+  if (!field->complete()) return nullptr;
   std::lock_guard lock(mutex);
   if (cache.size() >= kKeep) cache.erase(cache.begin());
   cache.push_back({world, target, target_radius, robot_radius, until, field});

@@ -13,6 +13,7 @@
 // neighbour plus the step, so points a robot near a wall stands on still read finite values.
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <optional>
@@ -41,8 +42,11 @@ class CostToGo {
   // strict: a cell is passable only when every point of it has the robot's clearance, so that
   // a path on the grid is one the robot's disc can follow (for deciding reachability, as the
   // random problems do); otherwise the optimistic rule above (for steering).
+  // stop: asked between rounds of the search; once it says true the search ends early and
+  // complete() is false (the field is then of no use).
   CostToGo(const World& world, const Vec3& target, double target_radius, double robot_radius,
-           const Vec3* until = nullptr, bool strict = false);
+           const Vec3* until = nullptr, bool strict = false, const std::function<bool()>& stop = {});
+  bool complete() const { return complete_; }
 
   // The cost at p (interpolated between cell centres where all around are reachable);
   // kUnreachable where no path leads to the target.
@@ -68,12 +72,15 @@ class CostToGo {
   int n_[3] = {1, 1, 1};
   std::vector<float> cost_;
   int passable_ = 0;
+  bool complete_ = true;
 };
 
 // The field for (world, target, radii), built once and kept while the world lives: a server
-// plans the same built-in map and goal again and again. Thread-safe.
+// plans the same built-in map and goal again and again. Thread-safe. nullptr when `stop` ended
+// the build (nothing is kept then).
 std::shared_ptr<const CostToGo> cost_to_go(const std::shared_ptr<const World>& world, const Vec3& target,
                                            double target_radius, double robot_radius,
-                                           const std::optional<Vec3>& until = std::nullopt);
+                                           const std::optional<Vec3>& until = std::nullopt,
+                                           const std::function<bool()>& stop = {});
 
 }  // namespace bowc

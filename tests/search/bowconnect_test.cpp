@@ -1,6 +1,8 @@
 // BOW and BOWConnect on the shipped maps: every answer feasible (our checker), seeds
 // reproducible in deterministic mode, cancellation honoured, lone failing workers harmless.
+#include <algorithm>
 #include <atomic>
+#include <mutex>
 #include <cstdlib>
 #include <fstream>
 #include <thread>
@@ -106,9 +108,11 @@ TEST(BowConnect, DeterministicModeReproducesBitForBit) {
 // it, no bicycle bridge had ever succeeded (0 of thousands of attempts on bugtrap). On our
 // bugtrap, where the start is inside the trap and the backward tree fills the outside,
 // bridges must succeed and the answers stay feasible; deterministic mode stays bit-for-bit.
+// (As the paper's planner connects: every worker looks up its own new states, and all start
+// at once. By default the forward tree grows as BOW's and mostly arrives first here.)
 TEST(BowConnect, BicycleTreesAreJoinedByBridges) {
   const Problem p = load("bugtrap", "bicycle");
-  const nlohmann::json params = {{"deterministic", true}, {"workers", 2}};
+  const nlohmann::json params = {{"deterministic", true}, {"workers", 2}, {"backward_connects", false}, {"stagger_windows", 0}};
   int solved = 0, by_bridge = 0;
   long bridges = 0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
@@ -220,7 +224,7 @@ TEST(BowConnect, FindsOutDuringTheRunWhetherItsBackwardTreePays) {
     for (const auto& w : r.stats.at("workers")) n += w.at("turned_forward_at_window").get<long>() >= 0;
     return n;
   };
-  const nlohmann::json params = {{"deterministic", true}, {"workers", 2}};
+  const nlohmann::json params = {{"deterministic", true}, {"workers", 2}, {"stagger_windows", 0}};
   const PlanResult uni = run(load("narrow-passage-2", "unicycle"), "bowconnect", 1, params);
   ASSERT_TRUE(uni.solved) << uni.message;
   EXPECT_EQ(uni.stats.at("bridges_joined"), 0);
@@ -230,10 +234,89 @@ TEST(BowConnect, FindsOutDuringTheRunWhetherItsBackwardTreePays) {
   EXPECT_GT(car.stats.at("bridges_joined").get<long>(), 0);
   EXPECT_EQ(turned(car), 0);
   EXPECT_EQ(car.stats.at("solution"), "bridge");
+  // The turned worker races from the forward tree's best node (split_from_frontier): its tree
+  // starts with that node's controls as a prefix, and an answer through it replays from the
+  // start. Off, it starts at the start.
+  const Problem np2 = load("narrow-passage-2", "unicycle");
+  for (const bool frontier : {true, false}) {
+    nlohmann::json split = params;
+    split["split_from_frontier"] = frontier;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const PlanResult r = run(np2, "bowconnect", seed, split);
+      ASSERT_TRUE(r.solved) << r.message;
+      EXPECT_TRUE(check_feasibility(np2, r.trajectory).ok);
+      for (const auto& w : r.stats.at("workers"))
+        if (w.at("turned_forward_at_window").get<long>() >= 0)
+          EXPECT_EQ(w.at("prefix_steps").get<long>() > 0, frontier) << seed;
+    }
+  }
   // Switched off, the unicycle's backward worker stays backward.
   nlohmann::json fixed = params;
   fixed["adaptive_split"] = false;
   EXPECT_EQ(turned(run(load("narrow-passage-2", "unicycle"), "bowconnect", 1, fixed)), 0);
+}
+
+// backward_connects: BOWConnect's forward tree is BOW's one tree, window for window. With the
+// other workers held back for good (stagger_windows), a deterministic BOWConnect plan is BOW's
+// plan, control for control; let them start and the backward worker does all the
+// connecting, the forward one none.
+TEST(BowConnect, ItsForwardTreeGrowsAsBowsOneTree) {
+  auto same = [](const PlanResult& a, const PlanResult& b) {
+    if (a.trajectory.controls.size() != b.trajectory.controls.size()) return false;
+    for (std::size_t k = 0; k < a.trajectory.controls.size(); ++k)
+      if ((a.trajectory.controls[k] - b.trajectory.controls[k]).cwiseAbs().maxCoeff() != 0.0) return false;
+    return true;
+  };
+  for (const std::string model : {"unicycle", "bicycle"}) {
+    const Problem p = load("bugtrap", model);
+    const PlanResult bow = run(p, "bow", 3, {{"deterministic", true}}, 30.0);
+    const PlanResult alone = run(p, "bowconnect", 3, {{"deterministic", true}, {"stagger_windows", 100000}}, 30.0);
+    ASSERT_TRUE(bow.solved) << bow.message;
+    ASSERT_TRUE(alone.solved) << alone.message;
+    EXPECT_TRUE(same(bow, alone)) << model;
+    EXPECT_EQ(alone.stats["workers"][1]["windows"], 0) << model;
+  }
+  const Problem car = load("bugtrap", "bicycle");
+  const PlanResult both = run(car, "bowconnect", 1, {{"deterministic", true}, {"stagger_windows", 0}}, 30.0);
+  ASSERT_TRUE(both.solved) << both.message;
+  const auto& workers = both.stats["workers"];
+  EXPECT_EQ(workers[0]["direction"], "forward");
+  EXPECT_EQ(workers[0]["connection_attempts"], 0);
+  EXPECT_GT(workers[1]["connection_attempts"].get<long>(), 0) << both.stats.dump();
+  EXPECT_TRUE(check_feasibility(car, both.trajectory).ok);
+  // Off, the forward worker looks up its own new states (the paper's way).
+  const PlanResult paper = run(car, "bowconnect", 1, {{"deterministic", true}, {"backward_connects", false}, {"stagger_windows", 0}}, 30.0);
+  ASSERT_TRUE(paper.solved) << paper.message;
+  EXPECT_GT(paper.stats["workers"][0]["connection_attempts"].get<long>() + paper.stats["workers"][0]["gate_rejections"].get<long>(), 0)
+      << paper.stats.dump();
+}
+
+// stagger_windows: the other workers start once worker 0 has run that many windows, in
+// deterministic mode as in threads; a problem solved sooner never starts them.
+TEST(BowConnect, OtherWorkersStartAfterTheStagger) {
+  struct FirstWindows : PlanObserver {
+    std::mutex m;
+    std::vector<int> order;  // worker of each window, in order
+    bool wants_windows() const override { return true; }
+    void on_window(const WindowEvent& e) override {
+      std::lock_guard lock(m);
+      order.push_back(e.worker);
+    }
+  };
+  const Problem p = load("bugtrap", "unicycle");
+  for (const int stagger : {0, 12}) {
+    FirstWindows seen;
+    const PlanResult r = test::plan_with(p, "bowconnect", 4, 30.0, {{"deterministic", true}, {"stagger_windows", stagger}},
+                                           test::Watch{&seen});
+    ASSERT_TRUE(r.solved) << r.message;
+    const auto first_other = std::find_if(seen.order.begin(), seen.order.end(), [](int w) { return w != 0; });
+    ASSERT_NE(first_other, seen.order.end());
+    EXPECT_EQ(first_other - seen.order.begin(), stagger == 0 ? 1 : stagger) << stagger;
+  }
+  const PlanResult threads = run(p, "bowconnect", 4, {{"stagger_windows", 100000}}, 30.0);
+  ASSERT_TRUE(threads.solved) << threads.message;
+  EXPECT_EQ(threads.stats["workers"][1]["windows"], 0);
+  EXPECT_TRUE(check_feasibility(p, threads.trajectory).ok);
 }
 
 TEST(BowConnect, UnknownPlannerAndBadParamsAreInputErrors) {

@@ -96,8 +96,8 @@ INSTANTIATE_TEST_SUITE_P(EveryProblem, PlanDigest, ::testing::ValuesIn(stored_id
 
 // Regenerates plan_digests.json (only with BOWC_WRITE_PLAN_DIGESTS set): each (problem,
 // model) of both problem files, BOWConnect and BOW, seed 1, twice: with the default
-// parameters, and as the paper's planner (no guidance, the split fixed; "|paper-planner" in
-// the id), whose digests are those of the planner before guidance existed.
+// parameters, and as the paper's planner (no guidance, the split fixed, every worker
+// connecting its own nodes, all starting at once; "|paper-planner" in the id), whose digests are those of the planner before guidance existed.
 TEST(PlanDigestWrite, RegeneratesTheStoredDigests) {
   if (!std::getenv("BOWC_WRITE_PLAN_DIGESTS")) GTEST_SKIP() << "set BOWC_WRITE_PLAN_DIGESTS=1 to regenerate";
   nlohmann::json all = nlohmann::json::object();
@@ -107,7 +107,7 @@ TEST(PlanDigestWrite, RegeneratesTheStoredDigests) {
     sweep.planners = {"bowconnect", "bow"};
     sweep.trials = 1;
     sweep.params = {{"deterministic", true}};
-    if (paper) sweep.params.update({{"guidance", false}, {"adaptive_split", false}});
+    if (paper) sweep.params.update({{"guidance", false}, {"adaptive_split", false}, {"backward_connects", false}, {"stagger_windows", 0}});
     for (const BenchJob& job : enumerate_jobs(sweep).jobs) {
       std::size_t controls = 0;
       const std::string digest = plan_digest(job, 60.0, controls);

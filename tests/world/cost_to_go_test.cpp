@@ -159,5 +159,22 @@ TEST(CostToGo, TheCacheReturnsOneFieldPerWorldAndTarget) {
   EXPECT_NE(cost_to_go(w, Vec3(5, 5, 0), 0.3, 0.4), a);
 }
 
+// A build asked to stop ends early and says so; the cache keeps nothing of it, so the next
+// plan on that map and goal builds the whole field.
+TEST(CostToGo, AStoppedBuildIsIncompleteAndNotKept) {
+  const auto w = std::make_shared<const World>(map2d(json::array()));
+  int asked = 0;
+  const CostToGo stopped(*w, Vec3(5, 5, 0), 0.3, 0.3, nullptr, false, [&] { return ++asked > 2; });
+  EXPECT_FALSE(stopped.complete());
+  EXPECT_EQ(asked, 3);
+  EXPECT_FALSE(stopped.reachable(Vec3(9, 9, 0)));
+  EXPECT_EQ(cost_to_go(w, Vec3(2, 2, 0), 0.3, 0.3, std::nullopt, [] { return true; }), nullptr);
+  const auto whole = cost_to_go(w, Vec3(2, 2, 0), 0.3, 0.3, std::nullopt, [] { return false; });
+  ASSERT_NE(whole, nullptr);
+  EXPECT_TRUE(whole->complete());
+  EXPECT_TRUE(whole->reachable(Vec3(9, 9, 0)));
+  EXPECT_EQ(cost_to_go(w, Vec3(2, 2, 0), 0.3, 0.3), whole);
+}
+
 }  // namespace
 }  // namespace bowc
