@@ -48,7 +48,7 @@ struct Recorder : PlanObserver {
 TEST(PlanObserver, ReceivesEveryKindOfEvent) {
   const Problem p = test::make_problem({{"goal", {12, 6}}, {"time_limit_s", 20.0}});
   Recorder rec;
-  const PlanResult res = test::plan_with(p, "bowconnect", 4, 20, {{"workers", 2}, {"deterministic", true}}, {.observer = &rec});
+  const PlanResult res = test::plan_with(p, "bowconnect", 4, 20, {{"workers", 2}, {"deterministic", true}, {"stagger_windows", 0}}, {.observer = &rec});
   ASSERT_TRUE(res.solved) << res.message;
   EXPECT_GT(rec.forward_edges, 0);
   EXPECT_GT(rec.backward_edges, 0);

@@ -72,6 +72,10 @@ TEST(PlannerIsolation, AKilledRunFailsNamingTheSignalAndTheServerPlansOn) {
   ASSERT_TRUE(st["planner_pid"].is_number()) << st.dump();
   const int pid = st["planner_pid"];
   EXPECT_NE(pid, s.pid());
+  // Once its first event (the run's header) is in: a child killed sooner leaves a history of
+  // the error and done alone.
+  for (int i = 0; i < 200 && http(s.http_port(), "GET", "/api/runs/" + id).json()["events"] == 0; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(25));
   // As the OOM killer would (a segfault the sanitizers would catch and report, and exit).
   ASSERT_EQ(kill(pid, SIGKILL), 0);
 
@@ -81,7 +85,7 @@ TEST(PlannerIsolation, AKilledRunFailsNamingTheSignalAndTheServerPlansOn) {
   EXPECT_TRUE(st["planner_pid"].is_null());
   // Its history ends as every run's does: an error, then done.
   const auto stream = test::read_stream(s.ws_port(), "/runs/" + id, 10.0);
-  ASSERT_GE(stream.messages.size(), 3u);
+  ASSERT_GE(stream.messages.size(), 3u) << nlohmann::json(stream.messages).dump();
   EXPECT_EQ(stream.messages.front()["type"], "run");
   EXPECT_EQ(stream.messages[stream.messages.size() - 2]["type"], "error");
   EXPECT_EQ(stream.messages.back()["type"], "done");
