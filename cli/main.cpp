@@ -56,7 +56,8 @@ exit codes: 0 success, 1 ran but did not succeed, 2 bad input (message on stderr
 // A command plans right after loading its map. Memory the loading freed stays in the heap (no
 // trimming, no separate mappings for large blocks, one arena for every thread) so that the plan
 // reuses pages already touched: a first touch costs about 10 us on the virtual machines we
-// measure on, a fifth of a short plan's time (docs/MEASUREMENTS.md, "Fresh pages").
+// measure on, a fifth of a short plan's time (docs/MEASUREMENTS.md, "Where BOWConnect's
+// milliseconds went").
 void keep_freed_memory() {
   mallopt(M_MMAP_THRESHOLD, 256 << 20);
   mallopt(M_TRIM_THRESHOLD, 512 << 20);

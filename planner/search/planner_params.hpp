@@ -33,8 +33,9 @@ struct BowParams {
   bool adaptive_split = true;     // a backward worker turns forward once bridges prove not to close
   bool split_from_frontier = true;  // ... rooted at the forward tree's best node, not at the start
   bool backward_connects = true;  // backward workers do all the connecting; forward trees grow as BOW's
-  // The other workers start once worker 0 has run this many windows: most of our problems
-  // take one tree fewer (docs/MEASUREMENTS.md, "Where BOWConnect's milliseconds went").
+  // The other workers start once worker 0 has run this many windows: one tree solves most of
+  // our problems in fewer, sooner than a second could start and help (docs/MEASUREMENTS.md,
+  // "Where BOWConnect's milliseconds went").
   int stagger_windows = 40;
   double connect_radius = 0.0;    // 0: max(1 m, three robot radii)
   // Guidance by a cost-to-go field (world/cost_to_go.hpp, search/guided_frontier.hpp).
