@@ -24,8 +24,8 @@ LatticeFrontier::LatticeFrontier(const Problem& problem, Direction direction, do
       direction_(direction),
       radius_(radius),
       required_steps_(std::clamp(required_steps, 1, kMaxWindowSteps)),
-      rollout_(required_steps_),
-      inv_position_bin_(1.0 / (kPositionBinRadii * problem.robot_radius)) {
+      inv_position_bin_(1.0 / (kPositionBinRadii * problem.robot_radius)),
+      rollout_(required_steps_) {
   const MotionModel& m = *problem.model;
   const int commit = std::clamp(commit_steps, 1, required_steps_);
   for (int c : {5, 10, commit})
