@@ -550,8 +550,9 @@ void turn_forward(Search& s, Worker& w) {
     std::shared_lock lock(ahead->tree.mutex());
     int best = -1;
     double best_cost = CostToGo::kUnreachable;
+    // By position only: which nodes have retired is the owner's to know (it writes that
+    // without the lock).
     for (int i = 0; i < ahead->tree.size(); ++i) {
-      if (!ahead->tree.selectable(i)) continue;
       const double c = s.to_goal->at(ahead->tree.position(i));
       if (c < best_cost) best_cost = c, best = i;
     }
