@@ -547,20 +547,20 @@ void turn_forward(Search& s, Worker& w) {
       break;
     }
   if (s.params.split_from_frontier && ahead && s.to_goal) {
-    std::shared_lock lock(ahead->tree.mutex());
     int best = -1;
-    double best_cost = CostToGo::kUnreachable;
-    // By position only: which nodes have retired is the owner's to know (it writes that
-    // without the lock).
-    for (int i = 0; i < ahead->tree.size(); ++i) {
-      const double c = s.to_goal->at(ahead->tree.position(i));
-      if (c < best_cost) best_cost = c, best = i;
+    {
+      std::shared_lock lock(ahead->tree.mutex());
+      double best_cost = CostToGo::kUnreachable;
+      // By position only: which nodes have retired is the owner's to know (it writes that
+      // without the lock).
+      for (int i = 0; i < ahead->tree.size(); ++i) {
+        const double c = s.to_goal->at(ahead->tree.position(i));
+        if (c < best_cost) best_cost = c, best = i;
+      }
     }
-    if (best >= 0) {
-      root = ahead->tree.node(best).state;
-      prefix = ahead->prefix;
-      const std::vector<Control> own = ahead->tree.controls_along(best);
-      prefix.insert(prefix.end(), own.begin(), own.end());
+    if (best >= 0) {  // a forward tree only grows, so the node is still there
+      root = state_of(*ahead, best);
+      prefix = forward_controls(*ahead, best);
     }
   }
   w.tree.reset(Direction::Forward);

@@ -33,10 +33,10 @@ CostToGo::CostToGo(const World& world, const Vec3& target, double target_radius,
   cost_.assign(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2], kUnreachable);
 
   // Per cell, what a step into it costs per metre in units of 1/kFactorScale, negated where it
-  // is blocked; 16 bits, since fresh memory is what a first plan pays for
-  // most. Read at the fine cell at its centre, row by row: in the order the distance grid is
-  // laid out, so that its reads stream (read in the search's order they were cache misses,
-  // and cost twice the search itself).
+  // is blocked; 16 bits, since fresh memory is what a first plan pays for most. Read at the
+  // fine cell at its centre, row by row: in the order the distance grid is laid out, so that
+  // its reads stream (read in the search's order they were cache misses, and cost twice the
+  // search itself).
   constexpr float kFactorScale = 10000.0f;  // factors up to 1 + kTightWeight fit in 16 bits
   static_assert(kFactorScale * (1.0f + static_cast<float>(kTightWeight)) < 32767.0f);
   std::vector<std::int16_t> factor(cost_.size(), static_cast<std::int16_t>(-kFactorScale));
