@@ -245,9 +245,11 @@ TEST(BowConnect, FindsOutDuringTheRunWhetherItsBackwardTreePays) {
       const PlanResult r = run(np2, "bowconnect", seed, split);
       ASSERT_TRUE(r.solved) << r.message;
       EXPECT_TRUE(check_feasibility(np2, r.trajectory).ok);
-      for (const auto& w : r.stats.at("workers"))
-        if (w.at("turned_forward_at_window").get<long>() >= 0)
+      for (const auto& w : r.stats.at("workers")) {
+        if (w.at("turned_forward_at_window").get<long>() >= 0) {
           EXPECT_EQ(w.at("prefix_steps").get<long>() > 0, frontier) << seed;
+        }
+      }
     }
   }
   // Switched off, the unicycle's backward worker stays backward.
