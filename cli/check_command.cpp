@@ -15,6 +15,7 @@ int check_command(const std::vector<std::string>& argv) {
   if (args.positional().size() != 1) throw UsageError("usage: bowconnect check PROBLEM.json [--model M]");
   ProblemOptions options;
   options.model = args.value("--model");
+  options.model_flag = "--model";
   const LoadedProblems loaded = load_problems(args.positional()[0], options);
   nlohmann::json out;
   if (loaded.is_set) {

@@ -19,6 +19,7 @@ int plan_command(const std::vector<std::string>& argv) {
   if (args.positional().size() != 1) throw UsageError("usage: bowconnect plan PROBLEM.json [--planner P] [--out T.json]");
   ProblemOptions po;
   po.model = args.value("--model");
+  po.model_flag = "--model";
   LoadedProblems loaded = load_problems(args.positional()[0], po);
   if (loaded.is_set) throw UsageError("plan takes one problem, not a problem set (use bowconnect bench for sets)");
   Problem& p = loaded.problems.front();

@@ -39,6 +39,7 @@ int render_command(const std::vector<std::string>& argv) {
   if (looks_like_problem(input)) {
     ProblemOptions po;
     po.model = args.value("--model");
+    po.model_flag = "--model";
     LoadedProblems loaded = load_problems(input, po);
     if (loaded.is_set) throw UsageError("render draws one problem; give a single problem file, not a set");
     const Problem& p = loaded.problems.front();

@@ -135,6 +135,7 @@ const std::vector<RouteInfo>& api_routes() {
       {"post", "/api/runs"},           {"get", "/api/runs/{id}"},
       {"delete", "/api/runs/{id}"},    {"post", "/api/runs/{id}/pause"},
       {"post", "/api/runs/{id}/resume"}, {"post", "/api/runs/{id}/step"},
+      {"post", "/api/runs/{id}/cancel"},
       {"get", "/api/runs/{id}/tree"},  {"get", "/api/openapi.json"},
   };
   return r;
@@ -385,21 +386,26 @@ void ApiServer::install_run_routes() {
   });
   auto find_run = [this](const std::string& id) {
     auto run = runs_->find(id);
-    if (!run) throw ApiError(404, "unknown_run", "there is no run '" + id + "' (it may have expired)", "id");
+    if (!run) throw ApiError(404, "unknown_run", "there is no run '" + clip_utf8(id, 100) + "' (it may have expired)", "id");
     return run;
   };
   httplib::Server& s = *http_;
-  s.Get(R"(/api/runs/([0-9a-f]{1,32}))", guarded([find_run](const httplib::Request& req, httplib::Response& res) {
+  s.Get(R"(/api/runs/([^/]{1,200}))", guarded([find_run](const httplib::Request& req, httplib::Response& res) {
     send_json(res, find_run(req.matches[1])->status_json());
   }));
-  body_route("DELETE", R"(/api/runs/([0-9a-f]{1,32}))", [find_run](const Captures& m, const std::string&, httplib::Response& res) {
+  body_route("DELETE", R"(/api/runs/([^/]{1,200}))", [find_run](const Captures& m, const std::string&, httplib::Response& res) {
     auto run = find_run(m[1]);
     run->cancel();
     send_json(res, run->status_json());
   });
-  body_route("POST", R"(/api/runs/([0-9a-f]{1,32})/(pause|resume|step))", [find_run](const Captures& m, const std::string&, httplib::Response& res) {
+  // POST .../cancel is DELETE for clients that only POST (curl -X POST, an HTML form).
+  body_route("POST", R"(/api/runs/([^/]{1,200})/(pause|resume|step|cancel))", [find_run](const Captures& m, const std::string&, httplib::Response& res) {
     auto run = find_run(m[1]);
     const std::string& action = m[2];
+    if (action == "cancel") {
+      run->cancel();
+      return send_json(res, run->status_json());
+    }
     if (run->finished()) throw ApiError(409, "finished", "run " + run->id() + " has finished (" + run->state() + ")");
     if (!run->job().setup.info->supports_gate)
       throw ApiError(422, "cannot_pause", "planner '" + run->job().planner() + "' cannot be paused or stepped");
@@ -411,7 +417,7 @@ void ApiServer::install_run_routes() {
     }
     send_json(res, run->status_json());
   });
-  s.Get(R"(/api/runs/([0-9a-f]{1,32})/tree)", guarded([find_run](const httplib::Request& req, httplib::Response& res) {
+  s.Get(R"(/api/runs/([^/]{1,200})/tree)", guarded([find_run](const httplib::Request& req, httplib::Response& res) {
     auto run = find_run(req.matches[1]);
     send_json(res, {{"id", run->id()}, {"status", run->state()}, {"workers", run->tree()}});
   }));

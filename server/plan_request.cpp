@@ -78,6 +78,28 @@ void check_inline_map(const nlohmann::json& map, const ServerConfig& cfg) {
       "use a coarser sdf_resolution", "map.sdf_resolution");
 }
 
+// A built-in map named by the request brings its default problem: what the request leaves out
+// (model, start, goal, radii, limits, time limit) is the map's own, as GET /api/maps/{name}
+// shows it, and the map's params sit under the request's. A default time limit above this
+// server's cap is the cap: the request did not ask for it.
+void fill_from_default_problem(nlohmann::json& j, const MapLibrary& maps, const ServerConfig& cfg) {
+  if (!j.contains("map") || !j["map"].is_string()) return;
+  const auto d = maps.default_problem(j["map"].get<std::string>());
+  if (!d || !d->is_object()) return;
+  const bool own_limit = j.contains("time_limit_s");
+  for (const char* key : {"model", "start", "goal", "robot_radius", "goal_radius", "limits", "time_limit_s"})
+    if (!j.contains(key) && d->contains(key)) j[key] = (*d)[key];
+  if (!own_limit && j.contains("time_limit_s") && j["time_limit_s"].is_number() &&
+      j["time_limit_s"].get<double>() > cfg.max_time_limit_s)
+    j["time_limit_s"] = cfg.max_time_limit_s;
+  if (d->contains("params") && (*d)["params"].is_object() && !(*d)["params"].empty()) {
+    if (!j.contains("params")) j["params"] = nlohmann::json::object();
+    if (j["params"].is_object())
+      for (const auto& [k, v] : (*d)["params"].items())
+        if (!j["params"].contains(k)) j["params"][k] = v;
+  }
+}
+
 }  // namespace
 
 void rethrow_input_error(const std::exception& e) {
@@ -123,6 +145,7 @@ PlanJob parse_plan_request(const std::string& body, const ServerConfig& cfg, Map
       j.erase("stream");
     }
   }
+  fill_from_default_problem(j, maps, cfg);
   job.problem_json = j;
 
   // The map: a built-in name, resolved inside --maps only, or an inline object.

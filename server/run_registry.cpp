@@ -85,6 +85,7 @@ namespace {
 RunOutcome perform_run(const std::string& id, const PlanJob& job, RunRecorder& recorder, PauseGate& gate,
                        std::atomic<bool>& cancel) {
   const Problem& p = *job.problem;
+  const auto started = std::chrono::steady_clock::now();
   recorder.emit({{"type", "run"},
                  {"id", id},
                  {"planner", job.planner()},
@@ -115,7 +116,10 @@ RunOutcome perform_run(const std::string& id, const PlanJob& job, RunRecorder& r
   done["status"] = o.status;
   done["solved"] = o.trajectory.is_object();
   done["message"] = o.message;
+  o.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   done["planning_time_s"] = o.planning_time_s;
+  done["paused_s"] = gate.paused_seconds();
+  done["wall_time_s"] = o.wall_time_s;
   done["trajectory"] = o.trajectory.is_object() ? o.trajectory : nlohmann::json(nullptr);
   done["windows_skipped"] = recorder.skipped_windows();
   recorder.emit(done);
@@ -123,7 +127,8 @@ RunOutcome perform_run(const std::string& id, const PlanJob& job, RunRecorder& r
 }
 
 nlohmann::json outcome_json(const RunOutcome& o) {
-  return {{"status", o.status}, {"trajectory", o.trajectory}, {"message", o.message}, {"planning_time_s", o.planning_time_s}};
+  return {{"status", o.status}, {"trajectory", o.trajectory}, {"message", o.message}, {"planning_time_s", o.planning_time_s},
+          {"wall_time_s", o.wall_time_s}};
 }
 
 RunOutcome outcome_from_json(const nlohmann::json& j) {
@@ -132,6 +137,7 @@ RunOutcome outcome_from_json(const nlohmann::json& j) {
   o.trajectory = j.at("trajectory");
   o.message = j.at("message").get<std::string>();
   o.planning_time_s = j.at("planning_time_s").get<double>();
+  o.wall_time_s = j.at("wall_time_s").get<double>();
   return o;
 }
 
@@ -196,6 +202,7 @@ nlohmann::json Run::status_json() const {
   j["trajectory"] = result_.is_object() ? result_ : nlohmann::json(nullptr);
   j["message"] = message_;
   j["planning_time_s"] = planning_time_s_;
+  j["wall_time_s"] = wall_time_s_;
   j["paused_s"] = gate_.paused_seconds();
   return j;
 }
@@ -235,6 +242,7 @@ void Run::finish(RunOutcome o) {
   result_ = std::move(o.trajectory);
   message_ = std::move(o.message);
   planning_time_s_ = o.planning_time_s;
+  wall_time_s_ = o.wall_time_s;
   state_ = o.status;
   finished_at_ = Clock::now();
   tree_arrived_.notify_all();
@@ -285,7 +293,7 @@ void Run::fail_without_child(std::string message, const std::string& error, Cloc
   const double t = std::chrono::duration<double>(Clock::now() - since).count();
   log_->append(dump_json({{"type", "error"}, {"message", error}, {"t", t}}));
   log_->append(dump_json({{"type", "done"}, {"status", "failed"}, {"solved", false}, {"message", message},
-                          {"planning_time_s", 0.0}, {"trajectory", nullptr}, {"windows_skipped", 0}, {"t", t}}));
+                          {"planning_time_s", 0.0}, {"paused_s", 0.0}, {"wall_time_s", 0.0}, {"trajectory", nullptr}, {"windows_skipped", 0}, {"t", t}}));
   RunOutcome o;
   o.message = std::move(message);
   finish(std::move(o));

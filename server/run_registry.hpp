@@ -54,7 +54,8 @@ struct RunOutcome {
   std::string status = "failed";  // done, cancelled or failed
   nlohmann::json trajectory;       // null unless solved
   std::string message;
-  double planning_time_s = 0.0;
+  double planning_time_s = 0.0;  // excludes time paused
+  double wall_time_s = 0.0;      // from the planner's start to its answer, pauses included
 };
 
 class Run {
@@ -109,6 +110,7 @@ class Run {
   nlohmann::json result_;  // the trajectory JSON (with metrics) once done
   std::string message_;
   double planning_time_s_ = 0.0;
+  double wall_time_s_ = 0.0;
   nlohmann::json child_tree_ = nlohmann::json::array();  // the planner process's latest tree
   std::size_t child_tree_bytes_ = 0;
   long child_trees_ = 0;  // trees received

@@ -37,10 +37,14 @@ nlohmann::json plan_result_json(const PlanResult& r, const Problem& p, std::uint
   nlohmann::json out = to_json(r.trajectory);
   out["stats"] = r.stats;
   out["seed"] = seed;
-  if (r.solved)
+  if (r.solved) {
     out["metrics"] = to_json(compute_metrics(r.trajectory, *p.model, *p.world, p.robot_radius));
-  else
+  } else {
+    // The same keys, null: a program reading an answer's metrics need not ask first whether it solved.
+    out["metrics"] = to_json(TrajectoryMetrics{});
+    for (auto& [k, v] : out["metrics"].items()) v = nullptr;
     out["message"] = r.message;
+  }
   return out;
 }
 

@@ -144,7 +144,8 @@ Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base
   } else if (j.contains("model")) {
     model_name = require_string(j["model"], model_field);
   } else {
-    throw InputError(model_field, model_field + " is missing: name one of " + listing(model_names()) + " (or pass --model)");
+    throw InputError(model_field, model_field + " is missing: name one of " + listing(model_names()) +
+                                      (options.model_flag.empty() ? "" : " (or pass " + options.model_flag + ")"));
   }
   std::map<std::string, double> limits;
   const std::string limits_field = join(prefix, "limits");

@@ -17,6 +17,7 @@ namespace bowc {
 
 struct ProblemOptions {
   std::optional<std::string> model;    // overrides/provides "model" (CLI --model)
+  std::string model_flag;              // the caller's option that provides a model, named when it is missing
   double max_time_limit_s = 3600.0;    // longer budgets are refused, not silently clipped
   double max_inline_map_work = 0.0;    // > 0: an inline map costlier to build is refused (load_vector_map)
   // A single problem without a model: load it once per model its map fits (as problems of

@@ -1,5 +1,6 @@
 #include "planners/planner_catalog.hpp"
 
+#include <algorithm>
 #include <chrono>
 
 #include "baselines/ompl_planner.hpp"
@@ -55,7 +56,9 @@ PlanResult plan(const PlannerInfo& info, Planner& planner, const PlanRequest& re
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult r = planner.solve(request);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  const double elapsed = r.solve_time_s >= 0 ? r.solve_time_s : wall;
+  // Time a paused run spent waiting at its gate is not planning time (plan/run_gate.hpp).
+  const double paused = request.gate ? request.gate->paused_seconds() : 0.0;
+  const double elapsed = std::max(0.0, (r.solve_time_s >= 0 ? r.solve_time_s : wall) - paused);
   const Problem& p = *request.problem;
   r.trajectory.planner = info.name;
   r.trajectory.model = std::string(p.model->name());

@@ -434,6 +434,96 @@ TEST_F(Api, PausedRunStepsOneWindowPerWorkerThenResumes) {
   ASSERT_TRUE(st["solved"].get<bool>());
   expect_feasible(st["trajectory"]);
   EXPECT_EQ(http(port(), "POST", "/api/runs/" + id + "/pause").status, 409);  // finished
+  // The ~0.5 s spent paused is not planning time; the wall time includes it.
+  EXPECT_GE(st["paused_s"].get<double>(), 0.45);
+  EXPECT_GE(st["wall_time_s"].get<double>(), st["planning_time_s"].get<double>() + 0.45);
+  EXPECT_LT(st["planning_time_s"].get<double>(), st["wall_time_s"].get<double>() - 0.45 + 0.05);
+  const auto s = read_stream(server_->ws_port(), "/runs/" + id);
+  ASSERT_FALSE(s.messages.empty());
+  const auto& done = s.messages.back();
+  ASSERT_EQ(done["type"], "done");
+  EXPECT_EQ(done["planning_time_s"], st["planning_time_s"]);
+  EXPECT_EQ(done["wall_time_s"], st["wall_time_s"]);
+  EXPECT_GE(done["paused_s"].get<double>(), 0.45);
+}
+
+// Teaching from a terminal: `curl -X POST .../step` sends no body and no Content-Length. It is
+// answered at once; an unknown run of any spelling is 404; POST .../cancel cancels.
+TEST_F(Api, RunControlsFromPlainCurl) {
+  nlohmann::json j = nlohmann::json::parse(unsolvable_problem(30.0));
+  j["paused"] = true;
+  auto c = http(port(), "POST", "/api/runs", j.dump());
+  ASSERT_EQ(c.status, 201) << c.body;
+  const std::string id = c.json()["id"];
+  auto bare = [&](const std::string& path) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto r = test::raw_http(port(), "POST " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nUser-Agent: curl/7.88.1\r\n"
+                                          "Accept: */*\r\nConnection: close\r\n\r\n", 10.0);
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 1.0) << path;
+    return r;
+  };
+  EXPECT_EQ(bare("/api/runs/" + id + "/step").status, 200);
+  EXPECT_EQ(bare("/api/runs/" + id + "/resume").status, 200);
+  EXPECT_EQ(bare("/api/runs/" + id + "/pause").status, 200);
+  for (const std::string unknown : {"ffff0000", "nosuch", "RUN-1"}) {
+    const auto r = bare("/api/runs/" + unknown + "/step");
+    EXPECT_EQ(r.status, 404) << unknown;
+    EXPECT_EQ(r.json()["error"]["code"], "unknown_run") << unknown << ": " << r.body;
+    EXPECT_EQ(http(port(), "GET", "/api/runs/" + unknown).json()["error"]["code"], "unknown_run") << unknown;
+  }
+  EXPECT_EQ(bare("/api/runs/" + id + "/cancel").status, 200);
+  nlohmann::json st = nlohmann::json::object();
+  for (int i = 0; i < 100 && st.value("status", "") != "cancelled"; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    st = http(port(), "GET", "/api/runs/" + id).json();
+  }
+  EXPECT_EQ(st["status"], "cancelled");
+  EXPECT_EQ(bare("/api/runs/" + id + "/cancel").status, 200);  // cancelling twice is no error
+}
+
+// A student's first request: a built-in map's name and little else. What is left out comes
+// from the map's own problem (GET /api/maps/{name}), its time limit included; an unsolved
+// answer has the same metrics keys, null.
+TEST_F(Api, ABuiltInMapsOwnProblemFillsWhatARequestLeavesOut) {
+  const nlohmann::json own = http(port(), "GET", "/api/maps/bugtrap").json()["problem"];
+  auto r = http(port(), "POST", "/api/runs", R"({"map": "bugtrap", "paused": true})");
+  ASSERT_EQ(r.status, 201) << r.body;
+  EXPECT_EQ(r.json()["model"], own["model"]);
+  EXPECT_EQ(r.json()["time_limit_s"], own["time_limit_s"]);
+  http(port(), "DELETE", "/api/runs/" + r.json()["id"].get<std::string>());
+  r = http(port(), "POST", "/api/plan", R"({"map": "bugtrap", "model": "bicycle", "planner": "bow"})");
+  ASSERT_EQ(r.status, 200) << r.body;
+  ASSERT_TRUE(r.json()["solved"].get<bool>()) << r.body.substr(0, 300);
+  EXPECT_EQ(r.json()["model"], "bicycle");
+  nlohmann::json filled = own;
+  filled["model"] = "bicycle";
+  expect_feasible(r.json(), filled.dump());
+  // The request's own fields win; an inline map has no default problem, and the message for
+  // a missing model names the choices, not a command-line flag.
+  r = http(port(), "POST", "/api/runs", R"({"map": "bugtrap", "time_limit_s": 0.7, "paused": true})");
+  ASSERT_EQ(r.status, 201) << r.body;
+  EXPECT_EQ(r.json()["time_limit_s"], 0.7);
+  http(port(), "DELETE", "/api/runs/" + r.json()["id"].get<std::string>());
+  nlohmann::json inline_map = nlohmann::json::parse(unsolvable_problem(1.0));
+  inline_map.erase("model");
+  r = http(port(), "POST", "/api/plan", inline_map.dump());
+  EXPECT_EQ(r.status, 422);
+  EXPECT_EQ(r.json()["error"]["field"], "model");
+  EXPECT_EQ(r.json()["error"]["message"].get<std::string>().find("--"), std::string::npos) << r.body;
+  r = http(port(), "POST", "/api/plan", unsolvable_problem(0.3));
+  ASSERT_EQ(r.status, 200) << r.body;
+  EXPECT_FALSE(r.json()["solved"].get<bool>());
+  for (const char* key : {"length_m", "duration_s", "avg_speed", "avg_jerk", "min_clearance_m"})
+    EXPECT_TRUE(r.json()["metrics"].contains(key) && r.json()["metrics"][key].is_null()) << key << ": " << r.body.substr(0, 300);
+}
+
+// A map whose own time limit is above the server's cap gets the cap, not a refusal.
+TEST(ApiDefaults, AMapsOwnTimeLimitAboveTheCapIsTheCap) {
+  ServerProcess s({"--max-time-limit", "0.5"});
+  auto r = http(s.http_port(), "POST", "/api/runs", R"({"map": "bugtrap", "paused": true})");
+  ASSERT_EQ(r.status, 201) << r.body;
+  EXPECT_EQ(r.json()["time_limit_s"], 0.5);
+  EXPECT_EQ(http(s.http_port(), "POST", "/api/runs", R"({"map": "bugtrap", "time_limit_s": 2})").status, 422);
 }
 
 TEST_F(Api, CancelDuringARun) {
