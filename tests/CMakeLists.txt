@@ -48,6 +48,7 @@ bowc_browser_test(studio_browser studio_test.mjs)
 bowc_browser_test(studio_bench_view bench_view_test.mjs)
 bowc_browser_test(studio_3d view3d_test.mjs)
 bowc_browser_test(studio_map_edit map_edit_test.mjs)
+bowc_browser_test(studio_teacher teacher_test.mjs)
 # Starts two processes that hog both cores: alone, so that they are the only other load.
 bowc_browser_test(studio_busy_machine busy_machine_test.mjs)
 set_tests_properties(studio_busy_machine PROPERTIES RUN_SERIAL TRUE TIMEOUT 1500)

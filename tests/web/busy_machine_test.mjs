@@ -27,11 +27,11 @@ const problems = maps.filter((m) => m.has_default_problem).map((m) => m.name);
 // The page's outcome of its latest run, once a run other than `previous` is done.
 async function nextOutcome(page, previous) {
   await page.waitForFunction((prev) => {
-    const m = /^run (\S+): done after .* (solved|failed)$|^error/.exec(document.getElementById('status').textContent);
+    const m = /^run (\S+): \w+, planned in .* (solved|failed)$|^error/.exec(document.getElementById('status').textContent);
     return m && m[1] !== prev;
   }, previous, { timeout: 180000 });
   const text = await statusOf(page);
-  const m = /^run (\S+): done after ([\d.]+) s, (solved|failed)$/.exec(text);
+  const m = /^run (\S+): done, planned in ([\d.]+) s.*, (solved|failed)$/.exec(text);
   return m ? { id: m[1], solved: m[3] === 'solved', seconds: Number(m[2]), text } : { id: previous, solved: false, seconds: NaN, text };
 }
 

@@ -205,13 +205,14 @@ await check('edits the world: add, undo, redo, delete, revert; the edited map is
   assert.equal(await obstacles(), n0 + 1);
   await page.click('#plan');
   await waitStatus(page, /error: start is inside an obstacle/);
-  // Undo takes it away again (the planner then solves), redo brings it back.
+  // Undo takes it away again, back to the built-in map (the planner then solves); redo
+  // brings it back.
   await page.click('#undo');
-  assert.equal(await obstacles(), n0);
+  assert.equal(await obstacles(), null);
   await page.click('#redo');
   assert.equal(await obstacles(), n0 + 1);
   await page.keyboard.press('Control+z');
-  assert.equal(await obstacles(), n0);
+  assert.equal(await obstacles(), null);
   await page.click('#plan');
   await waitStatus(page, /solved$/);
   // A circle, then delete it by clicking inside it.

@@ -1,17 +1,31 @@
 // Editing a planar world: the built-in map's JSON (or an uploaded map) becomes the
 // scenario's own inline map, sent to the server as the problem's "map". Tools add rectangles,
 // circles and polygons, move, resize or delete what is under the pointer, and paint or erase
-// occupancy cells. Every edit is undoable.
+// occupancy cells. Every edit, and every placing of the start or the goal, is undoable, within
+// one built-in map: choosing another map starts a new history.
 import { state } from './state.js';
 import { obstacleAt } from './world_query.js';
 import { blankLayer, decodeRuns, encodeRuns, paintSegment } from './occupancy.js';
 
-const history = { undo: [], redo: [] };
 // Edited geometry and placed poses are kept to the millimetre: short links, round numbers.
 export const r3 = (v) => Math.round(v * 1000) / 1000;
 
-function snapshot() {
-  history.undo.push(JSON.stringify(state.scenario.customMap));
+// The history holds snapshots of what editing changes: the edited map (null: the built-in
+// one), the start, the goal and its radius.
+const EDITED = ['customMap', 'start', 'goal', 'goalRadius'];
+const history = { undo: [], redo: [] };
+const takeSnapshot = () => JSON.stringify(EDITED.map((k) => state.scenario[k] ?? null));
+function restore(snapshot) {
+  JSON.parse(snapshot).forEach((v, i) => { state.scenario[EDITED[i]] = v; });
+}
+function remember(before = takeSnapshot()) {
+  history.undo.push(before);
+  history.redo = [];
+}
+export const canUndo = () => history.undo.length > 0;
+export const canRedo = () => history.redo.length > 0;
+export function clearHistory() {
+  history.undo = [];
   history.redo = [];
 }
 
@@ -32,23 +46,30 @@ export function editableMap() {
   return state.scenario.customMap;
 }
 
-// An uploaded map replaces the edited one (undoably).
+// An uploaded map replaces the edited one (undoably); null goes back to the built-in map.
 export function replaceMap(map) {
-  snapshot();
+  remember();
   state.scenario.customMap = map;
+}
+
+// The start or the goal placed by hand (undoably); a goal may bring its radius.
+export function placePose(kind, pose, goalRadius = null) {
+  remember();
+  state.scenario[kind] = pose;
+  if (goalRadius) state.scenario.goalRadius = goalRadius;
 }
 
 export function undo() {
   if (!history.undo.length) return false;
-  history.redo.push(JSON.stringify(state.scenario.customMap));
-  state.scenario.customMap = JSON.parse(history.undo.pop());
+  history.redo.push(takeSnapshot());
+  restore(history.undo.pop());
   return true;
 }
 
 export function redo() {
   if (!history.redo.length) return false;
-  history.undo.push(JSON.stringify(state.scenario.customMap));
-  state.scenario.customMap = JSON.parse(history.redo.pop());
+  history.undo.push(takeSnapshot());
+  restore(history.redo.pop());
   return true;
 }
 
@@ -100,40 +121,46 @@ function grabbed(map, from, tool) {
 }
 
 // A finished drag of a tool, in world coordinates; returns whether the map changed.
+// The snapshot is taken before the built-in map is copied, so the first edit undoes back to
+// the built-in map itself; a gesture that changes nothing leaves no copy behind.
 export function applyGesture(tool, from, to) {
+  const before = takeSnapshot();
   const map = editableMap();
   if (!map) return false;
+  if (!changeBy(map, tool, from, to)) {
+    restore(before);
+    return false;
+  }
+  remember(before);
+  return true;
+}
+
+function changeBy(map, tool, from, to) {
   if (tool === 'rect') {
     const min = [Math.min(from[0], to[0]), Math.min(from[1], to[1])].map(r3);
     const max = [Math.max(from[0], to[0]), Math.max(from[1], to[1])].map(r3);
     if (max[0] - min[0] < 0.05 || max[1] - min[1] < 0.05) return false;
-    snapshot();
     map.obstacles.push({ type: 'rect', min, max });
     return true;
   }
   if (tool === 'circle') {
     const radius = r3(Math.hypot(to[0] - from[0], to[1] - from[1]));
     if (radius < 0.05) return false;
-    snapshot();
     map.obstacles.push({ type: 'circle', center: from.map(r3), radius });
     return true;
   }
   if (tool === 'delete') {
     const i = obstacleAt(map, to);
     if (i < 0) return false;
-    snapshot();
     map.obstacles.splice(i, 1);
     return true;
   }
   if (tool === 'move' || tool === 'resize') {
     const i = grabbed(map, from, tool);
     if (i < 0 || Math.hypot(to[0] - from[0], to[1] - from[1]) < 1e-6) return false;
-    const before = JSON.stringify(map);
     const o = structuredClone(map.obstacles[i]);
     if (tool === 'move') translate(o, to[0] - from[0], to[1] - from[1]);
     else if (!resize(o, from, to)) return false;
-    history.undo.push(before);
-    history.redo = [];
     map.obstacles[i] = o;
     return true;
   }
@@ -155,14 +182,16 @@ export function addPolygonPoint(p, closeDistance) {
 export function finishPolygon() {
   const pts = polygon;
   polygon = null;
-  const map = editableMap();
-  if (!map || !pts || pts.length < 3) return false;
+  if (!pts || pts.length < 3) return false;
   // A polygon with no area (collinear clicks) would be refused by the server; drop it here.
   let area = 0;
   pts.forEach((a, i) => { const b = pts[(i + 1) % pts.length]; area += a[0] * b[1] - b[0] * a[1]; });
   if (Math.abs(area) < 1e-4) return false;
-  snapshot();
+  const before = takeSnapshot();
+  const map = editableMap();
+  if (!map) return false;
   map.obstacles.push({ type: 'polygon', points: pts });
+  remember(before);
   return true;
 }
 
@@ -170,9 +199,9 @@ export function finishPolygon() {
 // at its end, so the map (and the URL) never holds the decoded array.
 let stroke = null;
 export function beginStroke() {
+  const before = takeSnapshot();
   const map = editableMap();
   if (!map) return false;
-  const before = JSON.stringify(map);
   if (!map.occupancy) map.occupancy = blankLayer(map.bounds);
   stroke = { before, cells: decodeRuns(map.occupancy), changed: 0 };
   return true;
@@ -191,11 +220,10 @@ export function endStroke() {
   stroke = null;
   const map = state.scenario.customMap;
   if (!changed) {
-    Object.assign(state.scenario, { customMap: JSON.parse(before) });
+    restore(before);
     return false;
   }
   map.occupancy = { ...map.occupancy, runs: encodeRuns(cells) };
-  history.undo.push(before);
-  history.redo = [];
+  remember(before);
   return true;
 }

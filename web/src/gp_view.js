@@ -30,6 +30,15 @@ export function gpCaption(window) {
     `chosen ${window.chosen < 0 ? 'none feasible' : `#${window.chosen}`}, t = ${window.t.toFixed(3)} s`;
 }
 
+// No window (no run, or a run of another scene): blank maps and the caption saying so.
+export function clearGp(caption) {
+  for (const key of MAPS) {
+    const canvas = document.getElementById(`gp-${key}`);
+    canvas.getContext('2d').clearRect(0, 0, canvas.width, canvas.height);
+  }
+  caption.textContent = 'no window yet';
+}
+
 export function drawGp(window, caption) {
   if (!window?.grid) return;
   const g = window.grid, n = g.size;

@@ -4,13 +4,13 @@ import { state, loadScenarioFromUrl, saveScenarioToUrl, newRun, applyEvent, curr
          scenarioDocument, applyScenarioDocument, applyWholeTree, streamWasThinned } from './state.js';
 import { makeView, setMap, draw, toWorld } from './render.js';
 import { makeView3d, setMap3d, draw3d } from './view3d.js';
-import { drawGp } from './gp_view.js';
+import { drawGp, clearGp } from './gp_view.js';
 import { caption } from './captions.js';
 import { drawPlots } from './plots.js';
 import { comparePlanners, renderCompareTable, COMPARE_COLOURS } from './compare.js';
 import { initBenchView } from './bench_view.js';
 import { buildParamsPanel } from './params_panel.js';
-import { undo, redo, replaceMap } from './editor.js';
+import { undo, redo, replaceMap, canUndo, canRedo, clearHistory } from './editor.js';
 import { attachMapInput, pendingScene } from './map_input.js';
 import { mapFromFiles } from './ros_map.js';
 import { bindPanelSettings } from './ui_state.js';
@@ -29,8 +29,46 @@ function setCursor(c, save = true) {
   if (save) saveScenarioToUrl();
   scheduleDraw();
 }
-let runStatus = '';
-let comparison = null;  // { results, colours } of the last comparison, drawn until the next run  // the current run's state as the server last said it
+let runStatus = '';      // the current run's state as the server last said it
+let comparison = null;  // { results, colours, scene } of the last comparison, drawn until the next run
+
+// What a run's answer depends on in the scene: the world, the robot and the poses. A run or
+// comparison made in another scene is shown faded and marked, until planned again or undone
+// back to; the key is recomputed when the scene changes, not every frame.
+let scene = '';
+const sceneKey = () => {
+  const s = state.scenario;
+  return JSON.stringify([s.map, s.customMap, s.model, s.start, s.goal, s.goalRadius]);
+};
+function sceneChanged() { scene = sceneKey(); }
+const isStale = () => (state.run ? state.run.scene !== scene : comparison ? comparison.scene !== scene : false);
+
+// Everything that describes a run or a comparison, gone: after another map or an upload
+// nothing of it describes the scene any more. A run still going is cancelled.
+function clearResults() {
+  stream?.close();
+  stream = null;
+  if (state.run && !state.run.done) api.cancel(state.run.id).catch(() => {});
+  state.run = null;
+  comparison = null;
+  stopReplay();
+  cursor = null;
+  state.scenario.at = null;
+  setRunButtons(false, false);
+  setExports(null);
+  $('result').textContent = '';
+  $('caption').textContent = '';
+  drawPlots($('plots'), null);
+  clearGp($('gp-caption'));
+  $('compare-table').replaceChildren();
+  scheduleDraw();
+}
+
+// The exports offer what the run shown has: its trajectory when it solved, its tree once done.
+function setExports(run) {
+  $('export-traj-json').disabled = $('export-traj-csv').disabled = !run?.done?.solved;
+  $('export-tree').disabled = !run?.done;
+}
 
 function status(text) { $('status').textContent = text; }
 // Keys go to the field being typed in (or the slider being moved), not to the shortcuts;
@@ -59,12 +97,16 @@ function scheduleDraw() {
   redraw = requestAnimationFrame(() => {
     redraw = 0;
     const run = state.run && cursor !== null ? runAt(state.run, cursor) : state.run;
-    const scene = { ...state.scenario, robotRadius: state.mapInfo?.problem?.robot_radius,
+    const stale = isStale();
+    const shown = { ...state.scenario, robotRadius: state.mapInfo?.problem?.robot_radius,
                     goalRadiusShown: state.scenario.goalRadius ?? state.mapInfo?.problem?.goal_radius,
-                    footprintAt: footprint.index(run), ...pendingScene() };
-    draw(view, scene, run, comparison);
-    draw3d(view3d, scene, run, comparison);
+                    footprintAt: footprint.index(run), stale, ...pendingScene() };
+    draw(view, shown, run, comparison);
+    draw3d(view3d, shown, run, comparison);
     drawGp(run?.lastWindow, $('gp-caption'));
+    $('stale').hidden = !stale;
+    $('undo').disabled = !canUndo();
+    $('redo').disabled = !canRedo();
     updateTimeline();
   });
 }
@@ -137,20 +179,28 @@ async function loadMap(name) {
   if (m?.format === 'ros-yaml' || typeof m?.occupancy === 'string') state.mapInfo.occupancyMap = await api.occupancy(name);
   const dim = state.mapInfo.dimension;
   const fitting = models.filter((m) => m.position_dim === dim).map((m) => m.name);
+  if (state.scenario.model && !fitting.includes(state.scenario.model))
+    state.ignored.push(`model ${state.scenario.model} (${name} takes ${fitting.join(' or ')})`);
   fill($('model'), fitting, state.scenario.model);
   state.scenario.model = $('model').value;
   const p = state.mapInfo.problem;
   $('time-limit').placeholder = p?.time_limit_s ?? '';  // what an empty field means
   if (p && !state.scenario.start) state.scenario.start = p.start;
   if (p && !state.scenario.goal) state.scenario.goal = p.goal;
-  const img = new Image();
-  img.src = state.mapInfo.image_url;
-  await img.decode();
-  // An uploaded map has its own extent; the built-in picture is not drawn under it.
-  setMap(view, img, state.scenario.customMap?.bounds ?? state.mapInfo.bounds);
+  builtInImage = new Image();
+  builtInImage.src = state.mapInfo.image_url;
+  await builtInImage.decode();
+  fitView();
   await setMap3d(view3d, state.mapInfo);
   saveScenarioToUrl();
   scheduleDraw();
+}
+
+// The view spans the edited or uploaded map's extent, else the built-in map's (whose picture
+// is drawn when there is no edited map).
+let builtInImage = null;
+function fitView() {
+  setMap(view, builtInImage, state.scenario.customMap?.bounds ?? state.mapInfo.bounds);
 }
 
 function setRunButtons(active, pausable, paused = false) {
@@ -160,19 +210,29 @@ function setRunButtons(active, pausable, paused = false) {
   $('step').disabled = $('step').disabled || !paused;
 }
 
+// One run per page: a run still going would take the cores from the new one. Presses of Plan
+// queue behind the run being started, and only the latest press plans: nine quick presses
+// start at most two runs and leave one.
+let planPresses = 0, planQueue = Promise.resolve();
+function plan(options = {}) {
+  const press = ++planPresses;
+  planQueue = planQueue.then(() => (press === planPresses ? startPlan(options) : null));
+  return planQueue;
+}
+
+function describeDone(id, d) {
+  const paused = d.paused_s > 0.05 ? ` (paused ${d.paused_s.toFixed(1)} s)` : '';
+  // The text ends in "solved" or "failed" (tests and screen readers rely on it).
+  return `run ${id}: ${d.status}, planned in ${(d.planning_time_s ?? 0).toFixed(3)} s${paused}, ${d.solved ? 'solved' : 'failed'}`;
+}
+
 // thenAt: the timeline position to show once the run is done (a shared link's `at`).
-async function plan({ thenAt = null } = {}) {
-  stream?.close();
-  // One run per page: a run still going would take the cores from the new one.
-  if (state.run && !state.run.done) api.cancel(state.run.id).catch(() => {});
-  $('result').textContent = '';
-  for (const id of ['export-traj-json', 'export-traj-csv', 'export-tree']) $(id).disabled = true;
-  drawPlots($('plots'), null);
+async function startPlan({ thenAt = null } = {}) {
+  clearResults();
   try {
     const run = await api.startRun(currentProblem());
     newRun(run.id);
-    comparison = null;
-    stopReplay();
+    state.run.scene = sceneKey();
     setCursor(null);
     // The server says which planners can pause and step (GET /api/planners).
     const pausable = planners.find((p) => p.name === state.scenario.planner)?.supports_pause ?? false;
@@ -180,20 +240,16 @@ async function plan({ thenAt = null } = {}) {
     status(`run ${run.id}: ${run.status}`);
     runStatus = state.scenario.paused ? 'paused' : 'running';
     stream = openStream(config.ws_url, run.id, (m) => {
+      if (state.run?.id !== run.id) return;  // a message of the run before, still in flight
       applyEvent(m);
       if (m.type !== 'done') status(`run ${run.id}: ${runStatus}, ${state.run.events.length} events`);
       if (m.type === 'done') {
         footprint.t0 = performance.now();
         setRunButtons(false, false);
-        $('export-traj-json').disabled = $('export-traj-csv').disabled = !m.solved;
+        setExports(state.run);
         drawPlots($('plots'), m.solved ? m.trajectory : null);
-        $('export-tree').disabled = false;
-        const d = m;
-        // The text ends in "solved" or "failed" (tests and screen readers rely on it).
-        status(`run ${run.id}: ${d.status} after ${(d.planning_time_s ?? 0).toFixed(3)} s, ${d.solved ? 'solved' : 'failed'}`);
-        $('result').textContent = d.solved
-          ? JSON.stringify(d.trajectory.metrics, null, 1)
-          : d.message;
+        status(describeDone(run.id, m));
+        $('result').textContent = m.solved ? JSON.stringify(m.trajectory.metrics, null, 1) : m.message;
         if (thenAt !== null) setCursor(thenAt < state.run.events.length ? thenAt : null);
         if (streamWasThinned(state.run))
           api.tree(run.id).then((t) => { if (state.run?.id === t.id) { applyWholeTree(t.workers); scheduleDraw(); } }).catch(() => {});
@@ -226,15 +282,29 @@ async function init() {
   // All at once: the page is ready in one round trip, not two (bench/studio_render.mjs).
   let maps;
   [config, models, maps, planners] = await Promise.all([api.config(), api.models(), api.maps(), api.planners()]);
+  const known = (what, names, value) => {
+    if (!names.includes(value)) state.ignored.push(`${what} ${value} (there is no such ${what}; showing ${names[0]})`);
+  };
+  known('map', maps.map((m) => m.name), state.scenario.map);
+  known('planner', planners.map((p) => p.name), state.scenario.planner);
   fill($('map'), maps.map((m) => m.name), state.scenario.map);
   fill($('planner'), planners.map((p) => p.name), state.scenario.planner);
+  state.scenario.planner = $('planner').value;
+  const own = planners.find((p) => p.name === state.scenario.planner).params.map((p) => p.name);
+  for (const k of Object.keys(state.scenario.params))
+    if (!own.includes(k)) {
+      state.ignored.push(`p.${k} (not a parameter of ${state.scenario.planner})`);
+      delete state.scenario.params[k];
+    }
   $('seed').value = state.scenario.seed;
   $('time-limit').value = state.scenario.timeLimit ?? '';
   $('deterministic').checked = state.scenario.deterministic;
   $('paused').checked = state.scenario.paused;
   state.scenario.map = $('map').value;
   await loadMap(state.scenario.map);
-  status('ready');
+  sceneChanged();
+  saveScenarioToUrl();  // the link as loaded, without what was ignored
+  status(state.ignored.length ? `ready; ignored from the link: ${state.ignored.join('; ')}` : 'ready');
   bindScenarioControls();
   bindFilesAndExports();
   bindComparison();
@@ -246,14 +316,17 @@ async function init() {
 // Map, model, planner, parameters, seed and the run's options: each change goes to the URL.
 function bindScenarioControls() {
   $('map').onchange = async () => {
-    Object.assign(state.scenario, { map: $('map').value, start: null, goal: null, model: '', customMap: null });
-    state.run = null;
+    Object.assign(state.scenario, { map: $('map').value, start: null, goal: null, goalRadius: null, model: '', customMap: null });
+    clearHistory();  // another map's edits must not be undone into this one
+    clearResults();
     await loadMap(state.scenario.map);
+    sceneChanged();
+    status('ready');
   };
   const rebuildParams = () =>
     buildParamsPanel($('params'), planners.find((p) => p.name === state.scenario.planner), state.scenario.params, saveScenarioToUrl);
   rebuildParams();
-  $('model').onchange = () => { state.scenario.model = $('model').value; saveScenarioToUrl(); };
+  $('model').onchange = () => { state.scenario.model = $('model').value; sceneChanged(); saveScenarioToUrl(); scheduleDraw(); };
   $('planner').onchange = () => {
     state.scenario.planner = $('planner').value;
     state.scenario.params = {};  // parameters belong to a planner
@@ -308,9 +381,10 @@ function bindComparison() {
   $('compare-run').onclick = async () => {
     const chosen = [...document.querySelectorAll('#compare-planners input:checked')].map((b) => b.value);
     $('compare-run').disabled = true;
-    state.run = null;
+    clearResults();
+    const at = sceneKey();
     const results = await comparePlanners(currentProblem(), chosen, (name) => status(`comparing: ${name}…`));
-    comparison = { results, colours: COMPARE_COLOURS };
+    comparison = { results, colours: COMPARE_COLOURS, scene: at };
     renderCompareTable($('compare-table'), results);
     $('compare-run').disabled = false;
     status(`compared ${results.length} planners`);
@@ -343,18 +417,24 @@ function bindRunControls() {
 
 // Obstacles drawn, uploaded, undone and reverted.
 function bindMapEditing() {
-  const edited = (changed = true) => { if (changed) saveScenarioToUrl(); scheduleDraw(); };
+  const edited = (changed = true) => {
+    if (changed) {
+      sceneChanged();
+      saveScenarioToUrl();
+    }
+    scheduleDraw();
+  };
   attachMapInput({ canvas: $('canvas'), view, tool: $('tool'), brush: $('brush'), onEdited: edited, say: status });
   $('upload-map').onchange = async () => {
     try {
       replaceMap(await mapFromFiles($('upload-map').files));
       const b = state.scenario.customMap.bounds;
-      setMap(view, null, b);
+      fitView();
       // A pose off the new map would only earn a 422 on Plan: ask for new ones instead.
       const on = (p) => p && p[0] > b.min[0] && p[0] < b.max[0] && p[1] > b.min[1] && p[1] < b.max[1];
       if (!on(state.scenario.start)) state.scenario.start = null;
       if (!on(state.scenario.goal)) state.scenario.goal = null;
-      state.run = null;
+      clearResults();
       status(state.scenario.start && state.scenario.goal ? 'map uploaded' : 'map uploaded: click to place the start, shift-click the goal');
       edited();
     } catch (e) {
@@ -362,18 +442,25 @@ function bindMapEditing() {
     }
     $('upload-map').value = '';
   };
-  $('undo').onclick = () => undo() && edited();
-  $('redo').onclick = () => redo() && edited();
-  $('revert').onclick = async () => {
-    state.scenario.customMap = null;
-    state.run = null;
+  // Undo and redo may cross an upload: the view follows the map's extent.
+  const undone = (done) => { if (done) { fitView(); edited(); } };
+  $('undo').onclick = () => undone(undo());
+  $('redo').onclick = () => undone(redo());
+  $('revert').onclick = () => {
+    if (!state.scenario.customMap) return;
+    replaceMap(null);  // undoable, like any edit
+    // Poses an upload left off (or outside) the built-in map are the map's own again.
+    const b = state.mapInfo.bounds, p = state.mapInfo.problem;
+    const on = (q) => q && q[0] > b.min[0] && q[0] < b.max[0] && q[1] > b.min[1] && q[1] < b.max[1];
+    if (!on(state.scenario.start)) state.scenario.start = p?.start ?? null;
+    if (!on(state.scenario.goal)) state.scenario.goal = p?.goal ?? null;
+    fitView();
     edited();
-    await loadMap(state.scenario.map);  // an uploaded map had replaced the built-in picture
   };
   document.addEventListener('keydown', (ev) => {
     if (!(ev.ctrlKey || ev.metaKey) || ev.target.tagName === 'INPUT') return;
-    if (ev.key === 'z') { ev.preventDefault(); undo() && edited(); }
-    if (ev.key === 'y') { ev.preventDefault(); redo() && edited(); }
+    if (ev.key === 'z') { ev.preventDefault(); undone(undo()); }
+    if (ev.key === 'y') { ev.preventDefault(); undone(redo()); }
   });
 }
 

@@ -3,7 +3,7 @@
 import { state } from './state.js';
 import { toWorld } from './render.js';
 import { applyGesture, addPolygonPoint, finishPolygon, cancelPolygon, polygonInProgress,
-         beginStroke, strokeTo, endStroke, strokeCells, editableMap, r3 } from './editor.js';
+         beginStroke, strokeTo, endStroke, strokeCells, editableMap, placePose, r3 } from './editor.js';
 import { blockedReason } from './world_query.js';
 
 // Extra drawing the map needs while the pointer works: the gesture's outline, the polygon
@@ -77,8 +77,7 @@ export function attachMapInput(ui) {
       const radius = dragged ? Math.round(Math.hypot(dx, dy) * 1000) / 1000 : null;
       if (refused('goal', from, robotRadius())) return ui.onEdited(false);
       const old = state.scenario.goal ?? [];
-      state.scenario.goal = [from[0], from[1], ...old.slice(2)];
-      if (radius) state.scenario.goalRadius = radius;
+      placePose('goal', [from[0], from[1], ...old.slice(2)], radius);
     } else {
       if (refused('start', from, robotRadius())) return ui.onEdited(false);
       // x and y from the press; the heading from the drag, else as it was (3-D: height kept).
@@ -86,7 +85,7 @@ export function attachMapInput(ui) {
       const start = [from[0], from[1], ...old.slice(2)];
       if (start.length < 3) start.push(0);
       if (dragged) start[start.length === 4 ? 3 : 2] = r3(Math.atan2(dy, dx));
-      state.scenario.start = start;
+      placePose('start', start);
     }
     ui.say(`${ev.shiftKey ? 'goal' : 'start'} placed`);
     ui.onEdited(true);

@@ -252,6 +252,8 @@ export function draw(view, scenario, run, comparison = null) {
   if (scenario.customMap && view.bounds) drawVectorMap(ctx, view, scenario.customMap, scenario.liveCells);
   else if (view.image) ctx.drawImage(view.image, 0, 0, canvas.width, canvas.height);
   if (!view.bounds) return;
+  // A run (or comparison) of the scene before the last edit is drawn faded under the edit.
+  ctx.globalAlpha = scenario.stale ? 0.3 : 1;
   if (run) {
     ctx.drawImage(treeLayer(view, run), 0, 0);
     if (run.lastWindow && !run.done) drawWindow(ctx, view, run.lastWindow);
@@ -268,6 +270,7 @@ export function draw(view, scenario, run, comparison = null) {
     }
   }
   if (comparison) drawComparison(ctx, view, comparison.results, comparison.colours);
+  ctx.globalAlpha = 1;
   if (scenario.pending) drawPending(ctx, view, scenario.pending);
   const scale = canvas.width / (view.bounds.max[0] - view.bounds.min[0]);
   const r = Math.max(4, (scenario.robotRadius ?? 0.3) * scale);

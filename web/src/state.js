@@ -15,33 +15,69 @@ export const state = {
               start: null, goal: null, goalRadius: null, params: {}, customMap: null, benchMetric: '', benchEnv: '',
               tool: '', brush: null, speed: '', still: false, compare: '', at: null },
   mapInfo: null,        // GET /api/maps/{name}
+  ignored: [],          // what the page's link held that could not be used, with reasons
   run: null,            // { id, events: [], trees: Map(worker -> {direction, edges}), solution, done }
 };
 
-// The scenario is mirrored in the URL's query, so a view can be shared as a link.
+// The scenario is mirrored in the URL's query, so a view can be shared as a link. What a link
+// holds that cannot be used (a typo, a link cut short) is left out and listed in
+// state.ignored, for the page to say; everything valid in it still loads.
 export function loadScenarioFromUrl() {
-  scenarioFromQuery(location.search, state.scenario);
+  state.ignored = [];
+  scenarioFromQuery(location.search, state.scenario, state.ignored);
 }
 
 export function saveScenarioToUrl() {
   history.replaceState(null, '', `${location.pathname}?${scenarioToQuery(state.scenario)}`);
 }
 
-// Reads a query string into `scenario` (only the keys it holds); returns `scenario`.
-export function scenarioFromQuery(search, scenario) {
+const finite = (x) => typeof x === 'number' && Number.isFinite(x);
+const numberList = (v) => (v.trim() === '' ? [] : v.split(',').map((t) => (t.trim() === '' ? NaN : Number(t))));
+const short = (v) => (v.length > 40 ? `${v.slice(0, 37)}...` : v);
+
+// Each key's reading: its value, or undefined with a reason pushed to `why`.
+const READERS = {
+  seed: (v) => (/^\d+$/.test(v) ? Number(v) : 'not a whole number of 0 or more'),
+  goalRadius: (v) => (Number(v) > 0 ? Number(v) : 'not a positive number'),
+  brush: (v) => (Number(v) > 0 ? Number(v) : 'not a positive number'),
+  timeLimit: (v) => (Number(v) > 0 ? Number(v) : 'not a positive number of seconds'),
+  at: (v) => (/^\d+$/.test(v) ? Number(v) : 'not an event count'),
+  deterministic: (v) => (v === 'true' || v === 'false' ? v === 'true' : 'not true or false'),
+  paused: (v) => (v === 'true' || v === 'false' ? v === 'true' : 'not true or false'),
+  still: (v) => (v === 'true' || v === 'false' ? v === 'true' : 'not true or false'),
+  start: (v) => { const p = numberList(v); return p.length >= 2 && p.length <= 4 && p.every(finite) ? p : 'not 2 to 4 numbers'; },
+  goal: (v) => { const p = numberList(v); return p.length >= 2 && p.length <= 3 && p.every(finite) ? p : 'not 2 or 3 numbers'; },
+  custom: (v) => {
+    try {
+      const m = JSON.parse(v);
+      if (m && typeof m === 'object' && !Array.isArray(m)) return m;  // the server says what else is wrong
+    } catch { /* said below */ }
+    return 'cut short or not a map';
+  },
+};
+
+// Reads a query string into `scenario` (only the keys it holds, and only valid values);
+// returns `scenario`. `ignored` collects what was left out, each with its reason.
+export function scenarioFromQuery(search, scenario, ignored = []) {
   const q = new URLSearchParams(search);
-  for (const [k, v] of q) if (k.startsWith(PARAM_PREFIX)) scenario.params[k.slice(PARAM_PREFIX.length)] = JSON.parse(v);
+  for (const [k, v] of q) {
+    if (!k.startsWith(PARAM_PREFIX)) continue;
+    let value;
+    try { value = JSON.parse(v); } catch { value = undefined; }
+    if (finite(value) || typeof value === 'boolean') scenario.params[k.slice(PARAM_PREFIX.length)] = value;
+    else ignored.push(`${k}=${short(v)} (not a number or true/false)`);
+  }
   for (const k of KEYS) {
     if (!q.has(k)) continue;
     const v = q.get(k);
-    if (k === 'seed') scenario.seed = Number(v) || 0;
-    else if (k === 'goalRadius' || k === 'brush') scenario[k] = Number(v) || null;
-    else if (k === 'timeLimit') scenario.timeLimit = Number(v) > 0 ? Number(v) : null;
-    else if (k === 'at') scenario.at = Number.isInteger(Number(v)) && Number(v) >= 0 ? Number(v) : null;
-    else if (k === 'deterministic' || k === 'paused' || k === 'still') scenario[k] = v === 'true';
-    else if (k === 'start' || k === 'goal') scenario[k] = v.split(',').map(Number);
-    else if (k === 'custom') scenario.customMap = JSON.parse(v);
-    else scenario[k] = v;
+    const read = READERS[k];
+    const value = read ? read(v) : v;
+    if (read && typeof value === 'string') {
+      ignored.push(k === 'custom' ? `the edited map (custom=, ${v.length} characters: ${value}; showing the built-in map)` : `${k}=${short(v)} (${value})`);
+      continue;
+    }
+    if (k === 'custom') scenario.customMap = value;
+    else scenario[k] = value;
   }
   return scenario;
 }

@@ -3,7 +3,7 @@ import test from 'node:test';
 import assert from 'node:assert/strict';
 import { state } from '../../../web/src/state.js';
 import { editableMap, applyGesture, undo, redo, addPolygonPoint, finishPolygon, cancelPolygon,
-         beginStroke, strokeTo, endStroke, replaceMap } from '../../../web/src/editor.js';
+         beginStroke, strokeTo, endStroke, replaceMap, placePose, canUndo, canRedo, clearHistory } from '../../../web/src/editor.js';
 import { decodeRuns } from '../../../web/src/occupancy.js';
 
 function fresh(obstacles = []) {
@@ -78,9 +78,37 @@ test('a paint stroke makes a layer, is one undo step, and an empty stroke change
   strokeTo([5, 8], [5, 8], 0.3, 0);  // erasing free cells
   assert.equal(endStroke(), false);
   assert.deepEqual(state.scenario.customMap.occupancy, layer);
+  // The first edit undoes back to the built-in map itself (no copy left in the link).
   assert.equal(undo(), true);
-  assert.equal(state.scenario.customMap.occupancy, undefined);
+  assert.equal(state.scenario.customMap, null);
   replaceMap({ dimension: 2, bounds: { min: [0, 0], max: [1, 1] }, obstacles: [] });
   assert.equal(undo(), true, 'an upload is undoable');
-  assert.equal(state.scenario.customMap.bounds.max[0], 10);
+  assert.equal(state.scenario.customMap, null);
+});
+
+test('placing the start and the goal is undoable; a new map starts a new history', () => {
+  fresh();
+  Object.assign(state.scenario, { start: [1, 1, 0], goal: [9, 9], goalRadius: null });
+  placePose('start', [2, 3, 0.5]);
+  placePose('goal', [7, 7], 0.8);
+  assert.equal(applyGesture('rect', [4, 4], [5, 5]), true);
+  assert.equal(canUndo(), true);
+  assert.equal(canRedo(), false);
+  undo();
+  assert.equal(state.scenario.customMap, null);
+  undo();
+  assert.deepEqual([state.scenario.goal, state.scenario.goalRadius], [[9, 9], null]);
+  undo();
+  assert.deepEqual(state.scenario.start, [1, 1, 0]);
+  assert.equal(canUndo(), false);
+  assert.equal(canRedo(), true);
+  redo();
+  assert.deepEqual(state.scenario.start, [2, 3, 0.5]);
+  clearHistory();
+  assert.equal(canUndo(), false);
+  assert.equal(canRedo(), false);
+  assert.equal(undo(), false);
+  // A gesture that changes nothing leaves no copy of the built-in map behind.
+  assert.equal(applyGesture('move', [9, 1], [9.5, 1.5]), false);
+  assert.equal(state.scenario.customMap, null);
 });

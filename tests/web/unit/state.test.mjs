@@ -46,11 +46,20 @@ test('the defaults survive a round trip, and an empty query changes nothing', ()
   assert.deepEqual(scenarioFromQuery('', fresh()), DEFAULTS);
 });
 
-test('a hand-edited query falls back where a value is not a number', () => {
-  const s = scenarioFromQuery('?seed=abc&goalRadius=x&deterministic=yes', fresh());
-  assert.equal(s.seed, 0);
+test('a hand-edited or cut-short query loads what is valid and lists what it ignored', () => {
+  const ignored = [];
+  const s = scenarioFromQuery('?seed=abc&goalRadius=x&deterministic=yes&map=forest&p.window_s=abc&p.workers=4&start=1,,2&goal=3,4' +
+                              `&custom=${encodeURIComponent(JSON.stringify(CUSTOM).slice(0, 30))}`, fresh(), ignored);
+  assert.equal(s.seed, 1);
   assert.equal(s.goalRadius, null);
   assert.equal(s.deterministic, false);
+  assert.equal(s.map, 'forest');
+  assert.deepEqual(s.params, { workers: 4 });
+  assert.equal(s.start, null);
+  assert.deepEqual(s.goal, [3, 4]);
+  assert.equal(s.customMap, null);
+  assert.deepEqual(ignored.map((w) => w.split(/[= ]/)[0]), ['p.window_s', 'seed', 'deterministic', 'start', 'goalRadius', 'the']);
+  assert.match(ignored.at(-1), /^the edited map .*cut short/);
 });
 
 test('loadScenarioFromUrl and saveScenarioToUrl go through location and history', () => {

@@ -1,0 +1,181 @@
+// The studio as a teacher uses it (issue 18's findings, each reproduced here first): undo
+// stays within its map, exports follow the run shown, a bad or cut-short link loads what is
+// valid and says what it ignored, quick Plan presses leave one run, results of another scene
+// are cleared or marked, the map keeps its size, paused time is not planning time.
+//
+//   node tests/web/teacher_test.mjs SERVER_BINARY SOURCE_DIR
+import assert from 'node:assert/strict';
+import { startServer, launchBrowser, suite, href, waitStatus, statusOf } from './support/harness.mjs';
+
+const [serverBin, src] = process.argv.slice(2);
+const { server, base } = await startServer(serverBin, src);
+const browser = await launchBrowser();
+const { check, finish } = suite('teacher', browser, server);
+
+// Drags on the map in world coordinates of the map shown.
+async function drag(page, from, to) {
+  // The map shown: the edited or uploaded one (in the URL), else the built-in one.
+  const q = new URL(await href(page)).searchParams;
+  const b = q.get('custom') ? JSON.parse(q.get('custom')).bounds : (await (await fetch(`${base}/api/maps/${q.get('map')}`)).json()).bounds;
+  const r = await page.locator('#canvas').boundingBox();
+  const px = ([x, y]) => [r.x + ((x - b.min[0]) / (b.max[0] - b.min[0])) * r.width, r.y + ((b.max[1] - y) / (b.max[1] - b.min[1])) * r.height];
+  await page.mouse.move(...px(from));
+  await page.mouse.down();
+  await page.mouse.move(...px(to), { steps: 5 });
+  await page.mouse.up();
+}
+const custom = async (page) => new URL(await href(page)).searchParams.get('custom');
+async function planToEnd(page) {
+  const before = await statusOf(page);
+  await page.click('#plan');
+  await page.waitForFunction((b) => {
+    const t = document.getElementById('status').textContent;
+    return t !== b && /(solved|failed)$/.test(t);
+  }, before, { timeout: 60000 });
+}
+async function switchMap(page, name) {
+  await page.selectOption('#map', name);
+  await page.waitForFunction((n) => new URLSearchParams(location.search).get('map') === n && document.getElementById('status').textContent === 'ready', name);
+}
+
+await check('1: undo stays within its map', async (page) => {
+  await page.goto(`${base}/?map=bugtrap`);
+  await waitStatus(page, /^ready$/);
+  await page.selectOption('#tool', 'rect');
+  await drag(page, [1, 1], [3, 3]);
+  assert.ok(await custom(page), 'the rectangle made no edited map');
+  await switchMap(page, 'nonconvex');
+  assert.equal(await page.getByTestId('undo').isDisabled(), true, 'Undo offered on a map with no edits');
+  await page.getByTestId('undo').click({ force: true });
+  await page.keyboard.press('Control+z');
+  assert.equal(await custom(page), null, "bugtrap's walls came back over nonconvex");
+  assert.equal(await page.locator('#map').inputValue(), 'nonconvex');
+  // Edits on the new map undo as before, down to the built-in map.
+  await drag(page, [1, 1], [2, 2]);
+  assert.equal(await page.getByTestId('undo').isDisabled(), false);
+  await page.getByTestId('undo').click();
+  assert.equal(await custom(page), null, "the first edit undoes back to the built-in map");
+  assert.equal(await page.getByTestId('undo').isDisabled(), true);
+  assert.equal(await page.getByTestId('redo').isDisabled(), false);
+});
+
+await check('2: exports follow the run shown: off after a map switch, a compare or an upload, working when on', async (page) => {
+  await page.goto(`${base}/?map=forest&deterministic=true`);
+  await waitStatus(page, /^ready$/);
+  await planToEnd(page);
+  const exportsOff = () => page.evaluate(() => ['export-traj-json', 'export-traj-csv', 'export-tree'].map((id) => document.getElementById(id).disabled));
+  assert.deepEqual(await exportsOff(), [false, false, false]);
+  await switchMap(page, 'office');
+  assert.deepEqual(await exportsOff(), [true, true, true]);
+  await planToEnd(page);
+  const download = page.waitForEvent('download');
+  await page.getByTestId('export-json').click();
+  assert.match((await download).suggestedFilename(), /^trajectory-.*\.json$/);
+  await page.uncheck('[data-compare="rrt"]');
+  await page.uncheck('[data-compare="bow"]');
+  await page.getByTestId('compare-button').click();
+  await waitStatus(page, /^compared 1 planners?$/, 60000);
+  assert.deepEqual(await exportsOff(), [true, true, true]);
+  await page.getByTestId('upload-map').setInputFiles({
+    name: 'room.json', mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify({ dimension: 2, bounds: { min: [0, 0], max: [10, 10] }, obstacles: [] })),
+  });
+  await waitStatus(page, /^map uploaded/);
+  assert.deepEqual(await exportsOff(), [true, true, true]);
+});
+
+await check('3: a bad or cut-short link loads what is valid in it and says what it ignored', async (page) => {
+  await page.goto(`${base}/?map=forest&p.window_s=abc&seed=4`);
+  await waitStatus(page, /^ready/);
+  assert.equal(await page.locator('#map').inputValue(), 'forest');
+  assert.equal(await page.locator('#seed').inputValue(), '4');
+  assert.ok((await page.locator('#model option').count()) > 0, 'empty model selector');
+  assert.match(await statusOf(page), /ignored.*p\.window_s/);
+  assert.doesNotMatch(await href(page), /window_s/);
+  // An edited-map link cut short in the middle of its JSON.
+  const map = { dimension: 2, bounds: { min: [0, 0], max: [20, 20] }, obstacles: [{ type: 'rect', min: [8, 8], max: [12, 12] }] };
+  const full = `${base}/?map=bugtrap&model=unicycle&seed=7&custom=${encodeURIComponent(JSON.stringify(map))}`;
+  await page.goto(full.slice(0, full.length - 20));
+  await waitStatus(page, /^ready/);
+  assert.equal(await page.locator('#map').inputValue(), 'bugtrap');
+  assert.equal(await page.locator('#seed').inputValue(), '7');
+  assert.match(await statusOf(page), /ignored.*edited map/);
+  assert.equal(await custom(page), null);
+  // Names that do not exist, and poses that are not numbers.
+  await page.goto(`${base}/?map=atlantis&planner=astar&model=tank&start=a,b&goal=3`);
+  await waitStatus(page, /^ready/);
+  assert.equal(await page.locator('#map').inputValue(), 'bugtrap');
+  assert.equal(await page.locator('#planner').inputValue(), 'bowconnect');
+  for (const what of ['map atlantis', 'planner astar', 'model tank', 'start', 'goal']) assert.match(await statusOf(page), new RegExp(`ignored.*${what}`));
+  await planToEnd(page);
+  assert.match(await statusOf(page), /solved$/);
+});
+
+await check('5: quick presses of p leave one run on the server', async (page) => {
+  await page.goto(`${base}/?map=bugtrap&paused=true`);
+  await waitStatus(page, /^ready$/);
+  for (let i = 0; i < 9; i++) await page.keyboard.press('p');
+  await waitStatus(page, /^run [0-9a-f]+: paused/);
+  await page.waitForTimeout(500);
+  const health = await (await fetch(`${base}/api/health`)).json();
+  assert.equal(health.active_runs, 1, JSON.stringify(health));
+  await page.getByTestId('play-pause').click();
+  await waitStatus(page, /solved$/, 60000);
+});
+
+await check('6: results of another scene are cleared, or marked as the previous scene', async (page) => {
+  await page.goto(`${base}/?map=forest&deterministic=true`);
+  await waitStatus(page, /^ready$/);
+  await planToEnd(page);
+  assert.equal(await page.locator('#plots canvas').count(), 3);
+  assert.notEqual(await page.locator('#result').textContent(), '');
+  // An edit keeps the run on screen but marks it as the scene before.
+  await page.selectOption('#tool', 'rect');
+  await drag(page, [10, 10], [11, 11]);
+  assert.equal(await page.locator('#stale').isVisible(), true, 'no mark on results of the scene before the edit');
+  await page.getByTestId('undo').click();
+  assert.equal(await page.locator('#stale').isVisible(), false, 'undoing back to the planned scene still marks it stale');
+  // Another map clears everything that described the old one.
+  await switchMap(page, 'quad-1');
+  assert.equal(await page.locator('#plots canvas').count(), 0);
+  assert.equal(await page.locator('#result').textContent(), '');
+  assert.equal(await page.getByTestId('caption').textContent(), '');
+  assert.equal(await page.locator('#gp-caption').textContent(), 'no window yet');
+  assert.equal(await page.locator('#stale').isVisible(), false);
+});
+
+await check('7: the map keeps its size: cold, paused with a long caption, solved, after an upload', async (page) => {
+  await page.goto(`${base}/?map=bugtrap&paused=true`);
+  await waitStatus(page, /^ready$/);
+  const width = async () => (await page.locator('#canvas').boundingBox()).width;
+  const cold = await width();
+  await page.click('#plan');
+  await waitStatus(page, /paused/);
+  await page.getByTestId('step-button').click();
+  await page.waitForFunction(() => document.getElementById('caption').textContent.length > 20);
+  assert.ok(Math.abs((await width()) - cold) < 1, `paused: ${await width()} vs ${cold}`);
+  await page.getByTestId('play-pause').click();
+  await waitStatus(page, /solved$/, 60000);
+  assert.ok(Math.abs((await width()) - cold) < 1, `solved: ${await width()} vs ${cold}`);
+  await page.getByTestId('upload-map').setInputFiles({
+    name: 'a-map-file-with-a-long-name-for-the-file-input.json', mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify({ dimension: 2, bounds: { min: [0, 0], max: [20, 20] }, obstacles: [] })),
+  });
+  await waitStatus(page, /^map uploaded/);
+  assert.ok(Math.abs((await width()) - cold) < 1, `uploaded: ${await width()} vs ${cold}`);
+});
+
+await check('8: paused time is reported apart from planning time', async (page) => {
+  await page.goto(`${base}/?map=forest&paused=true&deterministic=true`);
+  await waitStatus(page, /^ready$/);
+  await page.click('#plan');
+  await waitStatus(page, /paused/);
+  await page.waitForTimeout(1500);
+  await page.getByTestId('play-pause').click();
+  await waitStatus(page, /solved$/, 60000);
+  const m = /planned in ([0-9.]+) s.*paused ([0-9.]+) s/.exec(await statusOf(page));
+  assert.ok(m, await statusOf(page));
+  assert.ok(Number(m[2]) >= 1.4 && Number(m[1]) < 1.4, await statusOf(page));
+});
+
+await finish();
