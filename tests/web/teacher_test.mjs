@@ -178,4 +178,62 @@ await check('8: paused time is reported apart from planning time', async (page) 
   assert.ok(Number(m[2]) >= 1.4 && Number(m[1]) < 1.4, await statusOf(page));
 });
 
+await check('9: a paused run can be stepped through event by event; Resume follows it live; slow replay is readable', async (page) => {
+  await page.goto(`${base}/?map=forest&paused=true&deterministic=true`);
+  await waitStatus(page, /^ready$/);
+  await page.click('#plan');
+  await waitStatus(page, /paused/);
+  const label = () => page.locator('#scrub-label').textContent();
+  // Right arrow at the live end of a paused run steps the planner; the event buttons work.
+  await page.keyboard.press('ArrowRight');
+  await page.waitForFunction(() => /event ([1-9]\d*) of/.test(document.getElementById('scrub-label').textContent));
+  assert.equal(await page.getByTestId('replay-back').isDisabled(), false, 'event stepping is off while paused');
+  await page.getByTestId('step-button').click();
+  await page.waitForFunction(() => Number(/of (\d+)/.exec(document.getElementById('scrub-label').textContent)?.[1]) > 3);
+  await page.keyboard.press('ArrowLeft');
+  await page.keyboard.press('ArrowLeft');
+  assert.doesNotMatch(await label(), /live/);
+  const back = Number(/event (\d+)/.exec(await label())[1]);
+  assert.equal(back, Number(/of (\d+)/.exec(await label())[1]) - 2);
+  // Resume goes live again, and the run ends on screen.
+  await page.getByTestId('play-pause').click();
+  await waitStatus(page, /solved$/, 60000);
+  assert.match(await label(), /\(live\)$/);
+  // 1 event a second: after 2.5 s the replay has shown about 3 events, not hundreds.
+  await page.selectOption('#replay-speed', 'e1');
+  await page.getByTestId('replay').click();
+  await page.waitForTimeout(2500);
+  const shown = Number(/event (\d+)/.exec(await label())[1]);
+  assert.ok(shown >= 1 && shown <= 4, await label());
+  assert.match(await page.getByTestId('caption').textContent(), /\S/);
+});
+
+await check('13: a comparison can be cancelled, holds Plan meanwhile, shows limits and one colour per planner', async (page) => {
+  await page.goto(`${base}/?map=forest&seed=2&compare=bowconnect,rrt,sst`);
+  await waitStatus(page, /^ready$/);
+  await page.getByTestId('compare-button').click();
+  await waitStatus(page, /^comparing: (rrt|sst)/, 60000);
+  assert.equal(await page.locator('#plan').isDisabled(), true, 'Plan offered while comparing');
+  assert.equal(await page.getByTestId('compare-button').textContent(), 'Cancel comparison');
+  await page.getByTestId('compare-button').click();
+  await waitStatus(page, /^comparison cancelled after [1-3] of 3 planners$/, 30000);
+  assert.equal(await page.locator('#plan').isDisabled(), false);
+  const health = await (await fetch(`${base}/api/health`)).json();
+  assert.equal(health.active_runs, 0, JSON.stringify(health));
+  const header = await page.locator('#compare-table tr').first().textContent();
+  assert.match(header, /limit \(s\)/);
+  const swatch = (name) => page.locator('#compare-table tr').filter({ has: page.locator('td:nth-child(2)', { hasText: new RegExp(`^${name}$`) }) })
+    .locator('.swatch').evaluate((e) => e.style.background);
+  const bc = await swatch('bowconnect');
+  // The same planner keeps its colour when another set is compared.
+  await page.uncheck('[data-compare="bowconnect"]');
+  await page.uncheck('[data-compare="sst"]');
+  await page.check('[data-compare="bow"]');
+  await page.check('[data-compare="bowconnect"]');
+  await page.getByTestId('compare-button').click();
+  await waitStatus(page, /^compared 3 planners$/, 60000);
+  assert.equal(await swatch('bowconnect'), bc);
+  assert.notEqual(await swatch('bow'), bc);
+});
+
 await finish();

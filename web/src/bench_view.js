@@ -5,7 +5,7 @@
 // scenario (state.js), so they travel in the URL with the rest of it.
 import uPlot from '../vendor/uPlot.esm.js';
 import { state, saveScenarioToUrl } from './state.js';
-import { COMPARE_COLOURS } from './compare.js';
+import { plannerColour } from './compare.js';
 import { METRICS, metricById, mergeRuns, summarise, metricValue, bestValue, feasibility, environmentNames,
          filterEnvironments, formatValue } from './bench_summary.js';
 
@@ -111,7 +111,7 @@ function drawChart(env, planners, metric, [lo, hi]) {
   const ps = planners.map((name) => env.planners.find((p) => p.planner === name));
   const xs = planners.map((_, i) => i);
   const ys = ps.map((p) => metricValue(p, metric.id));
-  const colours = planners.map((_, i) => COMPARE_COLOURS[i % COMPARE_COLOURS.length]);
+  const colours = planners.map(plannerColour);
   const name = `${env.environment} (${env.model})`;
   const div = el('div', { className: 'bench-chart' });
   div.dataset.env = name;

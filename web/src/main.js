@@ -7,7 +7,7 @@ import { makeView3d, setMap3d, draw3d } from './view3d.js';
 import { drawGp, clearGp } from './gp_view.js';
 import { caption } from './captions.js';
 import { drawPlots } from './plots.js';
-import { comparePlanners, renderCompareTable, COMPARE_COLOURS } from './compare.js';
+import { comparePlanners, renderCompareTable } from './compare.js';
 import { initBenchView } from './bench_view.js';
 import { buildParamsPanel } from './params_panel.js';
 import { undo, redo, replaceMap, canUndo, canRedo, clearHistory } from './editor.js';
@@ -86,7 +86,7 @@ const footprint = {
   index(run) {
     const traj = run?.done?.trajectory;
     if (!traj?.states?.length || !$('animate').checked) return null;
-    const speed = Number($('replay-speed').value) * 4;
+    const speed = (replayRate().timeScale ?? 1) * 4;
     const k = Math.floor(((performance.now() - this.t0) / 1000) * speed / (traj.dt ?? 0.1)) % traj.states.length;
     if (!this.timer) this.timer = setTimeout(() => { this.timer = 0; scheduleDraw(); }, 33);
     return k;
@@ -115,7 +115,7 @@ function scheduleDraw() {
 // right end follows the run live.
 function updateTimeline() {
   const slider = $('scrub'), run = state.run;
-  for (const id of ['replay', 'replay-back', 'replay-next']) $(id).disabled = !run?.done;
+  for (const id of ['replay', 'replay-back', 'replay-next']) $(id).disabled = !browsable(run);
   if (!run) {
     slider.disabled = true;
     $('scrub-label').textContent = 'no run';
@@ -131,7 +131,15 @@ function updateTimeline() {
   $('scrub-label').textContent = `event ${shown} of ${n}, t = ${(last?.t ?? 0).toFixed(3)} s` + (cursor === null ? ' (live)' : '');
 }
 
-// Replay of a finished run on its own clock (events carry their time), at a chosen speed.
+// Replay of a run on its own clock (events carry their time) at a multiple of it, or at a
+// number of events a second: a run of 30 ms holds hundreds of events, and a caption needs a
+// second or two to be read.
+const replayRate = () => {
+  const v = $('replay-speed').value;
+  return v.startsWith('e') ? { eventsPerS: Number(v.slice(1)) } : { timeScale: Number(v) };
+};
+// A run's events can be replayed and stepped through once it is done, or while it is paused.
+const browsable = (run) => Boolean(run?.done) || (Boolean(run) && runStatus === 'paused');
 let replayTimer = 0;
 function stopReplay() {
   if (replayTimer) setCursor(cursor);
@@ -141,15 +149,16 @@ function stopReplay() {
 }
 function toggleReplay() {
   const run = state.run;
-  if (!run?.done) return;
+  if (!browsable(run)) return;
   if (replayTimer) return stopReplay();
   if (cursor === null || cursor >= run.events.length) cursor = 0;
-  const speed = Number($('replay-speed').value);
-  const t0 = performance.now(), runT0 = run.events[cursor]?.t ?? 0;
+  const { timeScale, eventsPerS } = replayRate();
+  const t0 = performance.now(), runT0 = run.events[cursor]?.t ?? 0, first = cursor;
   $('replay').textContent = 'Pause replay';
   replayTimer = setInterval(() => {
-    const now = runT0 + ((performance.now() - t0) / 1000) * speed;
-    while (cursor < run.events.length && run.events[cursor].t <= now) cursor++;
+    const elapsed = (performance.now() - t0) / 1000;
+    if (eventsPerS) cursor = Math.max(cursor, Math.min(run.events.length, first + Math.floor(elapsed * eventsPerS)));
+    else while (cursor < run.events.length && run.events[cursor].t <= runT0 + elapsed * timeScale) cursor++;
     if (cursor >= run.events.length) {
       cursor = null;
       stopReplay();
@@ -158,11 +167,13 @@ function toggleReplay() {
     scheduleDraw();
   }, 30);
 }
+// One event back or on; on past the last event of a paused run steps the planner.
 function stepReplay(delta) {
   const run = state.run;
-  if (!run?.done) return;
+  if (!browsable(run)) return;
   stopReplay();
   const n = run.events.length;
+  if (delta > 0 && cursor === null && !run.done) return control('step');
   const c = Math.min(n, Math.max(0, (cursor === null ? n : cursor) + delta));
   setCursor(c === n ? null : c);
 }
@@ -215,6 +226,7 @@ function setRunButtons(active, pausable, paused = false) {
 // start at most two runs and leave one.
 let planPresses = 0, planQueue = Promise.resolve();
 function plan(options = {}) {
+  if ($('plan').disabled) return planQueue;  // a comparison is running
   const press = ++planPresses;
   planQueue = planQueue.then(() => (press === planPresses ? startPlan(options) : null));
   return planQueue;
@@ -262,14 +274,26 @@ async function startPlan({ thenAt = null } = {}) {
 }
 
 async function control(action) {
-  if (!state.run) return;
+  const run = state.run;
+  if (!run || run.done) return;
+  if (action === 'play-pause') action = $('play-pause').textContent === 'Pause' ? 'pause' : 'resume';
+  // Resuming or stepping follows the run live again, wherever the timeline was left.
+  if (action !== 'pause' && cursor !== null) {
+    stopReplay();
+    setCursor(null);
+  }
+  if (action === 'cancel') {
+    // Said at once; "cancelled" follows when the planner has stopped and the stream ends.
+    setRunButtons(false, false);
+    runStatus = 'cancelling';
+    status(`run ${run.id}: cancelling, ${run.events.length} events`);
+  }
   try {
-    if (action === 'play-pause') action = $('play-pause').textContent === 'Pause' ? 'pause' : 'resume';
-    const s = action === 'cancel' ? await api.cancel(state.run.id) : await api.control(state.run.id, action);
-    if (!state.run.done) {
+    const s = action === 'cancel' ? await api.cancel(run.id) : await api.control(run.id, action);
+    if (state.run === run && !run.done && action !== 'cancel') {
       runStatus = s.status;
       setRunButtons(true, true, s.status === 'paused');
-      status(`run ${s.id}: ${s.status}, ${state.run.events.length} events`);
+      status(`run ${s.id}: ${s.status}, ${run.events.length} events`);
     }
   } catch (e) {
     status(`error: ${e.message}`);
@@ -378,16 +402,25 @@ function bindComparison() {
   }
   bindPanelSettings({ tool: $('tool'), brush: $('brush'), speed: $('replay-speed'), animate: $('animate'),
                       compareBoxes: () => [...document.querySelectorAll('#compare-planners input')] });
+  // One comparison at a time, cancellable; Plan waits for it (both would share the cores).
+  let comparing = null;
   $('compare-run').onclick = async () => {
+    if (comparing) return comparing.abort();
     const chosen = [...document.querySelectorAll('#compare-planners input:checked')].map((b) => b.value);
-    $('compare-run').disabled = true;
+    if (!chosen.length) return status('tick at least one planner to compare');
     clearResults();
+    comparing = new AbortController();
+    $('compare-run').textContent = 'Cancel comparison';
+    $('plan').disabled = true;
     const at = sceneKey();
-    const results = await comparePlanners(currentProblem(), chosen, (name) => status(`comparing: ${name}…`));
-    comparison = { results, colours: COMPARE_COLOURS, scene: at };
+    const results = await comparePlanners(currentProblem(), chosen, (name) => status(`comparing: ${name}…`), { signal: comparing.signal });
+    const cancelled = comparing.signal.aborted;
+    comparing = null;
+    $('compare-run').textContent = 'Compare';
+    $('plan').disabled = false;
+    comparison = { results, scene: at };
     renderCompareTable($('compare-table'), results);
-    $('compare-run').disabled = false;
-    status(`compared ${results.length} planners`);
+    status(cancelled ? `comparison cancelled after ${results.length} of ${chosen.length} planners` : `compared ${results.length} planners`);
     scheduleDraw();
   };
 }

@@ -2,6 +2,7 @@
 // (forward blue, backward orange, a shade per worker), the solution, start and goal.
 import { rampCss } from './colour.js';
 import { decodeRuns } from './occupancy.js';
+import { plannerColour } from './compare.js';
 
 // Forward trees in blues, backward in oranges; workers of one direction differ in lightness
 // so a teacher can point at "worker 3's tree".
@@ -236,11 +237,11 @@ function drawVectorMap(ctx, view, map, liveCells) {
 }
 
 // Trajectories of a comparison, each in its planner's colour.
-function drawComparison(ctx, view, results, colours) {
-  results.forEach((r, i) => {
+function drawComparison(ctx, view, results) {
+  results.forEach((r) => {
     const s = r.traj?.solved ? r.traj.states : null;
     if (!s) return;
-    ctx.strokeStyle = colours[i % colours.length];
+    ctx.strokeStyle = plannerColour(r.planner);
     ctx.lineWidth = 2.5;
     polyline(ctx, view, s.map((x) => [x[0], x[1]]));
   });
@@ -269,7 +270,7 @@ export function draw(view, scenario, run, comparison = null) {
       polyline(ctx, view, run.solution);
     }
   }
-  if (comparison) drawComparison(ctx, view, comparison.results, comparison.colours);
+  if (comparison) drawComparison(ctx, view, comparison.results);
   ctx.globalAlpha = 1;
   if (scenario.pending) drawPending(ctx, view, scenario.pending);
   const scale = canvas.width / (view.bounds.max[0] - view.bounds.min[0]);

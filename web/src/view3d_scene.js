@@ -6,6 +6,7 @@ import * as THREE from 'three';
 import { OrbitControls } from '../vendor/OrbitControls.js';
 import { api } from './api.js';
 import { rampCss } from './colour.js';
+import { plannerColour } from './compare.js';
 
 // The 2-D view's tree colours (render.js), given as opaque here and faded by the material.
 const TREE_COLOURS = { forward: 0x1f77b4, backward: 0xff7f0e };
@@ -265,8 +266,8 @@ function updateTrajectory(view, run, comparison) {
   else if (source === comparison) {
     // Each planner's trajectory in its colour, as in the 2-D view.
     view.trajectory = new THREE.Group();
-    comparison.results.forEach((r, i) => {
-      if (r.traj?.solved) view.trajectory.add(polyline(r.traj.states, comparison.colours[i % comparison.colours.length]));
+    comparison.results.forEach((r) => {
+      if (r.traj?.solved) view.trajectory.add(polyline(r.traj.states, plannerColour(r.planner)));
     });
   } else view.trajectory = polyline(source, 0x111111);  // the solution's positions, before the final answer
   view.overlay.add(view.trajectory);
