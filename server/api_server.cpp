@@ -84,6 +84,12 @@ std::string iso_now() {
   return out;
 }
 
+// By the names parameters' applies_to uses (plan/param_table.hpp).
+nlohmann::json capabilities_json(const ModelCapabilities& c) {
+  return {{"turns_in_place", c.turns_in_place}, {"reverses", c.reverses}, {"holonomic", c.holonomic},
+          {"rests_exactly", c.rests_exactly}, {"min_turning_radius_m", c.min_turning_radius_m}};
+}
+
 nlohmann::json models_json() {
   nlohmann::json a = nlohmann::json::array();
   for (const auto& name : model_names()) {
@@ -93,9 +99,15 @@ nlohmann::json models_json() {
       limits.push_back({{"name", l.name}, {"default", l.default_value}, {"unit", l.unit}, {"description", l.description}});
     std::vector<std::string> states(m->state_names().begin(), m->state_names().end());
     std::vector<std::string> controls(m->control_names().begin(), m->control_names().end());
+    std::vector<std::string> units(m->control_units().begin(), m->control_units().end());
+    const Control lo = m->control_lower(), hi = m->control_upper();
     a.push_back({{"name", name},
                  {"state_names", states},
                  {"control_names", controls},
+                 {"control_units", units},
+                 {"control_lower", std::vector<double>(lo.data(), lo.data() + lo.size())},
+                 {"control_upper", std::vector<double>(hi.data(), hi.data() + hi.size())},
+                 {"capabilities", capabilities_json(m->capabilities())},
                  {"position_dim", m->position_dim()},
                  {"dt", kDt},
                  {"limits", limits}});

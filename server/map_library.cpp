@@ -97,6 +97,7 @@ std::vector<std::uint8_t> MapLibrary::image_png(const std::string& name) {
   }
   RenderOptions o;
   o.max_pixels = 1024;
+  o.scale_bar = false;  // the studio draws its own, labelled, in its legend
   auto png = render_world(*w, RenderScene{}, o).encode_png();
   std::lock_guard lock(mutex_);
   images_[name] = png;

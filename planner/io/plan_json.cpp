@@ -18,8 +18,10 @@ nlohmann::json to_json(const std::vector<ParamSpec>& specs) {
     nlohmann::json d = s.type == "boolean" ? nlohmann::json(s.default_value != 0.0)
                        : s.type == "integer" ? nlohmann::json(static_cast<long>(s.default_value))
                                              : nlohmann::json(s.default_value);
+    nlohmann::json applies = nlohmann::json::object();
+    for (const auto& [capability, value] : s.applies_to) applies[capability] = value;
     a.push_back({{"name", s.name}, {"type", s.type}, {"default", d}, {"min", s.min}, {"max", s.max},
-                 {"description", s.description}});
+                 {"description", s.description}, {"applies_to", applies}});
   }
   return a;
 }

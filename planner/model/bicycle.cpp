@@ -36,6 +36,11 @@ std::span<const std::string> Bicycle::control_names() const {
   return n;
 }
 
+std::span<const std::string> Bicycle::control_units() const {
+  static const std::string u[] = {"m/s²", "rad/s"};
+  return u;
+}
+
 State Bicycle::step(const State& s, const Control& u) const {
   const double a = clamp(u[0], -s[3] / kDt, (v_max_ - s[3]) / kDt);
   const double dr = clamp(u[1], (-delta_max_ - s[4]) / kDt, (delta_max_ - s[4]) / kDt);

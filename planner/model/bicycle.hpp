@@ -28,6 +28,7 @@ class Bicycle final : public MotionModel {
   std::span<const int> velocity_indices() const override;
   std::span<const std::string> state_names() const override;
   std::span<const std::string> control_names() const override;
+  std::span<const std::string> control_units() const override;
   std::span<const LimitSpec> limit_specs() const override { return specs(); }
   double limit(std::string_view n) const override { return limits_.get(n); }
   // A car: no turning in place, forward only, and its control limiting stops it exactly.

@@ -72,6 +72,7 @@ class MotionModel {
   virtual std::span<const int> velocity_indices() const = 0;  // zero at rest
   virtual std::span<const std::string> state_names() const = 0;
   virtual std::span<const std::string> control_names() const = 0;
+  virtual std::span<const std::string> control_units() const = 0;  // one per control, e.g. "m/s"
   virtual std::span<const LimitSpec> limit_specs() const = 0;
 
   // The value of a limit after overrides.

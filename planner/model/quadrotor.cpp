@@ -38,6 +38,11 @@ std::span<const std::string> Quadrotor::control_names() const {
   return n;
 }
 
+std::span<const std::string> Quadrotor::control_units() const {
+  static const std::string u[] = {"m/s", "m/s", "m/s", "rad/s"};
+  return u;
+}
+
 State Quadrotor::step(const State& s, const Control& u) const {
   const double c = std::cos(s[3]), sn = std::sin(s[3]);
   const double cx = c * u[0] - sn * u[1], cy = sn * u[0] + c * u[1], cz = u[2], cw = u[3];

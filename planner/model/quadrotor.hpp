@@ -25,6 +25,7 @@ class Quadrotor final : public MotionModel {
   std::span<const int> velocity_indices() const override;
   std::span<const std::string> state_names() const override;
   std::span<const std::string> control_names() const override;
+  std::span<const std::string> control_units() const override;
   std::span<const LimitSpec> limit_specs() const override { return specs(); }
   double limit(std::string_view n) const override { return limits_.get(n); }
   ModelCapabilities capabilities() const override {

@@ -33,6 +33,11 @@ std::span<const std::string> Unicycle::control_names() const {
   return n;
 }
 
+std::span<const std::string> Unicycle::control_units() const {
+  static const std::string u[] = {"m/s", "rad/s"};
+  return u;
+}
+
 State Unicycle::step(const State& s, const Control& u) const {
   const double vc = u[0], wc = u[1];
   const FixedState<5> x0 = s.head<5>();

@@ -23,12 +23,18 @@
 namespace bowc {
 
 // What a table says of one parameter, for people and for the API.
+// The model capabilities (model/motion_model.hpp's ModelCapabilities, by name) a parameter
+// matters for, e.g. {"turns_in_place", false}; empty: every model. Clients show a parameter
+// only for the models it affects.
+using CapabilityCondition = std::vector<std::pair<std::string, bool>>;
+
 struct ParamSpec {
   std::string name;
   std::string type;  // "number", "integer", "boolean"
   double default_value;
   double min, max;
   std::string description;
+  CapabilityCondition applies_to;
 };
 
 template <class P>
@@ -37,6 +43,7 @@ struct ParamField {
   std::variant<double P::*, int P::*, bool P::*> member;
   double min = 0.0, max = 1.0;  // ignored for booleans
   std::string description;
+  const CapabilityCondition* applies_to = nullptr;  // a static one; null: every model
 };
 
 template <class P>
@@ -84,7 +91,8 @@ class ParamTable {
             using T = std::remove_reference_t<decltype(d.*member)>;
             const char* type = std::is_same_v<T, bool> ? "boolean" : std::is_same_v<T, int> ? "integer" : "number";
             const bool flag = std::is_same_v<T, bool>;
-            out.push_back({f.name, type, static_cast<double>(d.*member), flag ? 0.0 : f.min, flag ? 1.0 : f.max, f.description});
+            out.push_back({f.name, type, static_cast<double>(d.*member), flag ? 0.0 : f.min, flag ? 1.0 : f.max, f.description,
+                           f.applies_to ? *f.applies_to : CapabilityCondition{}});
           },
           f.member);
     return out;

@@ -63,7 +63,7 @@ Image render_world(const World& world, const RenderScene& scene, const RenderOpt
 
   // Scale bar: 1 m (or 5 m on large maps) in the lower-left corner.
   const double bar_m = std::max(wx, wy) > 25 ? 5.0 : 1.0;
-  img.line(10, v.h - 12, 10 + bar_m * v.scale, v.h - 12, {200, 30, 30}, 3);
+  if (options.scale_bar) img.line(10, v.h - 12, 10 + bar_m * v.scale, v.h - 12, {200, 30, 30}, 3);
 
   if (!scene.path.empty()) {
     for (std::size_t k = 0; k + 1 < scene.path.size(); ++k) {

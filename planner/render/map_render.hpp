@@ -23,6 +23,7 @@ struct RenderScene {
 
 struct RenderOptions {
   int max_pixels = 1000;  // the longer side of the picture
+  bool scale_bar = true;  // an unlabelled bar of 1 m (5 m on large maps), lower left
 };
 
 Image render_world(const World& world, const RenderScene& scene, const RenderOptions& options = {});

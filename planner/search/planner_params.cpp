@@ -4,6 +4,9 @@
 
 namespace bowc {
 
+// The parameters of the car-like search (a model that cannot turn in place).
+const CapabilityCondition kCarsOnly = {{"turns_in_place", false}};
+
 const ParamTable<BowParams>& bow_param_table() {
   using P = BowParams;
   static const ParamTable<BowParams> table({
@@ -31,11 +34,11 @@ const ParamTable<BowParams>& bow_param_table() {
       {"guided_share", &P::guided_share, 0.0, 1.0, "with guidance: the share of windows that are guided (the rest explore as without it)"},
       {"guide_ahead_m", &P::guide_ahead_m, 0.0, 20.0, "with guidance: how far along the field a guided window steers (m); 0 = half of the top speed times window_s"},
       {"guided_reward", &P::guided_reward, 0, 1, "with guidance: a guided window's reward is its progress on the field (the length of path left), not toward a point ahead on it"},
-      {"car_heading_weight", &P::car_heading_weight, 0.0, 10.0, "models that cannot turn in place (the bicycle): windows start from the node minimising distance + weight * turning radius * bearing error to the target; 0 = nearest by distance"},
-      {"car_cell_cap", &P::car_cell_cap, 0, 1000, "models that cannot turn in place: at most this many nodes per robot-radius cell are window starts (0 = all)"},
-      {"car_cell_cap_per_heading", &P::car_cell_cap_per_heading, 0, 100, "models that cannot turn in place: beyond car_cell_cap, this many more window starts per cell for each 45-degree facet of the heading (0 = none)"},
-      {"car_retire_no_progress", &P::car_retire_no_progress, 0, 1, "models that cannot turn in place: a window that commits motion but gets no nearer its target counts as a failure of its node"},
-      {"car_lattice", &P::car_lattice, 0, 1, "models that cannot turn in place: once every window start of the forward tree has retired, it grows breadth first by the setpoints {0, 0.5, 1}^m (for the bicycle stop/half/full speed x right lock/straight/left lock) instead of from its root alone"},
+      {"car_heading_weight", &P::car_heading_weight, 0.0, 10.0, "models that cannot turn in place (the bicycle): windows start from the node minimising distance + weight * turning radius * bearing error to the target; 0 = nearest by distance", &kCarsOnly},
+      {"car_cell_cap", &P::car_cell_cap, 0, 1000, "models that cannot turn in place: at most this many nodes per robot-radius cell are window starts (0 = all)", &kCarsOnly},
+      {"car_cell_cap_per_heading", &P::car_cell_cap_per_heading, 0, 100, "models that cannot turn in place: beyond car_cell_cap, this many more window starts per cell for each 45-degree facet of the heading (0 = none)", &kCarsOnly},
+      {"car_retire_no_progress", &P::car_retire_no_progress, 0, 1, "models that cannot turn in place: a window that commits motion but gets no nearer its target counts as a failure of its node", &kCarsOnly},
+      {"car_lattice", &P::car_lattice, 0, 1, "models that cannot turn in place: once every window start of the forward tree has retired, it grows breadth first by the setpoints {0, 0.5, 1}^m (for the bicycle stop/half/full speed x right lock/straight/left lock) instead of from its root alone", &kCarsOnly},
   });
   return table;
 }

@@ -95,6 +95,7 @@ TEST(MotionModel, UnitCubeMapsOntoTheControlSetAndBack) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   for (const auto& name : model_names()) {
     auto m = make_model(name);
+    EXPECT_EQ(m->control_units().size(), static_cast<std::size_t>(m->control_dim())) << name;  // the studio labels axes with them
     for (int t = 0; t < 2000; ++t) {
       Control z(m->control_dim());
       for (int i = 0; i < z.size(); ++i) z[i] = unit(rng);

@@ -43,6 +43,10 @@ class PointRobot final : public MotionModel {
     static const std::string n[] = {"ax", "ay"};
     return n;
   }
+  std::span<const std::string> control_units() const override {
+    static const std::string u[] = {"m/s²", "m/s²"};
+    return u;
+  }
   std::span<const LimitSpec> limit_specs() const override { return specs(); }
   double limit(std::string_view n) const override { return limits_.get(n); }
   ModelCapabilities capabilities() const override {

@@ -95,6 +95,11 @@ TEST_F(Api, InformationEndpoints) {
   auto models = http(port(), "GET", "/api/models").json();
   ASSERT_EQ(models.size(), 3u);
   EXPECT_EQ(models[0]["state_names"].size(), 5u);
+  for (const auto& model : models) {
+    EXPECT_EQ(model["control_units"].size(), model["control_names"].size()) << model["name"];
+    for (std::size_t i = 0; i < model["control_names"].size(); ++i)
+      EXPECT_LT(model["control_lower"][i].get<double>(), model["control_upper"][i].get<double>()) << model["name"];
+  }
 
   auto planners = http(port(), "GET", "/api/planners").json();
   std::vector<std::string> names;
@@ -102,6 +107,19 @@ TEST_F(Api, InformationEndpoints) {
   EXPECT_EQ(names, (std::vector<std::string>{"bowconnect", "bow", "rrt", "sst", "est", "kpiece", "pdst"}));
   EXPECT_TRUE(planners[0]["supports_pause"].get<bool>());
   EXPECT_FALSE(planners[0]["params"].empty());
+  // A parameter's applies_to names capabilities the models report; the car parameters apply
+  // to the bicycle, not the unicycle.
+  int conditional = 0;
+  for (const auto& p : planners)
+    for (const auto& spec : p["params"])
+      for (const auto& [capability, value] : spec["applies_to"].items()) {
+        ++conditional;
+        for (const auto& model : models) EXPECT_TRUE(model["capabilities"].contains(capability)) << spec["name"] << ": " << capability;
+      }
+  EXPECT_GE(conditional, 5);
+  EXPECT_EQ(models[0]["name"], "unicycle");
+  EXPECT_TRUE(models[0]["capabilities"]["turns_in_place"].get<bool>());
+  EXPECT_FALSE(models[1]["capabilities"]["turns_in_place"].get<bool>());
 }
 
 // openapi.json lists exactly the routes the server has.

@@ -47,7 +47,7 @@ await check('plans a run, draws its trees and solution, shares the scenario in t
   const blackBefore = await countPixels(page, 'black');
   await page.click('#plan');
   await waitStatus(page, /solved$/);
-  assert.match(await page.locator('#result').textContent(), /length_m/);
+  assert.match(await page.locator('#result').textContent(), /length\d+\.\d m/);
   // What the screen shows (a screenshot, not the canvas's own pixels) is a drawn map.
   const screen = inkOf(await screenshotPixels(page, page.getByTestId('map-canvas')));
   assert.ok(screen.colours > 40 && screen.ink > 0.05, `the map on screen is nearly blank: ${JSON.stringify(screen)}`);
@@ -120,12 +120,17 @@ await check('the parameters panel follows the planner, and its values reach the 
   assert.equal(await page.locator('#params input[data-param="window_s"]').count(), 0);
   assert.equal(await page.locator('#params input[data-param="max_control_steps"]').count(), 1);
   assert.equal(new URL(await href(page)).searchParams.get('p.window_s'), null);
-  // A value out of range comes back as the server's message.
+  // A value out of range is refused by the panel, as the server would; what only the server
+  // checks (one parameter against another) comes back as its message.
   await page.selectOption('#planner', 'bowconnect');
   await page.locator('#params input[data-param="window_s"]').fill('99');
   await page.locator('#params input[data-param="window_s"]').dispatchEvent('change');
+  await waitStatus(page, /^window_s must be between 0\.3 and 10$/);
+  assert.equal(new URL(await href(page)).searchParams.get('p.window_s'), null);
+  await page.locator('#params input[data-param="commit_s"]').fill('4');
+  await page.locator('#params input[data-param="commit_s"]').dispatchEvent('change');
   await page.click('#plan');
-  await waitStatus(page, /error: params\.window_s must be between/);
+  await waitStatus(page, /error: params\.commit_s must not exceed params\.window_s/);
 });
 
 await check('exports the trajectory as JSON and CSV, the tree, and a PNG', async (page) => {

@@ -236,4 +236,92 @@ await check('13: a comparison can be cancelled, holds Plan meanwhile, shows limi
   assert.notEqual(await swatch('bow'), bc);
 });
 
+await check('10: the GP panel labels its axes with the controls, has colour bars and the chosen candidate', async (page) => {
+  await page.setViewportSize({ width: 1366, height: 768 });  // a projector's
+  await page.goto(`${base}/?map=forest&paused=true&deterministic=true`);
+  await waitStatus(page, /^ready$/);
+  await page.click('#plan');
+  await waitStatus(page, /paused/);
+  await page.getByTestId('step-button').click();
+  await page.waitForFunction(() => document.getElementById('gp-caption').textContent !== 'no window yet');
+  const fig = page.locator('#gp-acquisition').locator('xpath=..');
+  assert.match(await fig.locator('.gp-x').textContent(), /v_cmd \(m\/s\)/);
+  assert.match(await fig.locator('.gp-y').textContent(), /omega_cmd \(rad\/s\)/);
+  assert.match(await fig.locator('.gp-bar').textContent(), /^-?[\d.]+-?[\d.]+$/);
+  assert.match(await page.locator('#gp-caption').textContent(), /chosen #\d+: v_cmd -?[\d.]+ m\/s, omega_cmd -?[\d.]+ rad\/s|none feasible/);
+  // Beside the map, not below the fold.
+  const gp = await page.locator('#gp').boundingBox(), map = await page.locator('#canvas').boundingBox();
+  assert.ok(gp.x >= map.x + map.width && gp.y + gp.height < 768, `GP panel at ${JSON.stringify(gp)}, map ${JSON.stringify(map)}`);
+});
+
+await check('11: start and goal moves undo; a 3-D map offers no drawing tools and takes altitudes', async (page) => {
+  await page.goto(`${base}/?map=forest`);
+  await waitStatus(page, /^ready$/);
+  const q = async (k) => new URL(await href(page)).searchParams.get(k);
+  const before = await q('start');
+  await drag(page, [5, 5], [5, 7]);
+  assert.notEqual(await q('start'), before);
+  await page.getByTestId('undo').click();
+  assert.equal(await q('start'), before);
+  await page.goto(`${base}/?map=quad-1&tool=rect`);
+  await waitStatus(page, /^ready$/);
+  assert.equal(await page.locator('#tool').inputValue(), 'place');
+  assert.equal(await page.locator('#tool option[value=rect]').evaluate((o) => o.disabled), true);
+  assert.equal(await page.getByTestId('start-z').isVisible(), true);
+  assert.equal(await page.getByTestId('start-z').inputValue(), '1');
+  const ownZ = (await q('goal')).split(',')[2];
+  await page.getByTestId('goal-z').fill('1.5');
+  await page.getByTestId('goal-z').dispatchEvent('change');
+  assert.equal((await q('goal')).split(',')[2], '1.5');
+  await page.getByTestId('goal-z').fill('40');
+  await page.getByTestId('goal-z').dispatchEvent('change');
+  assert.match(await statusOf(page), /goal altitude refused: give a height between 0 and 4 m/);
+  assert.equal((await q('goal')).split(',')[2], '1.5');
+  await page.getByTestId('undo').click();
+  assert.equal((await q('goal')).split(',')[2], ownZ);
+  assert.equal(await page.getByTestId('goal-z').inputValue(), ownZ);
+  await planToEnd(page);
+  assert.match(await statusOf(page), /solved$/);
+  // Back on a planar map the tools return and the altitudes go.
+  await switchMap(page, 'bugtrap');
+  assert.equal(await page.locator('#tool option[value=rect]').evaluate((o) => o.disabled), false);
+  assert.equal(await page.getByTestId('start-z').isVisible(), false);
+});
+
+await check('the map is explained: its description, a legend of what is drawn, a scale bar, metrics for people', async (page) => {
+  await page.goto(`${base}/?map=bugtrap&deterministic=true`);
+  await waitStatus(page, /^ready$/);
+  const info = await (await fetch(`${base}/api/maps/bugtrap`)).json();
+  assert.equal(await page.getByTestId('map-description').textContent(), info.description);
+  const legend = () => page.getByTestId('legend').textContent();
+  assert.match(await legend(), /obstacle.*each metre of clearance.*start.*goal \(radius 0\.30 m\).*\d+(\.\d)? m$/);
+  await planToEnd(page);
+  assert.match(await legend(), /forward tree.*backward tree|forward tree/);
+  assert.match(await legend(), /trajectory speed, 0 to [\d.]+ m\/s/);
+  const result = await page.getByTestId('result').textContent();
+  assert.match(result, /length\d+\.\d m/);
+  assert.doesNotMatch(result, /\d\.\d{5,}/, 'a metric printed with all its digits');
+  assert.equal((result.match(/length/g) ?? []).length, 1);
+});
+
+await check('the panel refuses what the server would: workers past its cap, car parameters for the unicycle, inverted bounds', async (page) => {
+  await page.goto(`${base}/?map=forest&model=unicycle`);
+  await waitStatus(page, /^ready$/);
+  await page.locator('#params-panel summary').click();
+  assert.equal(await page.locator('[data-param=car_lattice]').count(), 0, 'a car parameter offered for the unicycle');
+  await page.selectOption('#model', 'bicycle');
+  assert.equal(await page.locator('[data-param=car_lattice]').count(), 1);
+  const workers = page.locator('[data-param=workers]');
+  assert.equal(await workers.getAttribute('max'), '16');
+  await workers.fill('64');
+  await workers.dispatchEvent('change');
+  assert.match(await statusOf(page), /workers must be (a whole number )?between 0 and 16/);
+  assert.doesNotMatch(await href(page), /p\.workers/);
+  await page.getByTestId('upload-map').setInputFiles({
+    name: 'upside-down.json', mimeType: 'application/json',
+    buffer: Buffer.from(JSON.stringify({ dimension: 2, bounds: { min: [0, 10], max: [10, 0] }, obstacles: [] })),
+  });
+  await waitStatus(page, /^upload refused: "bounds": min y \(10\) must be below max y \(0\)$/);
+});
+
 await finish();

@@ -7,10 +7,12 @@ import { makeView3d, setMap3d, draw3d } from './view3d.js';
 import { drawGp, clearGp } from './gp_view.js';
 import { caption } from './captions.js';
 import { drawPlots } from './plots.js';
+import { renderResult } from './result_view.js';
+import { legendItems, renderLegend } from './legend.js';
 import { comparePlanners, renderCompareTable } from './compare.js';
 import { initBenchView } from './bench_view.js';
 import { buildParamsPanel } from './params_panel.js';
-import { undo, redo, replaceMap, canUndo, canRedo, clearHistory } from './editor.js';
+import { undo, redo, replaceMap, canUndo, canRedo, clearHistory, placePose } from './editor.js';
 import { attachMapInput, pendingScene } from './map_input.js';
 import { mapFromFiles } from './ros_map.js';
 import { bindPanelSettings } from './ui_state.js';
@@ -30,6 +32,7 @@ function setCursor(c, save = true) {
   scheduleDraw();
 }
 let runStatus = '';      // the current run's state as the server last said it
+let onModelChange = () => {};  // the parameters panel follows the model (bindScenarioControls)
 let comparison = null;  // { results, colours, scene } of the last comparison, drawn until the next run
 
 // What a run's answer depends on in the scene: the world, the robot and the poses. A run or
@@ -56,7 +59,7 @@ function clearResults() {
   state.scenario.at = null;
   setRunButtons(false, false);
   setExports(null);
-  $('result').textContent = '';
+  renderResult($('result'), null);
   $('caption').textContent = '';
   drawPlots($('plots'), null);
   clearGp($('gp-caption'));
@@ -103,8 +106,14 @@ function scheduleDraw() {
                     footprintAt: footprint.index(run), stale, ...pendingScene() };
     draw(view, shown, run, comparison);
     draw3d(view3d, shown, run, comparison);
-    drawGp(run?.lastWindow, $('gp-caption'));
+    drawGp(run?.lastWindow, $('gp-caption'), models.find((m) => m.name === state.scenario.model));
+    const b = view.bounds, planar = state.mapInfo?.dimension === 2;
+    const pxPerMetre = b ? $('canvas').getBoundingClientRect().width / (b.max[0] - b.min[0]) : 0;
+    renderLegend($('legend'), legendItems({ builtInPicture: !state.scenario.customMap, planar, start: shown.start, goal: shown.goal,
+                                            goalRadius: shown.goalRadiusShown, robotRadius: shown.robotRadius,
+                                            footprint: shown.footprintAt != null }, run, pxPerMetre));
     $('stale').hidden = !stale;
+    syncAltitudes();
     $('undo').disabled = !canUndo();
     $('redo').disabled = !canRedo();
     updateTimeline();
@@ -194,6 +203,19 @@ async function loadMap(name) {
     state.ignored.push(`model ${state.scenario.model} (${name} takes ${fitting.join(' or ')})`);
   fill($('model'), fitting, state.scenario.model);
   state.scenario.model = $('model').value;
+  onModelChange();
+  $('map-description').textContent = state.mapInfo.description ?? '';
+  // 3-D maps are edited in their files: the drawing tools are offered for planar maps only,
+  // and the start's and goal's altitudes get fields of their own.
+  const planar = dim === 2;
+  for (const o of $('tool').querySelectorAll('option[data-planar]')) o.disabled = !planar;
+  if ($('tool').selectedOptions[0]?.disabled || (!planar && state.scenario.tool)) {
+    $('tool').value = 'place';
+    state.scenario.tool = '';
+    $('tool').dispatchEvent(new Event('change'));
+  }
+  $('tool').title = planar ? '' : 'a 3-D map is edited in its file; here the start and goal can be placed';
+  $('altitudes').hidden = planar;
   const p = state.mapInfo.problem;
   $('time-limit').placeholder = p?.time_limit_s ?? '';  // what an empty field means
   if (p && !state.scenario.start) state.scenario.start = p.start;
@@ -205,6 +227,30 @@ async function loadMap(name) {
   await setMap3d(view3d, state.mapInfo);
   saveScenarioToUrl();
   scheduleDraw();
+}
+
+// The start's and goal's altitudes on a 3-D map, shown unless being typed in.
+function syncAltitudes() {
+  if ($('altitudes').hidden) return;
+  for (const [id, pose] of [['start-z', state.scenario.start], ['goal-z', state.scenario.goal]])
+    if (document.activeElement !== $(id)) $(id).value = pose?.[2] ?? '';
+}
+function bindAltitudes() {
+  for (const [id, kind] of [['start-z', 'start'], ['goal-z', 'goal']]) {
+    $(id).onchange = () => {
+      const z = Number($(id).value), b = state.mapInfo.bounds, pose = state.scenario[kind];
+      if (!pose || $(id).value === '' || !(z > b.min[2] && z < b.max[2])) {
+        status(`${kind} altitude refused: give a height between ${b.min[2]} and ${b.max[2]} m`);
+        syncAltitudes();
+        return;
+      }
+      placePose(kind, [pose[0], pose[1], z, ...pose.slice(3)]);
+      status(`${kind} altitude set to ${z} m`);
+      sceneChanged();
+      saveScenarioToUrl();
+      scheduleDraw();
+    };
+  }
 }
 
 // The view spans the edited or uploaded map's extent, else the built-in map's (whose picture
@@ -261,7 +307,7 @@ async function startPlan({ thenAt = null } = {}) {
         setExports(state.run);
         drawPlots($('plots'), m.solved ? m.trajectory : null);
         status(describeDone(run.id, m));
-        $('result').textContent = m.solved ? JSON.stringify(m.trajectory.metrics, null, 1) : m.message;
+        renderResult($('result'), m);
         if (thenAt !== null) setCursor(thenAt < state.run.events.length ? thenAt : null);
         if (streamWasThinned(state.run))
           api.tree(run.id).then((t) => { if (state.run?.id === t.id) { applyWholeTree(t.workers); scheduleDraw(); } }).catch(() => {});
@@ -334,6 +380,7 @@ async function init() {
   bindComparison();
   bindRunControls();
   bindMapEditing();
+  bindAltitudes();
   resumeSharedLink();
 }
 
@@ -348,9 +395,11 @@ function bindScenarioControls() {
     status('ready');
   };
   const rebuildParams = () =>
-    buildParamsPanel($('params'), planners.find((p) => p.name === state.scenario.planner), state.scenario.params, saveScenarioToUrl);
+    buildParamsPanel($('params'), planners.find((p) => p.name === state.scenario.planner), state.scenario.params, saveScenarioToUrl,
+                     { model: models.find((m) => m.name === state.scenario.model), maxWorkers: config.limits?.max_workers, say: status });
   rebuildParams();
-  $('model').onchange = () => { state.scenario.model = $('model').value; sceneChanged(); saveScenarioToUrl(); scheduleDraw(); };
+  onModelChange = rebuildParams;
+  $('model').onchange = () => { state.scenario.model = $('model').value; rebuildParams(); sceneChanged(); saveScenarioToUrl(); scheduleDraw(); };
   $('planner').onchange = () => {
     state.scenario.planner = $('planner').value;
     state.scenario.params = {};  // parameters belong to a planner

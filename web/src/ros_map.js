@@ -125,6 +125,13 @@ export function vectorMapFromJson(m) {
   if (!m || typeof m !== 'object' || !m.bounds) throw new Error('not a map: a JSON map has "bounds" and "obstacles" (FORMATS.md)');
   if ((m.dimension ?? 2) !== 2) throw new Error('only 2-D maps can be uploaded and edited here');
   if (typeof m.occupancy === 'string') throw new Error(`the map names an occupancy file ("${m.occupancy}"): upload that ROS map's YAML and image instead`);
+  // The server's checks, said before anything is shown: bounds of two finite numbers each, min below max.
+  const { min, max } = m.bounds;
+  const pair = (v) => Array.isArray(v) && v.length === 2 && v.every((x) => typeof x === 'number' && Number.isFinite(x));
+  if (!pair(min) || !pair(max)) throw new Error('"bounds" must be {"min": [x, y], "max": [x, y]} in metres');
+  for (const [i, axis] of [[0, 'x'], [1, 'y']])
+    if (!(min[i] < max[i])) throw new Error(`"bounds": min ${axis} (${min[i]}) must be below max ${axis} (${max[i]})`);
+  if (m.obstacles !== undefined && !Array.isArray(m.obstacles)) throw new Error('"obstacles" must be a list');
   const out = { dimension: 2, bounds: m.bounds, obstacles: m.obstacles ?? [] };
   if (m.occupancy) out.occupancy = m.occupancy;
   if (m.sdf_resolution) out.sdf_resolution = m.sdf_resolution;

@@ -6,7 +6,7 @@ import { state, saveScenarioToUrl } from './state.js';
 export function bindPanelSettings(controls) {
   const s = state.scenario;
   const { tool, brush, speed, animate } = controls;
-  if (s.tool && [...tool.options].some((o) => o.value === s.tool)) tool.value = s.tool;
+  if (s.tool && [...tool.options].some((o) => o.value === s.tool && !o.disabled)) tool.value = s.tool;  // 3-D maps: no drawing tools
   if (s.brush) brush.value = String(s.brush);
   if (s.speed && [...speed.options].some((o) => o.value === s.speed)) speed.value = s.speed;
   animate.checked = !s.still;

@@ -2,7 +2,7 @@
 // recording stubs of the canvases.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { gpPixels, candidatePixel, gpCaption, drawGp } from '../../../web/src/gp_view.js';
+import { gpPixels, candidatePixel, gpCaption, drawGp, axisLabels, valueRange } from '../../../web/src/gp_view.js';
 import { ramp } from '../../../web/src/colour.js';
 
 const pixel = (data, n, row, col) => [...data.slice((row * n + col) * 4, (row * n + col) * 4 + 4)];
@@ -34,9 +34,20 @@ const WINDOW = {
   grid: { size: 2, dims: [0, 1], reward_mean: [0, 1, 2, 3], reward_sigma: [1, 1, 1, 1], p_feasible: [0, 0, 1, 1], acquisition: [3, 2, 1, 0] },
 };
 
-test('the caption names the worker, the candidates and the chosen one', () => {
+const UNICYCLE = { name: 'unicycle', control_names: ['v_cmd', 'omega_cmd'], control_units: ['m/s', 'rad/s'],
+                   control_lower: [0, -1], control_upper: [1.5, 1] };
+
+test('the caption names the worker, the candidates and the chosen one with its controls', () => {
   assert.equal(gpCaption(WINDOW), 'worker 1 (backward), 2 candidates, chosen #1, t = 1.235 s');
   assert.equal(gpCaption({ ...WINDOW, chosen: -1 }), 'worker 1 (backward), 2 candidates, chosen none feasible, t = 1.235 s');
+  const w = { ...WINDOW, candidates: [WINDOW.candidates[0], { ...WINDOW.candidates[1], control: [0.8254, -0.2], reward: 12.345 }] };
+  assert.equal(gpCaption(w, UNICYCLE), 'worker 1 (backward), 2 candidates, chosen #1: v_cmd 0.83 m/s, omega_cmd -0.20 rad/s, reward 12.3, t = 1.235 s');
+});
+
+test('the axes are the two sampled controls with their units and bounds; each map has its range', () => {
+  assert.deepEqual(axisLabels([1, 0], UNICYCLE), [{ name: 'omega_cmd (rad/s)', lo: -1, hi: 1 }, { name: 'v_cmd (m/s)', lo: 0, hi: 1.5 }]);
+  assert.deepEqual(axisLabels([0, 1], undefined), [{ name: 'control 0', lo: 0, hi: 1 }, { name: 'control 1', lo: 0, hi: 1 }]);
+  assert.deepEqual(valueRange([3, -1, 2]), [-1, 3]);
 });
 
 // A 2-D context that logs what is drawn.

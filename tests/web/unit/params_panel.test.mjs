@@ -79,3 +79,25 @@ test('no planner, no inputs', () => {
   buildParamsPanel(container, undefined, {}, () => {});
   assert.deepEqual(container.children, []);
 });
+
+test('a parameter shows only for the models it applies to; workers stop at the server\'s cap; out of range is refused', () => {
+  const CAR = { name: 'car_lattice', type: 'boolean', default: true, description: 'cars', applies_to: { turns_in_place: false } };
+  const WORKERS = { name: 'workers', type: 'integer', default: 0, min: 0, max: 64, description: 'trees', applies_to: {} };
+  const planner = { name: 'bowconnect', params: [WORKERS, CAR] };
+  const unicycle = { capabilities: { turns_in_place: true } }, bicycle = { capabilities: { turns_in_place: false } };
+  const said = [];
+  const names = (model) => {
+    const c = new Element('div');
+    buildParamsPanel(c, planner, {}, () => {}, { model, maxWorkers: 16, say: (t) => said.push(t) });
+    return c;
+  };
+  assert.deepEqual(inputs(names(unicycle)).map((i) => i.dataset.param), ['workers']);
+  const car = names(bicycle);
+  assert.deepEqual(inputs(car).map((i) => i.dataset.param), ['workers', 'car_lattice']);
+  const workers = inputs(car)[0];
+  assert.equal(workers.max, 16);
+  workers.value = '64';
+  workers.onchange();
+  assert.deepEqual(said, ['workers must be a whole number between 0 and 16']);
+  assert.equal(workers.value, 0);
+});

@@ -47,6 +47,9 @@ test('JSON maps: 2-D vector maps only, naming no files', () => {
   const m = { dimension: 2, bounds: { min: [0, 0], max: [5, 5] }, obstacles: [{ type: 'circle', center: [1, 1], radius: 0.5 }], name: 'x' };
   assert.deepEqual(vectorMapFromJson(m), { dimension: 2, bounds: m.bounds, obstacles: m.obstacles });
   assert.throws(() => vectorMapFromJson({ ...m, dimension: 3 }), /only 2-D maps/);
+  assert.throws(() => vectorMapFromJson({ ...m, bounds: { min: [0, 10], max: [10, 0] } }), /min y \(10\) must be below max y \(0\)/);
+  assert.throws(() => vectorMapFromJson({ ...m, bounds: { min: [0], max: [10, 10] } }), /"bounds" must be/);
+  assert.throws(() => vectorMapFromJson({ ...m, obstacles: 'none' }), /"obstacles" must be a list/);
   assert.throws(() => vectorMapFromJson({ ...m, occupancy: 'intel.yaml' }), /names an occupancy file/);
   assert.throws(() => vectorMapFromJson({ obstacles: [] }), /not a map/);
 });
