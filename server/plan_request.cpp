@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "api_error.hpp"
+#include "core/reachability.hpp"
 #include "io/json_fields.hpp"
 #include "io/json_text.hpp"
 #include "util/input_error.hpp"
@@ -109,6 +110,12 @@ void rethrow_input_error(const std::exception& e) {
   if (dynamic_cast<const nlohmann::json::exception*>(&e))
     throw ApiError(400, "bad_request", std::string("a value in the request has the wrong type: ") + e.what());
   throw ApiError(422, "invalid_value", e.what());
+}
+
+nlohmann::json plan_warnings(const Problem& problem) {
+  nlohmann::json w = nlohmann::json::array();
+  if (const auto hint = unreachable_goal_hint(problem)) w.push_back({{"code", "goal_unreachable"}, {"message", *hint}});
+  return w;
 }
 
 PlanJob parse_plan_request(const std::string& body, const ServerConfig& cfg, MapLibrary& maps, bool run) {

@@ -45,6 +45,11 @@ struct PlanJob {
 // `run`: the body is for POST /api/runs (which also takes "paused" and "stream").
 PlanJob parse_plan_request(const std::string& body, const ServerConfig& config, MapLibrary& maps, bool run);
 
+// What to say before planning, as {"code", "message"} objects: a goal no path reaches. It builds
+// the cost-to-go field the guided planners then reuse, so it runs where the planner does (in
+// the planner process: the field cache's lock must never be taken by the server, which forks).
+nlohmann::json plan_warnings(const Problem& problem);
+
 // Maps an InputError to the API's error (400 for wrong types, 422 otherwise).
 [[noreturn]] void rethrow_input_error(const std::exception& e);
 

@@ -535,6 +535,25 @@ TEST_F(Api, ABuiltInMapsOwnProblemFillsWhatARequestLeavesOut) {
     EXPECT_TRUE(r.json()["metrics"].contains(key) && r.json()["metrics"][key].is_null()) << key << ": " << r.body.substr(0, 300);
 }
 
+// A goal no path reaches (walled in) is said: at the start of a run's stream, before planning,
+// and with a plan's answer.
+TEST_F(Api, AGoalNoPathReachesIsSaid) {
+  auto r = http(port(), "POST", "/api/runs", unsolvable_problem(0.5));
+  ASSERT_EQ(r.status, 201) << r.body;
+  const auto s = read_stream(server_->ws_port(), "/runs/" + r.json()["id"].get<std::string>());
+  ASSERT_GE(s.messages.size(), 2u);
+  EXPECT_EQ(s.messages[0]["type"], "run");
+  EXPECT_EQ(s.messages[1]["type"], "notice");
+  EXPECT_EQ(s.messages[1]["code"], "goal_unreachable");
+  EXPECT_NE(s.messages[1]["message"].get<std::string>().find("radius 0.30 m"), std::string::npos);
+  r = http(port(), "POST", "/api/plan", unsolvable_problem(0.2));
+  ASSERT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(r.json()["warnings"][0]["code"], "goal_unreachable");
+  r = http(port(), "POST", "/api/plan", bugtrap_problem_text());
+  ASSERT_EQ(r.status, 200) << r.body;
+  EXPECT_TRUE(r.json()["warnings"].empty()) << r.body;
+}
+
 // A map whose own time limit is above the server's cap gets the cap, not a refusal.
 TEST(ApiDefaults, AMapsOwnTimeLimitAboveTheCapIsTheCap) {
   ServerProcess s({"--max-time-limit", "0.5"});

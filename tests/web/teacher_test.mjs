@@ -324,4 +324,18 @@ await check('the panel refuses what the server would: workers past its cap, car 
   await waitStatus(page, /^upload refused: "bounds": min y \(10\) must be below max y \(0\)$/);
 });
 
+await check('a goal no way reaches is said as the run starts', async (page) => {
+  const walled = { dimension: 2, bounds: { min: [0, 0], max: [10, 10] },
+                   obstacles: [{ type: 'rect', min: [6, 3], max: [10, 3.5] }, { type: 'rect', min: [6, 6.5], max: [10, 7] }, { type: 'rect', min: [6, 3], max: [6.5, 7] }] };
+  await page.goto(`${base}/?map=bugtrap&model=unicycle&start=2,5,0&goal=8,5&timeLimit=1&custom=${encodeURIComponent(JSON.stringify(walled))}`);
+  await waitStatus(page, /^ready$/);
+  await page.click('#plan');
+  await page.getByTestId('hint').waitFor({ state: 'visible', timeout: 10000 });
+  assert.match(await page.getByTestId('hint').textContent(), /goal cannot be reached.*radius 0\.30 m/);
+  await waitStatus(page, /failed$/, 30000);
+  // Another scene, another answer: the hint goes with the run.
+  await switchMap(page, 'forest');
+  assert.equal(await page.getByTestId('hint').isVisible(), false);
+});
+
 await finish();

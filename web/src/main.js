@@ -61,6 +61,7 @@ function clearResults() {
   setExports(null);
   renderResult($('result'), null);
   $('caption').textContent = '';
+  $('hint').hidden = true;
   drawPlots($('plots'), null);
   clearGp($('gp-caption'));
   $('compare-table').replaceChildren();
@@ -300,6 +301,11 @@ async function startPlan({ thenAt = null } = {}) {
     stream = openStream(config.ws_url, run.id, (m) => {
       if (state.run?.id !== run.id) return;  // a message of the run before, still in flight
       applyEvent(m);
+      // Said before planning: no way to the goal is wide enough for the robot.
+      if (m.type === 'notice' && m.code === 'goal_unreachable') {
+        $('hint').textContent = `Hint: ${m.message}.`;
+        $('hint').hidden = false;
+      }
       if (m.type !== 'done') status(`run ${run.id}: ${runStatus}, ${state.run.events.length} events`);
       if (m.type === 'done') {
         footprint.t0 = performance.now();
