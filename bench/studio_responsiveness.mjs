@@ -1,9 +1,12 @@
 // How the studio answers a user while a run streams, in chromium against a real server: the
 // main thread's frame intervals (requestAnimationFrame) during a live run, and how long Pause
-// and Cancel take to show (click to the button or status saying so). The run cannot solve
+// and Cancel take to show (click to the button or status saying so; for Cancel, when it is said
+// and when the server confirms the planner stopped). The run cannot solve
 // (its goal is walled in), so it streams for its whole time limit.
 //
 //   node bench/studio_responsiveness.mjs build/server/bowconnect-server . [REPEATS]   (prints Markdown)
+//
+// For a busy machine, run it beside two CPU hogs (e.g. `yes > /dev/null &` twice).
 //
 // Each repeat is a fresh page: 4 s of frames from 1 s into the run, then Pause, Resume and
 // Cancel. Medians and p95 over all frames of all repeats; latencies are medians and maxima.
@@ -26,7 +29,7 @@ const urlOf = (deterministic) => `${base}/?map=forest&model=unicycle&start=3,15,
 
 const rows = [];
 for (const deterministic of [false, true]) {
-const frames = [], pause = [], cancel = [], events = [];
+const frames = [], pause = [], cancel = [], cancelSaid = [], events = [];
 for (let r = 0; r < repeats; r++) {
   const page = await browser.newPage({ viewport: { width: 1400, height: 1000 } });
   await page.goto(urlOf(deterministic));
@@ -48,22 +51,28 @@ for (let r = 0; r < repeats; r++) {
   }));
   frames.push(...f);
   // Click to shown, timed in the page: the click's handler runs on the main thread too.
-  const shown = (button, test) => page.evaluate(({ button, test }) => new Promise((resolve) => {
-    const t0 = performance.now();
-    const done = new RegExp(test);
-    const poll = () => (done.test(document.getElementById(button === 'cancel' ? 'status' : 'play-pause').textContent)
-      ? resolve(performance.now() - t0) : setTimeout(poll, 5));
+  // Times to each of `tests` (regular expressions, in order) holding for the text shown.
+  const shown = (button, ...tests) => page.evaluate(({ button, tests }) => new Promise((resolve) => {
+    const t0 = performance.now(), times = [];
+    const text = () => document.getElementById(button === 'cancel' ? 'status' : 'play-pause').textContent;
+    const poll = () => {
+      while (times.length < tests.length && new RegExp(tests[times.length]).test(text())) times.push(performance.now() - t0);
+      if (times.length === tests.length) resolve(times);
+      else setTimeout(poll, 2);
+    };
     document.getElementById(button).click();
     poll();
-  }), { button, test });
-  pause.push(await shown('play-pause', '^Resume$'));
+  }), { button, tests });
+  pause.push((await shown('play-pause', '^Resume$'))[0]);
   await shown('play-pause', '^Pause$');
   await page.waitForTimeout(500);
   events.push(Number(/(\d+) events/.exec(await page.locator('#status').textContent())?.[1] ?? NaN));
-  cancel.push(await shown('cancel', 'cancelled'));
+  const [said, confirmed] = await shown('cancel', 'cancel(ling|led)', 'cancelled');
+  cancelSaid.push(said);
+  cancel.push(confirmed);
   await page.close();
 }
-rows.push({ deterministic, frames, pause, cancel, events });
+rows.push({ deterministic, frames, pause, cancel, cancelSaid, events });
 }
 await browser.close();
 server.kill('SIGTERM');
@@ -71,11 +80,12 @@ server.kill('SIGTERM');
 const q = (xs, p) => { const s = [...xs].sort((a, b) => a - b); return s[Math.min(s.length - 1, Math.floor(p * s.length))]; };
 const ms = (x) => `${x.toFixed(0)} ms`;
 console.log(`| run | what | median | p95 | max |\n|---|---|---|---|---|`);
-for (const { deterministic, frames, pause, cancel, events } of rows) {
+for (const { deterministic, frames, pause, cancel, cancelSaid, events } of rows) {
   const run = deterministic ? 'deterministic' : 'free-running';
   console.log(`| ${run} | frame interval (${frames.length} frames) | ${ms(q(frames, 0.5))} | ${ms(q(frames, 0.95))} | ${ms(Math.max(...frames))} |`);
   console.log(`| ${run} | Pause shown after the click (${pause.length}) | ${ms(q(pause, 0.5))} | | ${ms(Math.max(...pause))} |`);
-  console.log(`| ${run} | Cancel shown after the click (${cancel.length}) | ${ms(q(cancel, 0.5))} | | ${ms(Math.max(...cancel))} |`);
+  console.log(`| ${run} | Cancel said ("cancelling") after the click (${cancelSaid.length}) | ${ms(q(cancelSaid, 0.5))} | | ${ms(Math.max(...cancelSaid))} |`);
+  console.log(`| ${run} | Cancel confirmed ("cancelled", the planner stopped) (${cancel.length}) | ${ms(q(cancel, 0.5))} | | ${ms(Math.max(...cancel))} |`);
   console.log(`| ${run} | events received before the cancel | ${q(events, 0.5)} | | ${Math.max(...events)} |`);
 }
 console.log(`\n${repeats} runs of each, on a fresh page each`);
