@@ -111,6 +111,34 @@ await check('3: a bad or cut-short link loads what is valid in it and says what 
   assert.match(await statusOf(page), /solved$/);
 });
 
+await check('4 and 12: REST as a student and a teacher at a terminal would use it', async (page) => {
+  await page.goto(`${base}/`);
+  await waitStatus(page, /^ready$/);
+  const call = (method, path, body) => page.evaluate(async ({ method, path, body }) => {
+    const r = await fetch(path, { method, body });
+    return { status: r.status, json: await r.json() };
+  }, { method, path, body });
+  // A built-in map's name is a whole problem: its own model, poses, radii and time limit.
+  const own = (await (await fetch(`${base}/api/maps/bugtrap`)).json()).problem;
+  const plan = await call('POST', '/api/plan', JSON.stringify({ map: 'bugtrap' }));
+  assert.equal(plan.status, 200, JSON.stringify(plan.json));
+  assert.equal(plan.json.solved, true);
+  assert.equal(plan.json.model, own.model);
+  const run = await call('POST', '/api/runs', JSON.stringify({ map: 'bugtrap', paused: true }));
+  assert.equal(run.json.time_limit_s, own.time_limit_s);
+  // Controls with no body, an unknown run, and cancel by POST.
+  assert.equal((await call('POST', `/api/runs/${run.json.id}/step`)).status, 200);
+  const unknown = await call('POST', '/api/runs/no-such-run/step');
+  assert.deepEqual([unknown.status, unknown.json.error.code], [404, 'unknown_run']);
+  assert.equal((await call('POST', `/api/runs/${run.json.id}/cancel`)).status, 200);
+  // An unsolved answer has its metrics, null.
+  const walled = { dimension: 2, bounds: { min: [0, 0], max: [10, 10] },
+                   obstacles: [{ type: 'rect', min: [6, 3], max: [10, 3.5] }, { type: 'rect', min: [6, 6.5], max: [10, 7] }, { type: 'rect', min: [6, 3], max: [6.5, 7] }] };
+  const failed = await call('POST', '/api/plan', JSON.stringify({ map: walled, model: 'unicycle', robot_radius: 0.3, start: [2, 5, 0], goal: [8, 5], goal_radius: 0.3, time_limit_s: 0.2 }));
+  assert.equal(failed.json.solved, false);
+  assert.equal(failed.json.metrics.length_m, null);
+});
+
 await check('5: quick presses of p leave one run on the server', async (page) => {
   await page.goto(`${base}/?map=bugtrap&paused=true`);
   await waitStatus(page, /^ready$/);
