@@ -274,7 +274,7 @@ await check('10: the GP panel labels its axes with the controls, has colour bars
   await page.waitForFunction(() => document.getElementById('gp-caption').textContent !== 'no window yet');
   const fig = page.locator('#gp-acquisition').locator('xpath=..');
   assert.match(await fig.locator('.gp-x').textContent(), /v_cmd \(m\/s\)/);
-  assert.match(await fig.locator('.gp-y').textContent(), /omega_cmd \(rad\/s\)/);
+  assert.match(await fig.locator('.gp-y').textContent(), /^-?[\d.]+omega_cmd \(rad\/s\)[\d.]+$/);
   assert.match(await fig.locator('.gp-bar').textContent(), /^-?[\d.]+-?[\d.]+$/);
   assert.match(await page.locator('#gp-caption').textContent(), /chosen #\d+: v_cmd -?[\d.]+ m\/s, omega_cmd -?[\d.]+ rad\/s|none feasible/);
   // Beside the map, not below the fold.

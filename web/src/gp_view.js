@@ -64,7 +64,9 @@ function frame(canvas) {
     const bar = el('div', 'gp-bar');
     bar.append(el('span', 'lo'), el('i', ''), el('span', 'hi'));
     bar.querySelector('i').style.background = `linear-gradient(90deg,${[0, 0.25, 0.5, 0.75, 1].map(rampCss).join(',')})`;
-    fig.prepend(el('span', 'gp-y'));
+    const y = el('div', 'gp-y');
+    y.append(el('span', 'lo'), el('span', 'name'), el('span', 'hi'));
+    fig.prepend(y);
     fig.append(x, bar);
   }
   return fig;
@@ -76,7 +78,9 @@ function labelFrame(fig, axes, range) {
   fig.querySelector('.gp-x .lo').textContent = num(x.lo);
   fig.querySelector('.gp-x .name').textContent = x.name;
   fig.querySelector('.gp-x .hi').textContent = num(x.hi);
-  fig.querySelector('.gp-y').textContent = `${y.name}: ${num(y.lo)} to ${num(y.hi)}`;
+  fig.querySelector('.gp-y .lo').textContent = num(y.lo);
+  fig.querySelector('.gp-y .name').textContent = y.name;
+  fig.querySelector('.gp-y .hi').textContent = num(y.hi);
   fig.querySelector('.gp-bar .lo').textContent = num(range[0]);
   fig.querySelector('.gp-bar .hi').textContent = num(range[1]);
 }
@@ -86,7 +90,7 @@ export function clearGp(caption) {
   for (const key of MAPS) {
     const canvas = document.getElementById(`gp-${key}`);
     canvas.getContext('2d').clearRect(0, 0, canvas.width, canvas.height);
-    for (const span of canvas.parentElement?.querySelectorAll?.('.gp-x span, .gp-bar span, .gp-y') ?? []) span.textContent = '';
+    for (const span of canvas.parentElement?.querySelectorAll?.('.gp-x span, .gp-bar span, .gp-y span') ?? []) span.textContent = '';
   }
   caption.textContent = 'no window yet';
 }

@@ -31,7 +31,8 @@ export function drawPlots(container, traj) {
     const div = document.createElement('div');
     div.dataset.plot = label;
     container.append(div);
-    charts.push(new uPlot({ width: 380, height: 110, legend: { show: false }, scales: { x: { time: false } },
+    // As wide as the panel beside the map allows, up to 380 px.
+    charts.push(new uPlot({ width: Math.max(240, Math.min(380, container.clientWidth || 380)), height: 110, legend: { show: false }, scales: { x: { time: false } },
                             series: [{ label: 't (s)' }, { label, stroke: colour, width: 1.5 }],
                             axes: [{}, { label, size: 50 }] }, [d.t, values], div));
   }
