@@ -5,7 +5,7 @@ import { state, loadScenarioFromUrl, saveScenarioToUrl, newRun, applyEvent, curr
 import { makeView, setMap, draw, toWorld } from './render.js';
 import { makeView3d, setMap3d, draw3d } from './view3d.js';
 import { drawGp, clearGp } from './gp_view.js';
-import { caption } from './captions.js';
+import { makePlayback } from './playback.js';
 import { drawPlots } from './plots.js';
 import { renderResult } from './result_view.js';
 import { legendItems, renderLegend } from './legend.js';
@@ -22,17 +22,9 @@ const $ = (id) => document.getElementById(id);
 const view = makeView($('canvas'));
 const view3d = makeView3d($('view-3d'));  // shown for 3-D maps, above their top view
 let config = null, models = [], planners = [], stream = null, redraw = 0;
-// null: follow the run live; otherwise the number of events shown (the timeline's position),
-// kept in the scenario as `at` so a link can point at one moment of a deterministic run.
-let cursor = null;
-function setCursor(c, save = true) {
-  cursor = c;
-  state.scenario.at = c;
-  if (save) saveScenarioToUrl();
-  scheduleDraw();
-}
 let runStatus = '';      // the current run's state as the server last said it
 let onModelChange = () => {};  // the parameters panel follows the model (bindScenarioControls)
+const playback = makePlayback({ $, redraw: () => scheduleDraw(), paused: () => runStatus === 'paused', stepPlanner: () => control('step') });
 let comparison = null;  // { results, colours, scene } of the last comparison, drawn until the next run
 
 // What a run's answer depends on in the scene: the world, the robot and the poses. A run or
@@ -54,9 +46,7 @@ function clearResults() {
   if (state.run && !state.run.done) api.cancel(state.run.id).catch(() => {});
   state.run = null;
   comparison = null;
-  stopReplay();
-  cursor = null;
-  state.scenario.at = null;
+  playback.reset();
   setRunButtons(false, false);
   setExports(null);
   renderResult($('result'), null);
@@ -90,7 +80,7 @@ const footprint = {
   index(run) {
     const traj = run?.done?.trajectory;
     if (!traj?.states?.length || !$('animate').checked) return null;
-    const speed = (replayRate().timeScale ?? 1) * 4;
+    const speed = (playback.rate().timeScale ?? 1) * 4;
     const k = Math.floor(((performance.now() - this.t0) / 1000) * speed / (traj.dt ?? 0.1)) % traj.states.length;
     if (!this.timer) this.timer = setTimeout(() => { this.timer = 0; scheduleDraw(); }, 33);
     return k;
@@ -100,6 +90,7 @@ function scheduleDraw() {
   if (redraw) return;
   redraw = requestAnimationFrame(() => {
     redraw = 0;
+    const cursor = playback.cursor();
     const run = state.run && cursor !== null ? runAt(state.run, cursor) : state.run;
     const stale = isStale();
     const shown = { ...state.scenario, robotRadius: state.mapInfo?.problem?.robot_radius,
@@ -117,75 +108,8 @@ function scheduleDraw() {
     syncAltitudes();
     $('undo').disabled = !canUndo();
     $('redo').disabled = !canRedo();
-    updateTimeline();
+    playback.update();
   });
-}
-
-// The timeline: one step per event; dragging it shows the run as it stood then, and the
-// right end follows the run live.
-function updateTimeline() {
-  const slider = $('scrub'), run = state.run;
-  for (const id of ['replay', 'replay-back', 'replay-next']) $(id).disabled = !browsable(run);
-  if (!run) {
-    slider.disabled = true;
-    $('scrub-label').textContent = 'no run';
-    return;
-  }
-  const n = run.events.length;
-  slider.disabled = false;
-  $('caption').textContent = caption(run.events[(cursor === null ? n : cursor) - 1]);
-  slider.max = String(n);
-  const shown = cursor === null ? n : cursor;
-  slider.value = String(shown);
-  const last = run.events[shown - 1];
-  $('scrub-label').textContent = `event ${shown} of ${n}, t = ${(last?.t ?? 0).toFixed(3)} s` + (cursor === null ? ' (live)' : '');
-}
-
-// Replay of a run on its own clock (events carry their time) at a multiple of it, or at a
-// number of events a second: a run of 30 ms holds hundreds of events, and a caption needs a
-// second or two to be read.
-const replayRate = () => {
-  const v = $('replay-speed').value;
-  return v.startsWith('e') ? { eventsPerS: Number(v.slice(1)) } : { timeScale: Number(v) };
-};
-// A run's events can be replayed and stepped through once it is done, or while it is paused.
-const browsable = (run) => Boolean(run?.done) || (Boolean(run) && runStatus === 'paused');
-let replayTimer = 0;
-function stopReplay() {
-  if (replayTimer) setCursor(cursor);
-  clearInterval(replayTimer);
-  replayTimer = 0;
-  $('replay').textContent = 'Replay';
-}
-function toggleReplay() {
-  const run = state.run;
-  if (!browsable(run)) return;
-  if (replayTimer) return stopReplay();
-  if (cursor === null || cursor >= run.events.length) cursor = 0;
-  const { timeScale, eventsPerS } = replayRate();
-  const t0 = performance.now(), runT0 = run.events[cursor]?.t ?? 0, first = cursor;
-  $('replay').textContent = 'Pause replay';
-  replayTimer = setInterval(() => {
-    const elapsed = (performance.now() - t0) / 1000;
-    if (eventsPerS) cursor = Math.max(cursor, Math.min(run.events.length, first + Math.floor(elapsed * eventsPerS)));
-    else while (cursor < run.events.length && run.events[cursor].t <= runT0 + elapsed * timeScale) cursor++;
-    if (cursor >= run.events.length) {
-      cursor = null;
-      stopReplay();
-    }
-    state.scenario.at = cursor;  // saved to the URL when the replay stops
-    scheduleDraw();
-  }, 30);
-}
-// One event back or on; on past the last event of a paused run steps the planner.
-function stepReplay(delta) {
-  const run = state.run;
-  if (!browsable(run)) return;
-  stopReplay();
-  const n = run.events.length;
-  if (delta > 0 && cursor === null && !run.done) return control('step');
-  const c = Math.min(n, Math.max(0, (cursor === null ? n : cursor) + delta));
-  setCursor(c === n ? null : c);
 }
 
 function fill(select, items, value) {
@@ -292,7 +216,7 @@ async function startPlan({ thenAt = null } = {}) {
     const run = await api.startRun(currentProblem());
     newRun(run.id);
     state.run.scene = sceneKey();
-    setCursor(null);
+    playback.setCursor(null);
     // The server says which planners can pause and step (GET /api/planners).
     const pausable = planners.find((p) => p.name === state.scenario.planner)?.supports_pause ?? false;
     setRunButtons(true, pausable, state.scenario.paused);
@@ -314,7 +238,7 @@ async function startPlan({ thenAt = null } = {}) {
         drawPlots($('plots'), m.solved ? m.trajectory : null);
         status(describeDone(run.id, m));
         renderResult($('result'), m);
-        if (thenAt !== null) setCursor(thenAt < state.run.events.length ? thenAt : null);
+        if (thenAt !== null) playback.setCursor(thenAt < state.run.events.length ? thenAt : null);
         if (streamWasThinned(state.run))
           api.tree(run.id).then((t) => { if (state.run?.id === t.id) { applyWholeTree(t.workers); scheduleDraw(); } }).catch(() => {});
       }
@@ -330,9 +254,9 @@ async function control(action) {
   if (!run || run.done) return;
   if (action === 'play-pause') action = $('play-pause').textContent === 'Pause' ? 'pause' : 'resume';
   // Resuming or stepping follows the run live again, wherever the timeline was left.
-  if (action !== 'pause' && cursor !== null) {
-    stopReplay();
-    setCursor(null);
+  if (action !== 'pause' && playback.cursor() !== null) {
+    playback.stop();
+    playback.setCursor(null);
   }
   if (action === 'cancel') {
     // Said at once; "cancelled" follows when the planner has stopped and the stream ends.
@@ -483,23 +407,16 @@ function bindComparison() {
 // Plan, pause, step, cancel, replay and the timeline, by button and by key.
 function bindRunControls() {
   $('plan').onclick = plan;
-  $('replay').onclick = toggleReplay;
-  $('replay-back').onclick = () => stepReplay(-1);
-  $('replay-next').onclick = () => stepReplay(1);
+  playback.bind();
   document.addEventListener('keydown', (ev) => {
     if (typing(ev) || ev.ctrlKey || ev.metaKey) return;
-    if (ev.key === ' ') { ev.preventDefault(); toggleReplay(); }
-    else if (ev.key === 'ArrowRight') stepReplay(1);
-    else if (ev.key === 'ArrowLeft') stepReplay(-1);
+    if (ev.key === ' ') { ev.preventDefault(); playback.toggle(); }
+    else if (ev.key === 'ArrowRight') playback.step(1);
+    else if (ev.key === 'ArrowLeft') playback.step(-1);
     else if (ev.key === 'p') plan();
     else if (ev.key === 's' && !$('step').disabled) control('step');
     else if (ev.key === 'k' && !$('play-pause').disabled) control('play-pause');
   });
-  $('scrub').oninput = () => {
-    stopReplay();
-    const v = Number($('scrub').value);
-    setCursor(state.run && v >= state.run.events.length ? null : v);
-  };
   for (const a of ['play-pause', 'step', 'cancel']) $(a).onclick = () => control(a);
 }
 
@@ -556,7 +473,7 @@ function bindMapEditing() {
 function resumeSharedLink() {
   if (state.scenario.at !== null) {
     if (state.scenario.deterministic) plan({ thenAt: state.scenario.at });
-    else setCursor(null);
+    else playback.setCursor(null);
   }
 }
 
