@@ -164,32 +164,45 @@ bool PlannerProcess::command(Command c) {
   return fd_ >= 0 && ::send(fd_, &b, 1, MSG_NOSIGNAL | MSG_DONTWAIT) == 1;
 }
 
-bool PlannerProcess::read_exact(char* out, std::size_t n) {
-  while (n > 0) {
-    const ssize_t r = ::recv(fd_, out, n, 0);
-    if (r < 0 && errno == EINTR) continue;
-    if (r <= 0) return false;
-    out += r;
-    n -= static_cast<std::size_t>(r);
+bool PlannerProcess::take_frame(Frame& kind, std::string& payload) {
+  if (inbox_.size() < kHeader) return false;
+  std::uint32_t n = 0;
+  for (int i = 0; i < 4; ++i) n |= static_cast<std::uint32_t>(static_cast<unsigned char>(inbox_[1 + i])) << (8 * i);
+  if (n > kMaxPayload) {
+    broken_ = true;
+    return false;
   }
+  if (inbox_.size() < kHeader + n) return false;
+  kind = static_cast<Frame>(inbox_[0]);
+  payload.assign(inbox_, kHeader, n);
+  inbox_.erase(0, kHeader + n);
   return true;
 }
 
+// One wait at most, then what has come: the caller's watchdog runs between calls, however
+// the bytes trickle in.
 PlannerProcess::Read PlannerProcess::read(Frame& kind, std::string& payload, int timeout_ms) {
-  pollfd p{fd_, POLLIN, 0};
-  int r;
-  do r = ::poll(&p, 1, timeout_ms);
-  while (r < 0 && errno == EINTR);
-  if (r == 0) return Read::Timeout;
-  char header[kHeader];
-  if (r < 0 || !read_exact(header, kHeader)) return Read::End;
-  std::uint32_t n = 0;
-  for (int i = 0; i < 4; ++i) n |= static_cast<std::uint32_t>(static_cast<unsigned char>(header[1 + i])) << (8 * i);
-  if (n > kMaxPayload) return Read::End;
-  payload.resize(n);
-  if (!read_exact(payload.data(), n)) return Read::End;
-  kind = static_cast<Frame>(header[0]);
-  return Read::Frame;
+  bool waited = false;
+  for (;;) {
+    if (take_frame(kind, payload)) return Read::Frame;
+    if (broken_) return Read::End;
+    if (!waited) {
+      pollfd p{fd_, POLLIN, 0};
+      int r;
+      do r = ::poll(&p, 1, timeout_ms);
+      while (r < 0 && errno == EINTR);
+      if (r == 0) return Read::Timeout;
+      if (r < 0) return Read::End;
+      waited = true;
+    }
+    char buf[64 * 1024];
+    ssize_t got;
+    do got = ::recv(fd_, buf, sizeof buf, MSG_DONTWAIT);
+    while (got < 0 && errno == EINTR);
+    if (got < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return Read::Timeout;  // part of a frame, for now
+    if (got <= 0) return Read::End;
+    inbox_.append(buf, static_cast<std::size_t>(got));
+  }
 }
 
 std::string PlannerProcess::wait(bool kill) {

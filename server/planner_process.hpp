@@ -84,13 +84,18 @@ class PlannerProcess {
 
   enum class Read { Frame, End, Timeout };
   // Only the thread that waits for the child. End: the child closed its socket (exited).
+  // Timeout also when only part of a frame has come (a child stopped or killed half-way
+  // through writing one must not hold the reader, whose watchdog would never run): the part
+  // is kept for the next call.
   Read read(Frame& kind, std::string& payload, int timeout_ms);
   // Reaps the child (killing it first if `kill`); describes how it ended: "" for a clean exit,
   // else e.g. "was killed by signal 11 (Segmentation fault)". Same thread as read().
   std::string wait(bool kill = false);
 
  private:
-  bool read_exact(char* out, std::size_t n);
+  bool take_frame(Frame& kind, std::string& payload);  // from inbox_, when it holds a whole one
+  std::string inbox_;  // bytes read but not yet returned as a frame
+  bool broken_ = false;  // a length past kMaxPayload: the child is not one of ours any more
   int fd_ = -1, child_fd_ = -1;
   std::atomic<pid_t> pid_{0};
   std::mutex command_mutex_;
