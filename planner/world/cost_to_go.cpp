@@ -91,10 +91,15 @@ CostToGo::CostToGo(const World& world, const Vec3& target, double target_radius,
   // Seeds: passable cells whose centre is within the target region (or within a cell of it,
   // so that a target region smaller than a cell still has one).
   const double reach = target_radius + cell_;
+  // Clamped to the grid before the cast: a radius of 1e308 must not overflow an int.
+  const auto cell_index = [&](double v, int a) {
+    const double i = std::floor((v - origin_[a]) / cell_);
+    return static_cast<int>(std::min(std::max(i, 1.0), std::max(1.0, static_cast<double>(n_[a] - 2))));
+  };
   int lo[3], hi[3];
   for (int a = 0; a < 3; ++a) {
-    lo[a] = a < dim_ ? std::max(1, static_cast<int>(std::floor((target[a] - reach - origin_[a]) / cell_))) : 0;
-    hi[a] = a < dim_ ? std::min(n_[a] - 2, static_cast<int>(std::floor((target[a] + reach - origin_[a]) / cell_))) : 0;
+    lo[a] = a < dim_ ? cell_index(target[a] - reach, a) : 0;
+    hi[a] = a < dim_ ? cell_index(target[a] + reach, a) : 0;
   }
   for (int z = lo[2]; z <= hi[2]; ++z)
     for (int y = lo[1]; y <= hi[1]; ++y)

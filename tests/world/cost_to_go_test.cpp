@@ -117,6 +117,16 @@ TEST(CostToGo, OpenMapReadsTheStraightLineDistance) {
   }
 }
 
+// A target region past every bound (a request's goal_radius of 1e308) or off the map is no
+// overflow: everything is in the first, nothing is seeded by the second.
+TEST(CostToGo, HugeOrFarTargetsStayOnTheGrid) {
+  const World w = map2d(json::array(), 20.0);
+  const CostToGo all(w, Vec3(9, 9, 0), 1e308, 0.3);
+  EXPECT_EQ(all.at(Vec3(2, 2, 0)), 0.0);
+  const CostToGo none(w, Vec3(1e9, -1e9, 0), 0.5, 0.3);
+  EXPECT_FALSE(none.reachable(Vec3(2, 2, 0)));
+}
+
 TEST(CostToGo, LeadsRoundAWallThroughItsGap) {
   // A wall across x = 5 with one gap at y in [8, 9].
   const World w = map2d({{{"type", "rect"}, {"min", {5, 0}}, {"max", {5.4, 8}}}, {{"type", "rect"}, {"min", {5, 9}}, {"max", {5.4, 10}}}});
