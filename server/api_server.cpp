@@ -379,9 +379,7 @@ void ApiServer::install_planning_routes() {
     PlanRequest pr = job.setup.request(*job.problem);
     pr.cancel = &stopping_;
     const PlanResult r = plan(*job.setup.info, *job.setup.planner, pr);
-    nlohmann::json out = plan_result_json(r, *job.problem, job.setup.seed);
-    out["warnings"] = plan_warnings(*job.problem);
-    send_json(res, out);
+    send_json(res, plan_answer_json(r, job));
   });
 }
 

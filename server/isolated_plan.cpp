@@ -26,9 +26,7 @@ void plan_in_child(const PlanJob& job, ChildChannel& channel) {
     PlanRequest pr = job.setup.request(*job.problem);
     pr.cancel = &cancel;
     const PlanResult r = plan(*job.setup.info, *job.setup.planner, pr);
-    nlohmann::json out = plan_result_json(r, *job.problem, job.setup.seed);
-    out["warnings"] = plan_warnings(*job.problem);
-    channel.send(Frame::Result, dump_json(out));
+    channel.send(Frame::Result, dump_json(plan_answer_json(r, job)));
   } catch (...) {
     const ApiError e = as_api_error(std::current_exception());
     channel.send(Frame::Error, dump_json({{"status", e.status}, {"code", e.code}, {"message", e.what()}, {"field", e.field},

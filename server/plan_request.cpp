@@ -8,6 +8,7 @@
 #include "core/reachability.hpp"
 #include "io/json_fields.hpp"
 #include "io/json_text.hpp"
+#include "io/plan_json.hpp"
 #include "util/input_error.hpp"
 #include "util/utf8.hpp"
 #include "world/map_limits.hpp"
@@ -116,6 +117,12 @@ nlohmann::json plan_warnings(const Problem& problem) {
   nlohmann::json w = nlohmann::json::array();
   if (const auto hint = unreachable_goal_hint(problem)) w.push_back({{"code", "goal_unreachable"}, {"message", *hint}});
   return w;
+}
+
+nlohmann::json plan_answer_json(const PlanResult& result, const PlanJob& job) {
+  nlohmann::json out = plan_result_json(result, *job.problem, job.setup.seed);
+  out["warnings"] = plan_warnings(*job.problem);
+  return out;
 }
 
 PlanJob parse_plan_request(const std::string& body, const ServerConfig& cfg, MapLibrary& maps, bool run) {

@@ -50,6 +50,9 @@ PlanJob parse_plan_request(const std::string& body, const ServerConfig& config, 
 // the planner process: the field cache's lock must never be taken by the server, which forks).
 nlohmann::json plan_warnings(const Problem& problem);
 
+// A synchronous plan's answer: the trajectory JSON with its metrics and stats, and the warnings.
+nlohmann::json plan_answer_json(const PlanResult& result, const PlanJob& job);
+
 // Maps an InputError to the API's error (400 for wrong types, 422 otherwise).
 [[noreturn]] void rethrow_input_error(const std::exception& e);
 

@@ -420,6 +420,9 @@ function bindRunControls() {
   for (const a of ['play-pause', 'step', 'cancel']) $(a).onclick = () => control(a);
 }
 
+// Whether a pose lies strictly inside a map's planar bounds.
+const onMap = (b, p) => Boolean(p) && p[0] > b.min[0] && p[0] < b.max[0] && p[1] > b.min[1] && p[1] < b.max[1];
+
 // Obstacles drawn, uploaded, undone and reverted.
 function bindMapEditing() {
   const edited = (changed = true) => {
@@ -436,9 +439,8 @@ function bindMapEditing() {
       const b = state.scenario.customMap.bounds;
       fitView();
       // A pose off the new map would only earn a 422 on Plan: ask for new ones instead.
-      const on = (p) => p && p[0] > b.min[0] && p[0] < b.max[0] && p[1] > b.min[1] && p[1] < b.max[1];
-      if (!on(state.scenario.start)) state.scenario.start = null;
-      if (!on(state.scenario.goal)) state.scenario.goal = null;
+      if (!onMap(b, state.scenario.start)) state.scenario.start = null;
+      if (!onMap(b, state.scenario.goal)) state.scenario.goal = null;
       clearResults();
       status(state.scenario.start && state.scenario.goal ? 'map uploaded' : 'map uploaded: click to place the start, shift-click the goal');
       edited();
@@ -456,9 +458,8 @@ function bindMapEditing() {
     replaceMap(null);  // undoable, like any edit
     // Poses an upload left off (or outside) the built-in map are the map's own again.
     const b = state.mapInfo.bounds, p = state.mapInfo.problem;
-    const on = (q) => q && q[0] > b.min[0] && q[0] < b.max[0] && q[1] > b.min[1] && q[1] < b.max[1];
-    if (!on(state.scenario.start)) state.scenario.start = p?.start ?? null;
-    if (!on(state.scenario.goal)) state.scenario.goal = p?.goal ?? null;
+    if (!onMap(b, state.scenario.start)) state.scenario.start = p?.start ?? null;
+    if (!onMap(b, state.scenario.goal)) state.scenario.goal = p?.goal ?? null;
     fitView();
     edited();
   };
