@@ -34,6 +34,14 @@ add_test(NAME bench_end_to_end
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cli/bench_end_to_end.sh $<TARGET_FILE:bowconnect> ${PROJECT_SOURCE_DIR})
 set_tests_properties(bench_end_to_end PROPERTIES TIMEOUT 600)
 
+# The README's run command (scripts/run), on this very build folder: only in a Release build,
+# the kind scripts/run configures (the sanitizer builds' folders are never handed to it).
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  add_test(NAME studio_run_command
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ship/run_command_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(studio_run_command PROPERTIES TIMEOUT 600)
+endif()
+
 # The studio in Debian's chromium through playwright-core (installed by scripts/build).
 find_program(BOWC_NODE node REQUIRED)
 # Each file starts its own server and browser (tests/web/support/harness.mjs).
