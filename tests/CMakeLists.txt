@@ -42,6 +42,10 @@ if(CMAKE_BUILD_TYPE STREQUAL "Release")
   set_tests_properties(studio_run_command PROPERTIES TIMEOUT 600)
 endif()
 
+# The README and docs link only into the repository (a clone is all a newcomer has).
+find_program(BOWC_PYTHON python3 REQUIRED)
+add_test(NAME docs_links COMMAND ${BOWC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/ship/doc_links_test.py ${PROJECT_SOURCE_DIR})
+
 # The studio in Debian's chromium through playwright-core (installed by scripts/build).
 find_program(BOWC_NODE node REQUIRED)
 # Each file starts its own server and browser (tests/web/support/harness.mjs).
