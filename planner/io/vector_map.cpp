@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "util/folder_name.hpp"
 #include "util/input_error.hpp"
 #include "io/map_fields.hpp"
 #include "world/map_limits.hpp"
@@ -23,10 +24,6 @@ namespace fs = std::filesystem;
 // One ring of cells beyond the bounds, so the walls are in the grid and off-grid reads are
 // already deep in obstacle.
 constexpr int kPad = 1;
-
-std::string where(const fs::path& dir) {
-  return fs::absolute(dir).lexically_normal().string();
-}
 
 int read_dimension(const nlohmann::json& map, const std::string& prefix) {
   auto it = map.find("dimension");
@@ -87,7 +84,7 @@ std::unique_ptr<ExactGeometry> read_obstacle(const nlohmann::json& o, int dim, c
   const fs::path path = base_dir / rel;
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))
-    throw InputError(pf, pf + ": mesh file '" + rel + "' not found (looked in " + where(path.parent_path()) + ")");
+    throw InputError(pf, pf + ": mesh file '" + rel + "' not found (looked in " + folder_name(path.parent_path()) + ")");
   return std::make_unique<MeshObstacle>(read_mesh(path, pf));
 }
 

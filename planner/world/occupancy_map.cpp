@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "util/folder_name.hpp"
 #include "util/input_error.hpp"
 #include "world/grey_image.hpp"
 #include "world/map_limits.hpp"
@@ -129,7 +130,7 @@ OccupancyGrid load_occupancy_grid(const std::filesystem::path& yaml_path, const 
   std::error_code ec;
   if (!std::filesystem::is_regular_file(image_path, ec))
     throw InputError(f.field("image"), "map image '" + image_node.Scalar() + "' not found (looked in " +
-                                           std::filesystem::absolute(image_path.parent_path()).lexically_normal().string() + ")");
+                                           folder_name(image_path.parent_path()) + ")");
   const GreyImage img = read_grey_image(image_path, f.field("image"), kMaxGridCells);
   const std::size_t cells = static_cast<std::size_t>(img.width + 2) * (img.height + 2);
   if (cells > kMaxGridCells)

@@ -3,7 +3,7 @@
 # rejects each kind of bad input with exit 2 and a message naming what is wrong, and
 # render writes a PNG.
 set -uo pipefail
-bin="$1"; src="$2"
+bin=$(realpath "$1"); src=$(realpath "$2")
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 fails=0; passes=0
 ok() { passes=$((passes + 1)); }
@@ -60,6 +60,17 @@ printf 'image: missing.png\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccu
 mk noimage '[1, 1, 0]' '[2, 2]' unicycle '"ros.yaml"'
 expect_reject "missing image" "$tmp/noimage.json" "missing.png"
 expect_reject "missing file" "$tmp/does-not-exist.json" "no such file"
+# Named by a bare file name from its own folder: the folder in the message is the working one
+# (it was an internal error, exit 3).
+cat >"$tmp/nomesh.json" <<'J'
+{"map": {"dimension": 3, "bounds": {"min": [0, 0, 0], "max": [10, 10, 5]},
+         "obstacles": [{"type": "mesh", "path": "missing.stl"}]},
+ "model": "quadrotor", "robot_radius": 0.3, "start": [1, 1, 1, 0], "goal": [8, 8, 2], "goal_radius": 0.5}
+J
+cd "$tmp"
+expect_reject "missing image, bare name" noimage.json "map image 'missing.png' not found (looked in $tmp"
+expect_reject "missing mesh, bare name" nomesh.json "mesh file 'missing.stl' not found (looked in $tmp"
+cd - >/dev/null
 
 # render: a problem, a bare map, a problem with a trajectory overlay.
 cat >"$tmp/traj.json" <<'J'
