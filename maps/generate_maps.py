@@ -9,7 +9,7 @@ Needs Debian's python3 and python3-numpy, nothing else. Deterministic: the rando
 (forest, quad-1, quad-3) use numpy's legacy RandomState with fixed seeds, and the output is
 byte-identical from run to run.
 
-Writes, per map NAME: NAME.map.json (vector map, spec/FORMATS.md), NAME.problem.json (its
+Writes, per map NAME: NAME.map.json (vector map, docs/FORMATS.md), NAME.problem.json (its
 default problem, "map": "NAME.map.json"), meshes/*.stl|*.obj (closed triangle meshes used by
 3-D maps), problems.json (the problem set, every default problem with the models that fit)
 and README.md (one section per map, with the numbers computed here).
@@ -987,7 +987,7 @@ def check_dir(d, names=None, bicycle=True, log=print):
 def readme(specs, results):
     res = {r["name"]: r for r in results}
     L = ["# BOWConnect maps", "",
-         "The project's own benchmark maps: vector maps in the JSON format of `spec/FORMATS.md`, each with a",
+         "The project's own benchmark maps: vector maps in the JSON format of `docs/FORMATS.md`, each with a",
          "default problem. Everything in this folder, this README included, is written by",
          "`generate_maps.py` (Debian `python3` + `python3-numpy`, deterministic); do not edit the JSON by hand,",
          "change the generator and run it:", "",

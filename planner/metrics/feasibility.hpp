@@ -1,5 +1,5 @@
 #pragma once
-// Our own feasibility checker: the rules of spec/MODELS.md "What feasible means", in C++.
+// Our own feasibility checker: the rules of docs/MODELS.md "What feasible means", in C++.
 // Planners run it on every trajectory before returning it, and the tests run it on every
 // trajectory they see; ../shared/tools/verify_traj.py is the independent second opinion.
 //

@@ -3,7 +3,7 @@
 // into one small interface because our three robots share everything but their ODE:
 //
 //   step(s, u)        one classical RK4 step of dt = 0.1 s under a zero-order-hold control,
-//                     with exactly the saturation laws of spec/MODELS.md;
+//                     with exactly the saturation laws of docs/MODELS.md;
 //   step_back(s1, u)  the state s0 with step(s0, u) == s1 (Newton on the RK4 map), so that
 //                     backward trees, replayed forward, reproduce themselves;
 //   limits            the named, overridable limits of MODELS.md.
