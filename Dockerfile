@@ -9,7 +9,7 @@ FROM debian:bookworm AS build
 WORKDIR /src
 COPY deps/ deps/
 COPY scripts/install-deps scripts/install-deps
-RUN ./scripts/install-deps build && rm -rf /var/lib/apt/lists/*
+RUN ./scripts/install-deps build && apt-get clean && rm -rf /var/lib/apt/lists/*
 COPY . .
 RUN ./scripts/build bowconnect-server && strip build/server/bowconnect-server
 
@@ -18,7 +18,7 @@ FROM debian:bookworm-slim
 WORKDIR /opt/bowconnect
 COPY deps/ deps/
 COPY scripts/install-deps scripts/install-deps
-RUN ./scripts/install-deps runtime && rm -rf /var/lib/apt/lists/*
+RUN ./scripts/install-deps runtime && apt-get clean && rm -rf /var/lib/apt/lists/*
 COPY --from=build /src/build/server/bowconnect-server bin/
 COPY --from=build /src/web/ web/
 COPY maps/ maps/
