@@ -437,7 +437,8 @@ void ApiServer::install_run_routes() {
 
 void ApiServer::bind() {
   http_port_ = config_.port == 0 ? http_->bind_to_any_port(config_.host) : (http_->bind_to_port(config_.host, config_.port) ? config_.port : -1);
-  if (http_port_ < 0) throw std::runtime_error("cannot listen on " + config_.host + ":" + std::to_string(config_.port));
+  if (http_port_ < 0) throw std::runtime_error("cannot listen on " + config_.host + ":" + std::to_string(config_.port) +
+                             " (is another server on that port? choose one with --port or BOWC_PORT)");
   streams_->start();
 }
 

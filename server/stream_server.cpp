@@ -137,7 +137,8 @@ void StreamServer::start() {
   s.ws.set_fail_handler([&s](Hdl h) { s.on_close(h); });
   websocketpp::lib::error_code ec;
   s.ws.listen(s.host, std::to_string(s.port), ec);
-  if (ec) throw std::runtime_error("cannot listen for WebSockets on " + s.host + ":" + std::to_string(s.port) + ": " + ec.message());
+  if (ec) throw std::runtime_error("cannot listen for WebSockets on " + s.host + ":" + std::to_string(s.port) + ": " + ec.message() +
+                                   " (choose another port with --ws-port or BOWC_WS_PORT)");
   s.ws.start_accept(ec);
   if (ec) throw std::runtime_error("cannot accept WebSockets: " + ec.message());
   auto ep = s.ws.get_local_endpoint(ec);

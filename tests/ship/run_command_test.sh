@@ -65,4 +65,17 @@ p=$(free_port) w=$(free_port)
 start env BOWC_PORT="$p" BOWC_WS_PORT="$w" --
 expect_studio_at env "$p" "$w"
 stop env
+# A port already taken: a message that says what to do, and a failing exit, not a URL.
+p=$(free_port)
+python3 -c 'import socket, sys, time
+s = socket.socket(); s.bind(("127.0.0.1", int(sys.argv[1]))); s.listen(); time.sleep(60)' "$p" &
+holder=$!
+for _ in $(seq 50); do (exec 3<>"/dev/tcp/127.0.0.1/$p") 2>/dev/null && break; sleep 0.1; done
+rc=0
+BOWC_BUILD_DIR="$build" timeout 120 "$src/scripts/run" --port "$p" --ws-port "$(free_port)" >"$work/taken.out" 2>"$work/taken.err" || rc=$?
+kill "$holder" 2>/dev/null || true
+[ "$rc" = 1 ] || fail "taken port: exit code $rc (expected 1)"
+grep -q "cannot listen on 127.0.0.1:$p (is another server on that port? choose one with --port" "$work/taken.err" ||
+  fail "taken port: no message naming --port"
+grep -q '^studio: ' "$work/taken.err" && fail "taken port: a URL was printed for a server that is not there"
 echo "ok: scripts/run printed and served http://localhost:$p, stopped on Ctrl-C, compiled nothing"
