@@ -54,10 +54,12 @@ expect_studio_at() {
 p=$(free_port) w=$(free_port)
 start flag -- --port "$p" --ws-port "$w"
 expect_studio_at flag "$p" "$w"
-# The build step's own lines are shown, and it compiled nothing: the folder is the test's own.
+# The build step's own lines are shown, and it compiled nothing: the folder is the test's own,
+# configured with the same flags. (The one file made from the repository's commit,
+# build_info.cpp, is compiled again after a commit, rightly: it is not counted.)
 grep -q 'compiling bowconnect-server' "$work/flag.err" || fail "flag: the build step said nothing"
-if grep -E 'Building (CXX|C) object|Linking' "$work/flag.out" >/dev/null; then
-  fail "flag: scripts/run compiled again what the suite's build had compiled: $(grep -E 'Building|Linking' "$work/flag.out" | head -3)"
+if grep -E 'Building (CXX|C) object' "$work/flag.out" | grep -v '/build_info\.cpp\.o$' >/dev/null; then
+  fail "flag: scripts/run compiled again what the suite's build had compiled: $(grep -E 'Building' "$work/flag.out" | head -3)"
 fi
 stop flag
 
