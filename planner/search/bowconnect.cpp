@@ -97,10 +97,15 @@ struct Worker {
   // A forward car tree's growth once every window start has retired (iterate()).
   std::optional<LatticeFrontier> lattice;
 
-  Worker(int i, Direction d, const Problem& p, const BowParams& bp, const GrowthPolicy& policy, double radius,
-         double cell, double coarse, Rng r)
-      : id(i), dir(d), tree(d, cell, p.world->dimension(), coarse), rng(r) {
+  // The tree (with its root) is made at once, since others may read it; the window and the
+  // lattice, most of a worker's memory, only when it starts growing (start_growing()).
+  Worker(int i, Direction d, double cell, int dimension, double coarse, Rng r)
+      : id(i), dir(d), tree(d, cell, dimension, coarse), rng(r) {}
+
+  // Makes the window (and a forward car tree's lattice) for growing in direction d.
+  void start_growing(const Problem& p, const BowParams& bp, const GrowthPolicy& policy, double radius, Direction d) {
     window.emplace(p, bp, d, radius);
+    lattice.reset();
     if (bp.car_lattice && d == Direction::Forward && policy.heading_aware)
       lattice.emplace(p, d, radius, window->commit_steps(), window->required_steps());
   }
@@ -568,9 +573,7 @@ void turn_forward(Search& s, Worker& w) {
     std::unique_lock lock(w.tree.mutex());
     w.prefix = std::move(prefix);
   }
-  w.window.emplace(p, s.params, Direction::Forward, s.radius);
-  if (s.params.car_lattice && s.policy.heading_aware)
-    w.lattice.emplace(p, Direction::Forward, s.radius, w.window->commit_steps(), w.window->required_steps());
+  w.start_growing(p, s.params, s.policy, s.radius, Direction::Forward);
   w.tree.add_root(root, m.position(root));
   if (s.to_goal) {
     w.guide.emplace(*s.to_goal, m, s.guide_ahead, false);
@@ -787,7 +790,7 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   const auto workers_t0 = Clock::now();
   for (int i = 0; i < n; ++i) {
     const Direction d = i < n_forward ? Direction::Forward : Direction::Backward;
-    auto w = std::make_unique<Worker>(i, d, p, params, s.policy, s.radius, s.cell, coarse, Rng::for_worker(req.seed, i));
+    auto w = std::make_unique<Worker>(i, d, s.cell, p.world->dimension(), coarse, Rng::for_worker(req.seed, i));
     if (s.policy.heading_aware && params.car_cell_cap > 0)
       w->tree.set_selectable_per_cell(params.car_cell_cap, params.car_cell_cap_per_heading, p.model->heading_index());
     if (d == Direction::Forward) {
@@ -801,10 +804,14 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
       if (!g) continue;  // no free rest state found near the goal: this worker sits out
       w->tree.add_root(*g, p.model->position(*g));
     }
+    if (i == 0) w->start_growing(p, params, s.policy, s.radius, d);
     s.workers.push_back(std::move(w));
   }
-  // A backward worker's guide, on its own thread.
+  // What a worker needs to grow that the others never read, made when it joins (on its own
+  // thread): its window, and a backward worker's guide. A worker that never joins (the plan
+  // ended within stagger_windows) then costs only its tree's root.
   auto prepare = [&s, &p, &params, start](Worker& w) {
+    if (!w.window) w.start_growing(p, params, s.policy, s.radius, w.dir);
     if (!params.guidance || w.dir != Direction::Backward || w.guide) return;
     // Stoppable: a plan solved meanwhile should not wait for the rest of this field.
     std::call_once(s.to_start_once, [&] {
