@@ -20,10 +20,10 @@ std::string listing(const std::vector<std::string>& names) {
   return out;
 }
 
-// The models that move in `dim` dimensions.
+// The default models that move in `dim` dimensions.
 std::vector<std::string> models_of_dimension(int dim) {
   std::vector<std::string> out;
-  for (const auto& name : model_names())
+  for (const auto& name : default_model_names())
     if (make_model(name)->position_dim() == dim) out.push_back(name);
   return out;
 }

@@ -3,6 +3,7 @@
 // classical RK4 step over a fixed-size state. The concrete model supplies only its ODE.
 #include <array>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 #include "model/motion_model.hpp"
@@ -23,6 +24,15 @@ inline FixedState<N> rk4(const FixedState<N>& s, double h, F&& f) {
   const FixedState<N> k4 = f(s + h * k3);
   return s + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
+
+// One explicit Euler step of size h for s' = f(s) (the integrator of Dynobench's systems).
+template <int N, class F>
+inline FixedState<N> euler(const FixedState<N>& s, double h, F&& f) {
+  return s + h * f(s);
+}
+
+// An angle in [-pi, pi), as Dynobench's systems keep theirs.
+inline double wrap_angle(double a) { return a - 2.0 * std::numbers::pi * std::floor((a + std::numbers::pi) / (2.0 * std::numbers::pi)); }
 
 // Limit values in the order of the model's LimitSpec table.
 template <std::size_t K>

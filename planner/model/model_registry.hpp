@@ -15,6 +15,9 @@
 namespace bowc {
 
 std::vector<std::string> model_names();
+// The models a problem that names none is planned with (each that fits its map's dimension):
+// ours, not the systems of other benchmarks, which their own problems name.
+std::vector<std::string> default_model_names();
 
 // Limit overrides by name, e.g. {"wheelbase": 0.5}.
 using LimitOverrides = std::map<std::string, double>;
@@ -23,6 +26,7 @@ struct ModelEntry {
   std::string name;
   std::span<const LimitSpec> limits;
   std::function<std::unique_ptr<MotionModel>(const LimitOverrides&)> make;
+  bool in_default_sets = true;  // see default_model_names()
 };
 
 // Adds a model under a new name until the returned handle is destroyed (a test's or an

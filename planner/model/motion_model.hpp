@@ -40,6 +40,10 @@ struct ModelCapabilities {
   // Does it come to rest exactly within a step (the bicycle's control limiting does)? A
   // velocity lag only approaches rest, so a tree rooted at rest could never grow.
   bool rests_exactly = false;
+  // Does step() keep every state within its limits under any admissible control (the lags
+  // saturate, the bicycle limits its control)? Otherwise (Dynobench's second-order unicycle)
+  // the limits are constraints: window_control() keeps to them, other callers must check.
+  bool step_keeps_limits = true;
   double max_speed = 0.0;             // top horizontal speed (m/s): how far a window reaches
   // The fastest it changes heading (rad/s; a car: at top speed and full lock). With
   // max_speed it prices a turn in metres: max_speed / max_turn_rate per radian.
@@ -52,6 +56,9 @@ struct LimitSpec {
   double default_value;
   std::string unit;
   std::string description;
+  // A bound that may be zero or negative (a lowest speed, -0.5 when reversing is allowed);
+  // other limits must be positive.
+  bool signed_value = false;
 };
 
 // The outcome of inverting one RK4 step.
@@ -70,6 +77,8 @@ class MotionModel {
   virtual int position_dim() const = 0;   // 2 or 3: states[0..position_dim) is the position
   virtual int heading_index() const = 0;  // the yaw component (compared modulo 2 pi)
   virtual std::span<const int> velocity_indices() const = 0;  // zero at rest
+  // Angles besides the heading (a trailer's), likewise compared modulo 2 pi.
+  virtual std::span<const int> other_angle_indices() const { return {}; }
   virtual std::span<const std::string> state_names() const = 0;
   virtual std::span<const std::string> control_names() const = 0;
   virtual std::span<const std::string> control_units() const = 0;  // one per control, e.g. "m/s"

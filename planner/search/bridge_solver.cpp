@@ -125,7 +125,10 @@ std::optional<Bridge> solve_bridge_auto(const MotionModel& model, const State& f
   }
   // For the unicycle/bicycle the first velocity component is the speed; the quadrotor's
   // translational ones come first too. Yaw rate and steering add a little; harmless here.
-  const double v = std::max(0.1, 0.5 * (std::sqrt(vf) + std::sqrt(vt)));
+  // A model without a speed in its state (Dynobench's kinematic ones) is taken at three
+  // quarters of its top speed.
+  const double v = model.velocity_indices().empty() ? std::max(0.1, 0.75 * model.capabilities().max_speed)
+                                                    : std::max(0.1, 0.5 * (std::sqrt(vf) + std::sqrt(vt)));
   const int n0 = std::clamp(static_cast<int>(std::lround(d / v / kDt)), 3, 40);
   // A horizon near d / v leaves a lagged model no time to match the velocities as well: the
   // quadrotor's (tau = 0.5 s) needs some 8 lags (docs/MEASUREMENTS.md, "What connecting

@@ -59,7 +59,8 @@ TEST(MotionModel, RandomControlsKeepStatesWithinLimits) {
   for (const auto& name : model_names()) {
     for (const LimitOverrides& limits : {LimitOverrides{}, name == "bicycle"    ? LimitOverrides{{"wheelbase", 0.5}, {"v_max", 0.6}}
                                                        : name == "unicycle" ? LimitOverrides{{"v_max", 0.7}, {"a_max", 1.5}}
-                                                                            : LimitOverrides{{"vxy_max", 2.0}, {"a_max", 3.0}}}) {
+                                                       : name == "quadrotor" ? LimitOverrides{{"vxy_max", 2.0}, {"a_max", 3.0}}
+                                                                             : LimitOverrides{{"v_max", 0.4}}}) {
       auto m = make_model(name, limits);
       for (int run = 0; run < 200; ++run) {
         std::vector<double> pose(static_cast<std::size_t>(m->pose_dim()), 0.0);
@@ -68,7 +69,8 @@ TEST(MotionModel, RandomControlsKeepStatesWithinLimits) {
         for (int k = 0; k < 100; ++k) {
           if (k % 7 == 0)
             for (int i = 0; i < z.size(); ++i) z[i] = unit(rng) < 0.3 ? std::round(unit(rng)) : unit(rng);
-          const Control u = m->control_from_unit(z);
+          // A model whose limits are constraints keeps to them under BOW's own law.
+          const Control u = m->capabilities().step_keeps_limits ? m->control_from_unit(z) : m->window_control(s, z, false);
           ASSERT_TRUE(m->control_within_bounds(u, 1e-12)) << name;
           s = m->step(s, u);
           ASSERT_TRUE(s.allFinite());
@@ -182,7 +184,9 @@ TEST(ModelRegistry, RejectsUnknownModelsAndLimitsWithActionableMessages) {
     make_model("tank");
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_STREQ(e.what(), "unknown model 'tank': expected unicycle, bicycle or quadrotor");
+    EXPECT_STREQ(e.what(),
+                 "unknown model 'tank': expected unicycle, bicycle, quadrotor, unicycle1_v0, unicycle1_v1, unicycle1_v2, "
+                 "unicycle2_v0 or car1_v0");
     EXPECT_EQ(e.field(), "model");
   }
   try {
