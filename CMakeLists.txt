@@ -29,10 +29,12 @@ find_package(nlohmann_json 3.10 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(PNG REQUIRED)
 find_package(embree 3 REQUIRED)
-# FCL is found (it is part of the agreed toolset) but nothing links it yet: exact distances
-# for our obstacles are analytic (boxes, discs, polygons, squares of occupancy maps) or come
-# from Embree's BVH point queries with ray-parity signs (meshes), and FCL offers neither a
-# signed distance nor an inside test for meshes. See planner/world/mesh_obstacle.hpp.
+# FCL is the tests' independent reference for the distance between two boxes
+# (tests/world/oriented_box_test.cpp). The planner does not link it: exact distances for our
+# obstacles are analytic (boxes, discs, polygons, squares of occupancy maps; a rectangle
+# footprint against a rectangle by the separating axis theorem, allocation-free) or come from
+# Embree's BVH point queries with ray-parity signs (meshes), and FCL offers neither a signed
+# distance nor an inside test for meshes. See planner/world/mesh_obstacle.hpp.
 find_package(fcl REQUIRED)
 # OMPL 1.5 gives OMPL_INCLUDE_DIRS / OMPL_LIBRARIES and no imported target; it hosts the
 # baseline planners (RRT, SST, EST, KPIECE, PDST) on our own models and worlds.

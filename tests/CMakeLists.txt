@@ -15,7 +15,7 @@ target_include_directories(bowc_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJ
 find_package(ZLIB REQUIRED)
 # The tests reach into every layer (search/motion_tree.hpp, baselines/ompl_space.hpp...).
 target_link_libraries(bowc_tests PRIVATE bowc_planner bowc_search bowc_baselines bowc_gp bowc_server_core
-  GTest::gtest GTest::gtest_main ZLIB::ZLIB)
+  GTest::gtest GTest::gtest_main ZLIB::ZLIB fcl)
 # The API tests run the real server binary.
 add_dependencies(bowc_tests bowconnect-server)
 target_compile_definitions(bowc_tests PRIVATE

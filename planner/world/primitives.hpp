@@ -14,6 +14,8 @@ class BoundsWalls : public ExactGeometry {
   BoundsWalls(int dimension, const Vec3& lo, const Vec3& hi) : dim_(dimension), lo_(lo), hi_(hi) {}
   double signed_distance(const Vec3& p) const override;
   Aabb bounds() const override;  // unbounded
+  // 2-D: positive while every corner is inside (the nearest point to a wall is a corner).
+  double box_signed_distance(const OrientedBox& b) const override;
 
  private:
   int dim_;
@@ -26,6 +28,7 @@ class BoxObstacle : public ExactGeometry {
   BoxObstacle(int dimension, const Vec3& lo, const Vec3& hi) : dim_(dimension), lo_(lo), hi_(hi) {}
   double signed_distance(const Vec3& p) const override;
   Aabb bounds() const override { return {lo_, hi_}; }
+  double box_signed_distance(const OrientedBox& b) const override;  // 2-D only
 
  private:
   int dim_;

@@ -72,6 +72,17 @@ double World::free_margin(const Vec3& p, double r) const {
   return clearance_exact(p) - r;
 }
 
+double World::box_clearance_exact(const OrientedBox& box) const {
+  double best = std::numeric_limits<double>::infinity();
+  if (dimension_ != 2) return std::numeric_limits<double>::quiet_NaN();
+  for (const auto& s : sources_) {
+    const double d = s->box_signed_distance(box);
+    if (std::isnan(d)) return d;
+    best = std::min(best, d);
+  }
+  return best;
+}
+
 bool World::point_free(const Vec3& p, double r) const {
   if (!(r >= 0.0) || !std::isfinite(r)) return false;
   for (int a = 0; a < dimension_; ++a)

@@ -10,11 +10,13 @@
 // disc/sphere touches an obstacle. The fast path is a signed distance field sampled at
 // cell centres and read through the 1-Lipschitz bound sd(p) >= sd(c) - |p - c|; where
 // that bound is inconclusive, motion_free falls back to the exact geometry.
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "util/types.hpp"
+#include "world/oriented_box.hpp"
 #include "world/sdf_grid.hpp"
 
 namespace bowc {
@@ -36,6 +38,9 @@ class ExactGeometry {
   // What one signed_distance() costs, in primitive evaluations (a polygon: its edges), so
   // that a map's build can be priced before it is paid for.
   virtual double evaluation_cost() const { return 1.0; }
+  // Exact signed distance from a rectangle (2-D) to this source's obstacle set, or NaN for a
+  // source that cannot say (its callers then keep to a conservative cover of discs).
+  virtual double box_signed_distance(const OrientedBox&) const { return std::numeric_limits<double>::quiet_NaN(); }
 };
 
 class World {
@@ -68,6 +73,9 @@ class World {
   // Exact signed distance to the geometry of FORMATS.md (slow; for tests and tie-breaks).
   // For a vector map: the minimum of the sources' signed distances, as the checker has it.
   double clearance_exact(const Vec3& p) const;
+  // Exact signed distance from a rectangle to the obstacles of a 2-D world (walls included),
+  // or NaN when a source cannot say (meshes, images, polygons, discs).
+  double box_clearance_exact(const OrientedBox& box) const;
   // Whether a disc / sphere of radius r at p is free: the fast bound, else the exact value.
   bool point_free(const Vec3& p, double r) const;
   // Whether a disc (2-D) / sphere (3-D) of radius r swept along the straight segment a-b

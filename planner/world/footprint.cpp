@@ -1,0 +1,103 @@
+#include "world/footprint.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace bowc {
+
+namespace {
+// Discs along a rectangle's length overshoot its long sides by at most this (m).
+constexpr double kSideOvershoot = 0.005;
+
+double angle_diff(double from, double to) { return std::remainder(to - from, 2.0 * std::numbers::pi); }
+}  // namespace
+
+Footprint::Footprint(std::vector<Part> parts) : parts_(std::move(parts)) {
+  if (parts_.empty()) throw std::invalid_argument("a footprint needs at least one rectangle");
+  for (std::size_t i = 0; i < parts_.size(); ++i) {
+    const Part& p = parts_[i];
+    if (!(p.length > 0.0) || !(p.width > 0.0) || !std::isfinite(p.length) || !std::isfinite(p.width))
+      throw std::invalid_argument("a footprint's rectangles need a positive length and width");
+    // n discs of radius r = hypot(L / 2n, W / 2) over n equal slices of the length.
+    const double w2 = 0.5 * p.width;
+    const double slice = std::sqrt((w2 + kSideOvershoot) * (w2 + kSideOvershoot) - w2 * w2);
+    const int n = std::max(1, static_cast<int>(std::ceil(p.length / (2.0 * slice))));
+    const double half_slice = p.length / (2.0 * n);
+    for (int k = 0; k < n; ++k)
+      cover_.push_back({i, p.offset - 0.5 * p.length + (2 * k + 1) * half_slice, std::hypot(half_slice, w2)});
+  }
+}
+
+OrientedBox Footprint::box(std::size_t part, const State& s) const {
+  const Part& p = parts_[part];
+  const double a = s[p.angle_index];
+  return {Eigen::Vector2d(s[0] + p.offset * std::cos(a), s[1] + p.offset * std::sin(a)), a, 0.5 * p.length, 0.5 * p.width};
+}
+
+double Footprint::inscribed_radius() const {
+  const Part& p = parts_.front();
+  return std::max(0.0, std::min(0.5 * p.length - std::abs(p.offset), 0.5 * p.width));
+}
+
+double Footprint::bounding_radius() const {
+  double r = 0.0;
+  for (const Part& p : parts_) r = std::max(r, std::abs(p.offset) + std::hypot(0.5 * p.length, 0.5 * p.width));
+  return r;
+}
+
+Vec3 Footprint::disc_centre(const Disc& d, const State& s) const {
+  const double a = s[parts_[d.part].angle_index];
+  return Vec3(s[0] + d.along * std::cos(a), s[1] + d.along * std::sin(a), 0.0);
+}
+
+double Footprint::clearance_exact(const World& w, const State& s) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < parts_.size(); ++i) {
+    const double d = w.box_clearance_exact(box(i, s));
+    if (std::isnan(d)) return d;  // (std::min would drop it)
+    best = std::min(best, d);
+  }
+  return best;
+}
+
+bool Footprint::state_free(const World& w, const State& s) const {
+  if (!s.allFinite()) return false;
+  bool covered = true;
+  for (const Disc& d : cover_) covered = covered && w.point_free(disc_centre(d, s), d.radius);
+  if (covered) return true;
+  return clearance_exact(w, s) >= World::kContactMargin;  // NaN (the world cannot say) is not free
+}
+
+bool Footprint::motion_free(const World& w, const State& a, const State& b) const {
+  if (!a.allFinite() || !b.allFinite()) return false;
+  // The cover, swept: a disc's centre moves on an arc of the interpolation, within
+  // |along| (1 - cos(dtheta / 2)) <= |along| dtheta^2 / 8 of the chord between its ends.
+  bool covered = true;
+  for (const Disc& d : cover_) {
+    if (!covered) break;
+    const double dth = angle_diff(a[parts_[d.part].angle_index], b[parts_[d.part].angle_index]);
+    covered = w.motion_free(disc_centre(d, a), disc_centre(d, b), d.radius + std::abs(d.along) * dth * dth / 8.0);
+  }
+  if (covered) return true;
+  // Exact, by conservative advancement: no point of the footprint moves faster (per unit of
+  // the interpolation) than the reference point plus the farthest corner's turn.
+  double speed = std::hypot(b[0] - a[0], b[1] - a[1]);
+  double turn = 0.0;
+  for (const Part& p : parts_)
+    turn = std::max(turn, (std::abs(p.offset) + std::hypot(0.5 * p.length, 0.5 * p.width)) *
+                              std::abs(angle_diff(a[p.angle_index], b[p.angle_index])));
+  speed += turn;
+  State s = a;
+  for (double t = 0.0;;) {
+    for (int i = 0; i < 2; ++i) s[i] = a[i] + t * (b[i] - a[i]);
+    for (const Part& p : parts_) s[p.angle_index] = a[p.angle_index] + t * angle_diff(a[p.angle_index], b[p.angle_index]);
+    const double margin = clearance_exact(w, s);
+    if (!(margin >= World::kContactMargin)) return false;
+    if (t >= 1.0 || speed <= 0.0) return true;
+    t = std::min(1.0, t + margin / speed);
+  }
+}
+
+}  // namespace bowc

@@ -1,0 +1,25 @@
+#pragma once
+// A rectangle in the plane at any heading (a car's or a trailer's footprint), and its exact
+// signed distance to another: the gap between them when apart, minus the depth of the
+// shallowest push that separates them when they overlap (for two convex polygons the
+// smallest overlap over their edge normals, by the separating axis theorem).
+#include <array>
+
+#include <Eigen/Core>
+
+namespace bowc {
+
+struct OrientedBox {
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  double heading = 0.0;  // of the box's length axis (rad)
+  double half_length = 0.0, half_width = 0.0;
+
+  // An axis-aligned box from its lower and upper corners.
+  static OrientedBox axis_aligned(const Eigen::Vector2d& lo, const Eigen::Vector2d& hi);
+  // Counter-clockwise from the front left.
+  std::array<Eigen::Vector2d, 4> corners() const;
+};
+
+double signed_distance(const OrientedBox& a, const OrientedBox& b);
+
+}  // namespace bowc
