@@ -11,5 +11,6 @@ int render_command(const std::vector<std::string>& args);
 int plan_command(const std::vector<std::string>& args);
 int bench_command(const std::vector<std::string>& args);
 int problems_command(const std::vector<std::string>& args);
+int verify_command(const std::vector<std::string>& args);
 
 }  // namespace bowc::cli

@@ -23,11 +23,17 @@ commands:
                             [--trajectory T.json] overlay a trajectory, coloured by speed
                             [--model M] [--size PIXELS]
 
-  plan PROBLEM.json         plan; write the trajectory JSON (stdout, or --out T.json)
+  plan PROBLEM.json         plan; write the trajectory JSON (stdout, or --out T.json;
+                            --out T.yaml: Dynobench's states and actions)
+                            PROBLEM may be a Dynobench problem (envs/SYSTEM/P.yaml)
                             [--planner bowconnect|bow|rrt|sst|est|kpiece|pdst]
                             [--model M] [--seed N]
                             [--time-limit S] [--workers K] [--deterministic]
                             [--param NAME=VALUE]... planner parameters (see README)
+
+  verify PROBLEM TRAJECTORY judge a trajectory (ours as JSON, or Dynobench's YAML)
+                            [--rules ours|dynobench] ours: exact replay, swept
+                            footprint; dynobench: their tolerances, states only
 
   problems MAP|PROBLEM.json --random N
                             random valid problems on a map (a problem lends its robot):
@@ -80,7 +86,8 @@ int main(int argc, char** argv) {
     if (cmd == "plan") return bowc::cli::plan_command(args);
     if (cmd == "bench") return bowc::cli::bench_command(args);
     if (cmd == "problems") return bowc::cli::problems_command(args);
-    std::cerr << "bowconnect: unknown command '" << cmd << "': expected check, render, plan, problems or bench\n";
+    if (cmd == "verify") return bowc::cli::verify_command(args);
+    std::cerr << "bowconnect: unknown command '" << cmd << "': expected check, render, plan, verify, problems or bench\n";
     return 2;
   } catch (const bowc::InputError& e) {
     std::cerr << "bowconnect " << cmd << ": " << e.what() << "\n";

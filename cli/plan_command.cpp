@@ -1,10 +1,12 @@
 // bowconnect plan PROBLEM.json [--planner P] [--model M] [--seed N] [--time-limit S]
 //                 [--workers K] [--deterministic] [--out T.json]
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "io/dynobench_solution.hpp"
 #include "io/plan_json.hpp"
 #include "io/problem.hpp"
 #include "param_flags.hpp"
@@ -47,11 +49,14 @@ int plan_command(const std::vector<std::string>& argv) {
 
   const PlanResult r = plan(*setup.info, *setup.planner, setup.request(p));
   const nlohmann::json out = plan_result_json(r, p, setup.seed);
-  const std::string text = out.dump(1);
+  std::string text = out.dump(1);
   if (auto path = args.value("--out")) {
+    const std::string ext = std::filesystem::path(*path).extension().string();
+    // Dynobench's format holds a solution only: an unsolved plan writes nothing there.
+    if (ext == ".yaml" || ext == ".yml") text = r.solved ? dynobench_solution_yaml(r.trajectory, *p.model) : std::string();
     std::ofstream f(*path);
     if (!f) throw UsageError("cannot write --out " + *path);
-    f << text << "\n";
+    if (!text.empty()) f << text << "\n";
   } else {
     std::cout << text << "\n";
   }

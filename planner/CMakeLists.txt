@@ -11,7 +11,7 @@
 #   search    BOW and BOWConnect                                  plan gp
 #   baselines the OMPL planners and their benchmark log format; the only layer that sees OMPL    plan
 #   planners  the catalog of every planner; plan(); prepare_plan  plan (search, baselines privately)
-#   io        JSON in and out: problems, maps, trajectories       core plan (+ nlohmann_json)
+#   io        JSON in and out: problems, maps, trajectories       core plan (+ nlohmann_json; yaml-cpp for Dynobench's files)
 #   render    PNG pictures of maps and trajectories               world (+ libpng)
 #   benchmark sweeps, records, tables, plots                      io planners render
 #
@@ -48,7 +48,7 @@ bowc_layer(search PUBLIC bowc_plan bowc_gp PRIVATE Threads::Threads)
 bowc_layer(baselines PUBLIC bowc_plan PRIVATE ${OMPL_LIBRARIES})
 target_include_directories(bowc_baselines SYSTEM PRIVATE ${OMPL_INCLUDE_DIRS})
 bowc_layer(planners PUBLIC bowc_plan PRIVATE bowc_search bowc_baselines)
-bowc_layer(io PUBLIC bowc_core bowc_plan nlohmann_json::nlohmann_json)
+bowc_layer(io PUBLIC bowc_core bowc_plan nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
 bowc_layer(render PUBLIC bowc_world PRIVATE PNG::PNG)
 bowc_layer(benchmark PUBLIC bowc_io bowc_planners PRIVATE bowc_render)
 

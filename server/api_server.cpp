@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -92,6 +93,7 @@ nlohmann::json capabilities_json(const ModelCapabilities& c) {
 
 nlohmann::json models_json() {
   nlohmann::json a = nlohmann::json::array();
+  const auto defaults = default_model_names();
   for (const auto& name : model_names()) {
     const auto m = make_model(name);
     nlohmann::json limits = nlohmann::json::array();
@@ -109,6 +111,8 @@ nlohmann::json models_json() {
                  {"control_upper", std::vector<double>(hi.data(), hi.data() + hi.size())},
                  {"capabilities", capabilities_json(m->capabilities())},
                  {"position_dim", m->position_dim()},
+                 // Dynobench's systems are false: their problems name them (the studio offers the others).
+                 {"default_for_maps", std::find(defaults.begin(), defaults.end(), name) != defaults.end()},
                  {"dt", kDt},
                  {"limits", limits}});
   }

@@ -8,9 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "core/goal_state.hpp"
 #include "core/param_values.hpp"
 #include "model/motion_model.hpp"
 #include "util/types.hpp"
+#include "world/footprint.hpp"
 #include "world/world.hpp"
 
 namespace bowc {
@@ -30,8 +32,14 @@ struct Problem {
   std::optional<double> baseline_time_limit_s;  // the budget of baseline planners, when it differs
   double start_clearance = 0.0;        // exact clearance of the robot at start / goal (m)
   double goal_clearance = 0.0;
+  // Dynobench's problems (io/dynobench_problem.hpp) start from a whole state, may end at one
+  // (goal and goal_radius then hold its position and a disc around it), and have rectangles
+  // for a footprint (the robot is otherwise the disc of robot_radius).
+  std::optional<State> start_full;
+  std::optional<GoalState> goal_state;
+  std::shared_ptr<const Footprint> footprint;
 
-  State start_state() const { return model->rest_state(start); }
+  State start_state() const { return start_full ? *start_full : model->rest_state(start); }
 };
 
 }  // namespace bowc

@@ -1,8 +1,11 @@
 #include "io/problem.hpp"
 
+#include <cctype>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
+#include "io/dynobench_problem.hpp"
 #include "io/json_fields.hpp"
 #include "io/json_text.hpp"
 #include "model/model_registry.hpp"
@@ -205,7 +208,30 @@ Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base
   return p;
 }
 
+namespace {
+// A file that does not open with '{' may be one of Dynobench's YAML problems.
+bool opens_with_brace(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  char c = 0;
+  while (in.get(c))
+    if (!std::isspace(static_cast<unsigned char>(c))) return c == '{';
+  return false;
+}
+}  // namespace
+
 LoadedProblems load_problems(const std::filesystem::path& path, const ProblemOptions& options) {
+  if (!opens_with_brace(path) && is_dynobench_problem(path)) {
+    DynobenchProblem d = read_dynobench_problem(path);
+    if (options.model && *options.model != d.system)
+      throw InputError("model", "a Dynobench problem is planned with its own system (" + d.system + "), not " +
+                                    (options.model_flag.empty() ? std::string("model") : options.model_flag) + " " + *options.model);
+    LoadedProblems out;
+    out.json.push_back({{"name", d.problem.name}, {"model", d.system},
+                        {"dynobench", std::filesystem::absolute(path).lexically_normal().string()}});
+    out.problems.push_back(std::move(d.problem));
+    out.set_index.push_back(-1);
+    return out;
+  }
   const nlohmann::json j = read_json_file(path);
   const auto base = path.parent_path();
   WorldCache cache;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "model/steering.hpp"
+
 namespace bowc {
 
 namespace {
@@ -45,13 +47,17 @@ FeasibilityReport check_feasibility(const Problem& problem, const Trajectory& t,
   const State start = problem.start_state();
   const State& s0 = t.states.front();
   const int h = m.heading_index();
-  if ((m.position(s0) - m.position(start)).norm() > 1e-9 || std::abs(wrap_angle(s0[h] - start[h])) > 1e-9)
-    fail("first state is not the start");
-  for (int i : m.velocity_indices())
-    if (std::abs(s0[i]) > 1e-12) {
-      fail("first state is not at rest");
-      break;
-    }
+  if (problem.start_full) {
+    if (state_distance(m, s0, start) > 1e-9) fail("first state is not the start");
+  } else {
+    if ((m.position(s0) - m.position(start)).norm() > 1e-9 || std::abs(wrap_angle(s0[h] - start[h])) > 1e-9)
+      fail("first state is not the start");
+    for (int i : m.velocity_indices())
+      if (std::abs(s0[i]) > 1e-12) {
+        fail("first state is not at rest");
+        break;
+      }
+  }
 
   // Each step is judged from the returned state, as the Python checker does.
   std::size_t worst_at = 0;
@@ -63,6 +69,7 @@ FeasibilityReport check_feasibility(const Problem& problem, const Trajectory& t,
     const State next = m.step(t.states[k], t.controls[k]);
     State e = (next - t.states[k + 1]).cwiseAbs();
     e[h] = std::abs(wrap_angle(next[h] - t.states[k + 1][h]));
+    for (int a : m.other_angle_indices()) e[a] = std::abs(wrap_angle(next[a] - t.states[k + 1][a]));
     if (e.maxCoeff() > r.max_replay_error) {
       r.max_replay_error = e.maxCoeff();
       worst_at = k + 1;
@@ -78,12 +85,19 @@ FeasibilityReport check_feasibility(const Problem& problem, const Trajectory& t,
       break;
     }
 
-  if ((m.position(t.states.back()) - problem.goal).norm() > problem.goal_radius + 1e-12)
+  if (problem.goal_state) {
+    const double d = weighted_distance(m, problem.goal_state->weights, t.states.back(), problem.goal_state->state);
+    if (!(d <= problem.goal_state->tolerance))
+      fail("last state is " + std::to_string(d) + " from the goal state (weighted), more than its tolerance " +
+           std::to_string(problem.goal_state->tolerance));
+  } else if ((m.position(t.states.back()) - problem.goal).norm() > problem.goal_radius + 1e-12) {
     fail("last state is outside the goal region");
+  }
 
   for (std::size_t k = 0; k + 1 < t.states.size(); ++k)
-    if (!problem.world->motion_free(m.position(t.states[k]), m.position(t.states[k + 1]),
-                                    problem.robot_radius)) {
+    if (problem.footprint ? !problem.footprint->motion_free(*problem.world, t.states[k], t.states[k + 1])
+                          : !problem.world->motion_free(m.position(t.states[k]), m.position(t.states[k + 1]),
+                                                        problem.robot_radius)) {
       fail("collision between states " + std::to_string(k) + " and " + std::to_string(k + 1));
       break;
     }

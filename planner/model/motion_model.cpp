@@ -74,6 +74,15 @@ Control MotionModel::sample_unit(Rng& rng) const {
   return z;
 }
 
+std::vector<std::vector<int>> MotionModel::distance_groups() const {
+  std::vector<std::vector<int>> g(1);
+  for (int i = 0; i < position_dim(); ++i) g[0].push_back(i);
+  g.push_back({heading_index()});
+  for (int i : other_angle_indices()) g.push_back({i});
+  for (int i : velocity_indices()) g.push_back({i});
+  return g;
+}
+
 State MotionModel::rest_state(std::span<const double> pose) const {
   State s = State::Zero(state_dim());
   for (int i = 0; i < position_dim(); ++i) s[i] = pose[i];

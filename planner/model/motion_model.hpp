@@ -79,6 +79,10 @@ class MotionModel {
   virtual std::span<const int> velocity_indices() const = 0;  // zero at rest
   // Angles besides the heading (a trailer's), likewise compared modulo 2 pi.
   virtual std::span<const int> other_angle_indices() const { return {}; }
+  // The groups of state components a weighted state distance sums over (core/goal_state.hpp),
+  // in Dynobench's order: the position, the heading, each other angle, then each velocity
+  // component on its own (a model whose velocities form a vector overrides this).
+  virtual std::vector<std::vector<int>> distance_groups() const;
   virtual std::span<const std::string> state_names() const = 0;
   virtual std::span<const std::string> control_names() const = 0;
   virtual std::span<const std::string> control_units() const = 0;  // one per control, e.g. "m/s"

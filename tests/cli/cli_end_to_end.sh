@@ -55,7 +55,7 @@ expect_reject "start in collision" "$tmp/collide.json" "start is inside an obsta
 mk offmap '[1, 1, 0]' '[19, 9]'
 expect_reject "goal off the map" "$tmp/offmap.json" "goal is off the map"
 mk tank '[1, 1, 0]' '[9, 9]' tank
-expect_reject "unknown model" "$tmp/tank.json" "unknown model 'tank': expected unicycle, bicycle or quadrotor"
+expect_reject "unknown model" "$tmp/tank.json" "unknown model 'tank': expected unicycle, bicycle, quadrotor, unicycle1_v0, unicycle1_v1, unicycle1_v2, unicycle2_v0 or car1_v0"
 printf 'image: missing.png\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n' >"$tmp/ros.yaml"
 mk noimage '[1, 1, 0]' '[2, 2]' unicycle '"ros.yaml"'
 expect_reject "missing image" "$tmp/noimage.json" "missing.png"

@@ -16,6 +16,13 @@ std::optional<std::filesystem::path> paper_maps_dir() {
   return std::nullopt;
 }
 
+std::optional<std::filesystem::path> dynobench_dir() {
+  if (const char* env = std::getenv("BOWC_DYNOBENCH")) return std::filesystem::path(env);
+  auto p = source_dir().parent_path() / "shared" / "dynobench";
+  if (std::filesystem::exists(p / "envs")) return p;
+  return std::nullopt;
+}
+
 std::optional<std::filesystem::path> verifier() {
   auto p = source_dir().parent_path() / "shared" / "tools" / "verify_traj.py";
   if (!std::filesystem::exists(p)) return std::nullopt;

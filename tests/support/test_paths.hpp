@@ -9,6 +9,8 @@ std::filesystem::path source_dir();
 std::filesystem::path maps_dir();
 // ../shared/paper-maps beside the checkout, when present.
 std::optional<std::filesystem::path> paper_maps_dir();
+// ../shared/dynobench beside the checkout (Dynobench's envs, models and reference solutions), when present.
+std::optional<std::filesystem::path> dynobench_dir();
 // ../shared/tools/verify_traj.py, when present and python3 (Debian's /usr/bin/python3 with numpy, yaml, PIL) can run it.
 std::optional<std::filesystem::path> verifier();
 // A fresh temporary directory for one test.

@@ -123,7 +123,8 @@ async function loadMap(name) {
   const m = state.mapInfo.map;
   if (m?.format === 'ros-yaml' || typeof m?.occupancy === 'string') state.mapInfo.occupancyMap = await api.occupancy(name);
   const dim = state.mapInfo.dimension;
-  const fitting = models.filter((m) => m.position_dim === dim).map((m) => m.name);
+  // Our own models; Dynobench's systems (default_for_maps false) plan their own problems.
+  const fitting = models.filter((m) => m.position_dim === dim && m.default_for_maps !== false).map((m) => m.name);
   if (state.scenario.model && !fitting.includes(state.scenario.model))
     state.ignored.push(`model ${state.scenario.model} (${name} takes ${fitting.join(' or ')})`);
   fill($('model'), fitting, state.scenario.model);
