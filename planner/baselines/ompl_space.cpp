@@ -11,6 +11,7 @@
 #include <ompl/control/StatePropagator.h>
 #include <ompl/control/spaces/RealVectorControlSpace.h>
 
+#include "core/robot_checks.hpp"
 #include "util/rng.hpp"
 
 namespace bowc {
@@ -140,7 +141,7 @@ class ModelPropagator final : public oc::StatePropagator {
     for (long k = 0; k < steps; ++k) {
       const State next = m.step(s, u);
       counters_->propagation_steps.fetch_add(1, std::memory_order_relaxed);
-      if (!next.allFinite() || !p_.world->motion_free(m.position(s), m.position(next), p_.robot_radius)) {
+      if (!next.allFinite() || !robot_motion_free(p_, s, next, p_.robot_radius)) {
         s.setConstant(std::numeric_limits<double>::quiet_NaN());
         break;
       }
@@ -164,7 +165,7 @@ class ModelValidityChecker final : public ob::StateValidityChecker {
     const State s = read_state(st, m.state_dim());
     if (!s.allFinite()) return false;
     if (!m.state_limit_violation(s, 1e-9).empty()) return false;
-    return p_.world->point_free(m.position(s), p_.robot_radius);
+    return p_.footprint ? p_.footprint->state_free(*p_.world, s) : p_.world->point_free(m.position(s), p_.robot_radius);
   }
 
  private:
@@ -198,20 +199,27 @@ class PositionProjection final : public ob::ProjectionEvaluator {
 };
 
 // The goal disc (2-D) or ball (3-D) on the position; any heading and velocity. A hair
-// smaller than the problem's, so that OMPL's "reached" is ours after our own replay too.
+// smaller than the problem's, so that OMPL's "reached" is ours after our own replay too. A
+// goal that is a whole state (Dynobench's) is its weighted distance and tolerance instead.
 class GoalBall final : public ob::GoalSampleableRegion {
  public:
   GoalBall(const ob::SpaceInformationPtr& si, const Problem& p, std::uint32_t seed)
       : ob::GoalSampleableRegion(si), p_(p) {
-    setThreshold(p.goal_radius - 1e-6);
+    setThreshold((p.goal_state ? p.goal_state->tolerance : p.goal_radius) - 1e-6);
     rng_.setLocalSeed(seed);
   }
   double distanceGoal(const ob::State* st) const override {
     const MotionModel& m = *p_.model;
-    return (m.position(read_state(st, m.state_dim())) - p_.goal).norm();
+    const State s = read_state(st, m.state_dim());
+    if (p_.goal_state) return weighted_distance(m, p_.goal_state->weights, s, p_.goal_state->state);
+    return (m.position(s) - p_.goal).norm();
   }
   void sampleGoal(ob::State* st) const override {
     const MotionModel& m = *p_.model;
+    if (p_.goal_state) {
+      write_state(p_.goal_state->state, st);
+      return;
+    }
     const int pd = m.position_dim();
     State s = State::Zero(m.state_dim());
     const auto [lo, hi] = m.velocity_box();

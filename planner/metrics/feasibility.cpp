@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "core/robot_checks.hpp"
 #include "model/steering.hpp"
 
 namespace bowc {
@@ -95,9 +96,7 @@ FeasibilityReport check_feasibility(const Problem& problem, const Trajectory& t,
   }
 
   for (std::size_t k = 0; k + 1 < t.states.size(); ++k)
-    if (problem.footprint ? !problem.footprint->motion_free(*problem.world, t.states[k], t.states[k + 1])
-                          : !problem.world->motion_free(m.position(t.states[k]), m.position(t.states[k + 1]),
-                                                        problem.robot_radius)) {
+    if (!robot_motion_free(problem, t.states[k], t.states[k + 1], problem.robot_radius)) {
       fail("collision between states " + std::to_string(k) + " and " + std::to_string(k + 1));
       break;
     }

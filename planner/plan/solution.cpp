@@ -1,5 +1,6 @@
 #include "plan/solution.hpp"
 
+#include "core/robot_checks.hpp"
 #include "metrics/feasibility.hpp"
 
 namespace bowc {
@@ -11,7 +12,7 @@ std::optional<Trajectory> assemble_solution(const Problem& problem, std::vector<
   // Cut at the first state inside the goal region: the rest is motion nobody asked for.
   std::size_t end = t.states.size();
   for (std::size_t k = 1; k < t.states.size(); ++k)
-    if ((m.position(t.states[k]) - problem.goal).norm() <= problem.goal_radius * (1.0 - 1e-9)) {
+    if (reaches_goal(problem, t.states[k])) {
       end = k + 1;
       break;
     }

@@ -18,6 +18,7 @@
 #include "search/motion_tree.hpp"
 #include "search/planner_params.hpp"
 #include "search/worker_threads.hpp"
+#include "core/robot_checks.hpp"
 #include "plan/solution.hpp"
 
 namespace bowc {
@@ -177,6 +178,9 @@ double wrap(double a) { return std::remainder(a, 2.0 * std::numbers::pi); }
 // short random manoeuvre (so it is within every limit), carried to the sampled position
 // (the dynamics are translation invariant). The goal leaves speed free.
 std::optional<State> sample_goal_state(const Problem& p, const GrowthPolicy& policy, Rng& rng, double radius) {
+  // A goal that is a whole state (Dynobench's) is the root itself: what the backward tree
+  // was made for, since its bridges then end exactly there.
+  if (p.goal_state) return p.goal_state->state;
   const int d = p.world->dimension();
   for (int tries = 0; tries < 200; ++tries) {
     Vec3 q = p.goal;
@@ -358,7 +362,7 @@ bool try_bridge(Search& s, Worker& w, const Worker& fw, int fi, const State& f, 
       for (const auto& st : bridge->states) ev.bridge.push_back(m.position(st));
     bool free = true;
     for (std::size_t k = 0; k + 1 < bridge->states.size() && free; ++k)
-      free = s.problem.world->motion_free(m.position(bridge->states[k]), m.position(bridge->states[k + 1]), s.radius);
+      free = robot_motion_free(s.problem, bridge->states[k], bridge->states[k + 1], s.radius);
     if (free) {
       std::vector<Control> controls = forward_controls(fw, fi);
       controls.insert(controls.end(), bridge->controls.begin(), bridge->controls.end());
@@ -477,7 +481,7 @@ bool add_chain(Search& s, Worker& w, int parent, const Rollout& r, int count) {
     const Vec3 p = m.position(r.states[static_cast<std::size_t>(k)]);
     parent = w.tree.add(parent, r.states[static_cast<std::size_t>(k)], r.controls[static_cast<std::size_t>(k - 1)], p);
     if (s.request.observer) edges.positions.push_back(p);
-    if (w.dir == Direction::Forward && (p - s.problem.goal).norm() <= s.problem.goal_radius * (1 - 1e-9)) {
+    if (w.dir == Direction::Forward && reaches_goal(s.problem, r.states[static_cast<std::size_t>(k)])) {
       std::string why;
       if (auto sol = assemble_solution(s.problem, forward_controls(w, parent), &why)) {
         if (s.request.observer) s.request.observer->on_edges(edges);

@@ -38,7 +38,10 @@ void roll_out(const Problem& problem, Direction dir, const State& from, const Co
     ++counters.collision_checks;
     // The clearance at the previous state bounds the whole segment when it exceeds its
     // length (1-Lipschitz); only otherwise is the swept check needed.
-    const bool free = margin >= 0.0 && (prev_margin >= (p - prev).norm() || w.motion_free(prev, p, radius));
+    // A footprint of rectangles (Dynobench's robots) is checked as such; the disc's margin
+    // (around the position, of the inscribed radius) still feeds the constraint GP.
+    const bool free = problem.footprint ? problem.footprint->motion_free(w, out.states[k], out.states[k + 1])
+                                        : margin >= 0.0 && (prev_margin >= (p - prev).norm() || w.motion_free(prev, p, radius));
     const bool within = k < required;
     if (within) out.min_margin = std::min(out.min_margin, margin);
     if (!free) {

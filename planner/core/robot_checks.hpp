@@ -1,0 +1,22 @@
+#pragma once
+// The two questions every planner asks of a problem's robot, answered in one place for
+// both kinds of robot: the disc of our own problems and the rectangles of Dynobench's.
+#include "core/problem.hpp"
+
+namespace bowc {
+
+// The robot swept from state a to state b: its footprint when it has one, else the disc of
+// `radius` (the robot's, or more with a growth margin) along the segment between positions.
+inline bool robot_motion_free(const Problem& p, const State& a, const State& b, double radius) {
+  if (p.footprint) return p.footprint->motion_free(*p.world, a, b);
+  return p.world->motion_free(p.model->position(a), p.model->position(b), radius);
+}
+
+// Whether state s has reached the goal: the goal state within its tolerance, else the goal
+// disc (by a hair less than its radius, so that rounding never decides).
+inline bool reaches_goal(const Problem& p, const State& s) {
+  if (p.goal_state) return reaches(*p.model, *p.goal_state, s);
+  return (p.model->position(s) - p.goal).norm() <= p.goal_radius * (1.0 - 1e-9);
+}
+
+}  // namespace bowc

@@ -1,0 +1,37 @@
+// BOWConnect on Dynobench's problems: what it solves is accepted by their rules and by ours
+// (exact replay, swept rectangles, the goal state within its tolerance). How often and how
+// fast are the benchmark's to say (docs/MEASUREMENTS.md), not a unit test's.
+#include <gtest/gtest.h>
+
+#include "io/dynobench_problem.hpp"
+#include "metrics/dynobench_rules.hpp"
+#include "metrics/feasibility.hpp"
+#include "support/plan_support.hpp"
+#include "support/test_paths.hpp"
+
+namespace bowc {
+namespace {
+
+TEST(DynobenchPlanning, TheFirstOrderUnicycleSolvesItsProblemsWithAnswersBothRulesAccept) {
+  const auto root = test::dynobench_dir();
+  if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
+  for (const char* name : {"bugtrap_0", "kink_0", "parallelpark_0"}) {
+    const DynobenchProblem d = read_dynobench_problem(*root / "envs" / "unicycle1_v0" / (std::string(name) + ".yaml"));
+    int solved = 0;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const PlanResult r = test::plan_with(d.problem, "bowconnect", seed, 10.0, {});
+      if (!r.solved) continue;
+      ++solved;
+      const auto ours = check_feasibility(d.problem, r.trajectory);
+      EXPECT_TRUE(ours.ok) << name << ": " << (ours.reasons.empty() ? "" : ours.reasons.front());
+      const auto theirs = check_dynobench_rules(d.problem, d.scene, r.trajectory.states, r.trajectory.controls);
+      EXPECT_TRUE(theirs.accepted) << name << ": " << (theirs.reasons.empty() ? "" : theirs.reasons.front());
+      EXPECT_LE(theirs.goal_distance, 0.03);
+      EXPECT_EQ(theirs.max_collision, 0.0) << name;  // ours sweep the rectangles: no contact at all
+    }
+    EXPECT_GE(solved, 1) << name << ": no seed solved it, so nothing was checked";
+  }
+}
+
+}  // namespace
+}  // namespace bowc
