@@ -1,6 +1,8 @@
 #include "model/unicycle2.hpp"
 
 #include <cmath>
+#include <limits>
+#include <numbers>
 #include <stdexcept>
 
 namespace bowc {
@@ -24,6 +26,7 @@ Unicycle2::Unicycle2(const std::map<std::string, double>& overrides) : limits_(s
   a_max_ = limits_.get("a_max");
   alpha_max_ = limits_.get("alpha_max");
   if (v_min_ > v_max_) throw std::invalid_argument("v_min must not exceed v_max");
+  steering_.emplace(*this);
 }
 
 std::span<const int> Unicycle2::velocity_indices() const {
@@ -93,6 +96,105 @@ std::string Unicycle2::state_limit_violation(const State& s, double tol) const {
   if (s[3] < v_min_ - tol || s[3] > v_max_ + tol) return "speed out of limits";
   if (std::abs(s[4]) > omega_max_ + tol) return "yaw rate out of limits";
   return {};
+}
+
+namespace {
+
+// The shortest bang-coast-bang profile (n steps of +s, m of 0, n of -s) that moves a double
+// integrator from rest to rest by `total`, with |s| <= rate and peak |s| n dt <= speed.
+struct Profile {
+  int n = 0, m = 0;
+  double s = 0.0;
+};
+std::optional<Profile> profile(double total, double rate, double speed) {
+  if (std::abs(total) < 1e-15) return Profile{};
+  if (!(rate > 0.0) || !(speed > 0.0)) return std::nullopt;
+  const double a = std::abs(total);
+  // n (n + m) >= a / (dt^2 rate) and n + m >= a / (dt speed); q = n + m.
+  const double p = a / (kDt * kDt * rate);
+  const int q0 = std::max(1, static_cast<int>(std::ceil(a / (kDt * speed) - 1e-9)));
+  Profile best;
+  int best_steps = std::numeric_limits<int>::max();
+  for (int q = q0; q < q0 + 400; ++q) {
+    const int n = std::max(1, static_cast<int>(std::ceil(p / q - 1e-9)));
+    if (n > q) continue;
+    if (n + q < best_steps) best_steps = n + q, best = {n, q - n, 0.0};
+    if (q > best_steps) break;
+  }
+  if (best.n == 0) return std::nullopt;
+  best.s = total / (kDt * kDt * best.n * (best.n + best.m));
+  return best;
+}
+
+double profile_steps(double total, double rate, double speed) {
+  const auto p = profile(total, rate, speed);
+  return p ? 2 * p->n + p->m : 1e9;
+}
+
+}  // namespace
+
+double StopTurnDriveTurn::score(const State& from, const State& to) const {
+  if (std::abs(to[3]) > 1e-12 || std::abs(to[4]) > 1e-12) return -1.0;
+  const double d = std::hypot(to[0] - from[0], to[1] - from[1]);
+  const double face = d > 1e-9 ? std::atan2(to[1] - from[1], to[0] - from[0]) : from[2];
+  const double w = m_.omega_max_, al = m_.alpha_max_;
+  return kDt * (profile_steps(wrap_angle(face - from[2]), al, w) + profile_steps(d, m_.a_max_, m_.v_max_) +
+                profile_steps(wrap_angle(to[2] - face), al, w)) +
+         (std::abs(from[3]) / m_.a_max_ + std::abs(from[4]) / al);
+}
+
+std::optional<Bridge> StopTurnDriveTurn::steer(const State& from, const State& to, BridgeCounters& counters) const {
+  ++counters.attempts;
+  if (std::abs(to[3]) > 1e-12 || std::abs(to[4]) > 1e-12) return std::nullopt;
+  Bridge b;
+  b.states.push_back(from);
+  auto push = [&](double a, double alpha) {
+    Control u(2);
+    u << a, alpha;
+    b.controls.push_back(u);
+    b.states.push_back(m_.step(b.states.back(), u));
+  };
+  // Brake: each rate set to undo the velocity within the step when it can.
+  for (int k = 0; k < 400 && (b.states.back()[3] != 0.0 || b.states.back()[4] != 0.0); ++k) {
+    const State& s = b.states.back();
+    push(clamp(-s[3] / kDt, -m_.a_max_, m_.a_max_), clamp(-s[4] / kDt, -m_.alpha_max_, m_.alpha_max_));
+    if (std::abs(b.states.back()[3]) < 1e-15) b.states.back()[3] = 0.0;
+    if (std::abs(b.states.back()[4]) < 1e-15) b.states.back()[4] = 0.0;
+  }
+  const State rest = b.states.back();
+  if (rest[3] != 0.0 || rest[4] != 0.0) return std::nullopt;
+  const double dx = to[0] - rest[0], dy = to[1] - rest[1];
+  double d = std::hypot(dx, dy);
+  double face = d > 1e-12 ? std::atan2(dy, dx) : rest[2];
+  if (m_.v_min_ < 0.0 && std::abs(wrap_angle(face + std::numbers::pi - rest[2])) < std::abs(wrap_angle(face - rest[2]))) {
+    face = wrap_angle(face + std::numbers::pi);
+    d = -d;
+  }
+  auto leg = [&](double total, bool turning) {
+    const double speed = turning ? m_.omega_max_ : (total >= 0.0 ? m_.v_max_ : -m_.v_min_);
+    const auto p = profile(total, turning ? m_.alpha_max_ : m_.a_max_, speed);
+    if (!p) return false;
+    for (int k = 0; k < 2 * p->n + p->m; ++k) {
+      const double r = k < p->n ? p->s : k < p->n + p->m ? 0.0 : -p->s;
+      turning ? push(0.0, r) : push(r, 0.0);
+    }
+    // The profile ends at rest up to rounding: snap it, as the next leg assumes.
+    b.states.back()[3] = std::abs(b.states.back()[3]) < 1e-12 ? 0.0 : b.states.back()[3];
+    b.states.back()[4] = std::abs(b.states.back()[4]) < 1e-12 ? 0.0 : b.states.back()[4];
+    return true;
+  };
+  if (!leg(wrap_angle(face - rest[2]), true) || !leg(d, false) || !leg(wrap_angle(to[2] - b.states.back()[2]), true))
+    return std::nullopt;
+  counters.steps += static_cast<long>(b.controls.size());
+  // Replay from `from` without the snaps: the bridge is the model's own integration.
+  State s = from;
+  for (std::size_t k = 0; k < b.controls.size(); ++k) b.states[k + 1] = s = m_.step(s, b.controls[k]);
+  b.error = state_distance(m_, s, to);
+  if (b.controls.empty() || b.error > 1e-9 || !m_.state_limit_violation(s, 1e-9).empty()) return std::nullopt;
+  for (const State& st : b.states)
+    if (!m_.state_limit_violation(st, 1e-9).empty()) return std::nullopt;
+  ++counters.solved;
+  return b;
 }
 
 }  // namespace bowc

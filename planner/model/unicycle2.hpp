@@ -4,10 +4,30 @@
 // speed and heading; the angle is not wrapped, as for our other models, and io/dynobench
 // wraps it on the way out). Speed and yaw rate are state limits, not clamped.
 #include <map>
+#include <optional>
 
 #include "model/model_base.hpp"
+#include "model/steering.hpp"
 
 namespace bowc {
+
+class Unicycle2;
+
+// Unicycle2's steering to a state at rest (its goals are): brake to a stop, turn in place to
+// face the target (or away, reversing, when that turns less), drive straight, turn to the
+// target's heading. Each leg is a bang-coast-bang profile of the acceleration, scaled so that
+// Euler steps land on its angle or distance: from rest, n steps of +s, m of 0 and n of -s
+// move a double integrator by exactly s dt^2 n (n + m) and end it at rest.
+class StopTurnDriveTurn final : public SteeringFunction {
+ public:
+  explicit StopTurnDriveTurn(const Unicycle2& m) : m_(m) {}
+  // The bridge's duration (s), or -1 for a target that is not at rest.
+  double score(const State& from, const State& to) const override;
+  std::optional<Bridge> steer(const State& from, const State& to, BridgeCounters& counters) const override;
+
+ private:
+  const Unicycle2& m_;
+};
 
 class Unicycle2 final : public MotionModel {
  public:
@@ -17,6 +37,8 @@ class Unicycle2 final : public MotionModel {
 
   // Throws std::invalid_argument when a lower bound lies above its upper one.
   explicit Unicycle2(const std::map<std::string, double>& overrides = {});
+  Unicycle2(const Unicycle2&) = delete;  // its steering function refers to it
+  Unicycle2& operator=(const Unicycle2&) = delete;
 
   std::string_view name() const override { return "unicycle2_v0"; }
   int state_dim() const override { return kStateDim; }
@@ -35,6 +57,8 @@ class Unicycle2 final : public MotionModel {
             .rests_exactly = true, .step_keeps_limits = false, .max_speed = std::max(std::abs(v_min_), v_max_), .max_turn_rate = omega_max_};
   }
 
+  const SteeringFunction* steering() const override { return &*steering_; }
+
   State step(const State& s, const Control& u) const override;
   // Exact: the earlier velocities from the accelerations, then heading, then position.
   std::optional<ReverseStep> reverse_step(const State& s1, const Control& command) const override;
@@ -48,8 +72,10 @@ class Unicycle2 final : public MotionModel {
   std::string state_limit_violation(const State& s, double tol) const override;
 
  private:
+  friend class StopTurnDriveTurn;
   LimitTable<5> limits_;
   double v_min_, v_max_, omega_max_, a_max_, alpha_max_;
+  std::optional<StopTurnDriveTurn> steering_;
 };
 
 }  // namespace bowc

@@ -496,6 +496,41 @@ bool add_chain(Search& s, Worker& w, int parent, const Rollout& r, int count) {
   return true;
 }
 
+// A goal that is a whole state, with a model that steers exactly: a forward tree's new nodes
+// near the goal (every third, newest first, two tries a window, in sight of the goal) are
+// steered straight to it, as a one-node backward tree would be bridged. BOW (one tree) then
+// reaches such goals too. Returns false when the search is over (a solution was offered).
+bool steer_to_goal_state(Search& s, Worker& w, int first_new, int last_new) {
+  const Problem& p = s.problem;
+  const SteeringFunction* steering = s.policy.steering;
+  if (!p.goal_state || !steering || w.dir != Direction::Forward) return true;
+  int tries = 2;
+  for (int i = last_new; i >= first_new && tries > 0 && !s.stop; i -= 3) {
+    const Vec3 pos = w.tree.position(i);
+    if ((pos - p.goal).norm() > s.connect_radius || !p.world->motion_free(pos, p.goal, p.robot_radius)) continue;
+    const State f = w.tree.node(i).state;
+    if (steering->score(f, p.goal_state->state) < 0.0) continue;
+    --tries;
+    ++w.connection_attempts;
+    auto bridge = steering->steer(f, p.goal_state->state, w.bridges);
+    if (!bridge) continue;
+    bool free = true;
+    for (std::size_t k = 0; k + 1 < bridge->states.size() && free; ++k)
+      free = robot_motion_free(p, bridge->states[k], bridge->states[k + 1], s.radius);
+    if (!free) continue;
+    std::vector<Control> controls = forward_controls(w, i);
+    controls.insert(controls.end(), bridge->controls.begin(), bridge->controls.end());
+    std::string why;
+    if (auto t = assemble_solution(p, std::move(controls), &why)) {
+      s.offer(std::move(*t), "steered to the goal state");
+      return false;
+    }
+    ++w.rejected_solutions;
+    s.reject(why);
+  }
+  return true;
+}
+
 // Whether connecting may take more of worker w's time: at most a third, since a worker that
 // stops growing stops finding better pairs too (docs/MEASUREMENTS.md, "What connecting
 // costs"). Deterministic runs count work (bridge steps, gate calls at five steps' worth,
@@ -589,7 +624,9 @@ void turn_forward(Search& s, Worker& w) {
 }
 
 bool bridges_do_not_close(const Search& s) {
-  if (!s.params.adaptive_split) return false;
+  // A goal that is a whole state is reached only through a tree rooted there (or a steered
+  // connection to it): the backward tree is never given up.
+  if (!s.params.adaptive_split || s.problem.goal_state) return false;
   // Four bridges tried and none joined; or the trees met (two thousand pairs near enough
   // to look at) and not one pair was close enough in heading and velocity to try.
   return (s.bridge_attempts.load() >= 4 && s.bridges_joined.load() == 0) ||
@@ -677,6 +714,7 @@ void iterate(Search& s, Worker& w) {
   const int first_new = w.tree.size();
   t = Clock::now();
   if (!add_chain(s, w, near, r, res.commit)) return;
+  if (!steer_to_goal_state(s, w, first_new, w.tree.size() - 1)) return;
   // A guided window that gains too little on the field counts against its node, or the best
   // node, stuck against a wall, would win every guided window; and its nodes do not join the
   // frontier, or they would win next (one plateau of nearly equal nodes floods it).

@@ -120,5 +120,33 @@ TEST(DynobenchModels, TurnDriveTurnReachesItsTargetExactly) {
   EXPECT_EQ(make_model("unicycle1_v0", {{"v_min", 0.1}})->steering(), nullptr);
 }
 
+// Brake, turn, drive, turn: the second-order unicycle comes to rest exactly at a target at
+// rest, from any moving state, within its accelerations and its speed limits; it will not
+// steer to a moving target.
+TEST(DynobenchModels, StopTurnDriveTurnEndsAtRestOnItsTarget) {
+  auto m = make_model("unicycle2_v0");
+  const SteeringFunction* steer = m->steering();
+  ASSERT_NE(steer, nullptr);
+  Rng rng(13);
+  for (int t = 0; t < 200; ++t) {
+    const State from = vec({rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-4, 4), rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5)});
+    const State to = vec({rng.uniform(-2, 2), rng.uniform(-2, 2), rng.uniform(-4, 4), 0, 0});
+    BridgeCounters c;
+    auto b = steer->steer(from, to, c);
+    ASSERT_TRUE(b) << t;
+    State s = from;
+    for (const Control& u : b->controls) {
+      ASSERT_TRUE(m->control_within_bounds(u, 1e-12));
+      s = m->step(s, u);
+      ASSERT_EQ(m->state_limit_violation(s, 1e-9), "") << t;
+    }
+    EXPECT_LT(state_distance(*m, s, to), 1e-9) << t;
+    EXPECT_GT(steer->score(from, to), 0.0);
+  }
+  BridgeCounters c;
+  EXPECT_FALSE(steer->steer(vec({0, 0, 0, 0, 0}), vec({1, 0, 0, 0.2, 0}), c));
+  EXPECT_LT(steer->score(vec({0, 0, 0, 0, 0}), vec({1, 0, 0, 0.2, 0})), 0.0);
+}
+
 }  // namespace
 }  // namespace bowc

@@ -12,14 +12,16 @@
 namespace bowc {
 namespace {
 
-TEST(DynobenchPlanning, TheFirstOrderUnicycleSolvesItsProblemsWithAnswersBothRulesAccept) {
+// The unicycles, which steer exactly to their goal states; BOWConnect and BOW alike.
+TEST(DynobenchPlanning, TheUnicyclesSolveTheirProblemsWithAnswersBothRulesAccept) {
   const auto root = test::dynobench_dir();
   if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
+  for (const char* system : {"unicycle1_v0", "unicycle2_v0"})
   for (const char* name : {"bugtrap_0", "kink_0", "parallelpark_0"}) {
-    const DynobenchProblem d = read_dynobench_problem(*root / "envs" / "unicycle1_v0" / (std::string(name) + ".yaml"));
+    const DynobenchProblem d = read_dynobench_problem(*root / "envs" / system / (std::string(name) + ".yaml"));
     int solved = 0;
-    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-      const PlanResult r = test::plan_with(d.problem, "bowconnect", seed, 10.0, {});
+    for (std::uint64_t seed = 1; seed <= 2; ++seed) {
+      const PlanResult r = test::plan_with(d.problem, seed == 1 ? "bowconnect" : "bow", seed, 10.0, {});
       if (!r.solved) continue;
       ++solved;
       const auto ours = check_feasibility(d.problem, r.trajectory);
