@@ -7,6 +7,8 @@
 #include <spawn.h>
 
 #include "benchmark/build_info.hpp"
+#include "io/dynobench_problem.hpp"
+#include "io/dynobench_solution.hpp"
 #include "io/json_text.hpp"
 #include "io/plan_json.hpp"
 #include "io/problem.hpp"
@@ -105,7 +107,20 @@ nlohmann::json run_job(const BenchJob& job, const RunOptions& options) {
   // Our checker once more, independently of plan()'s own gate.
   rec["verified_feasible"] = check_feasibility(p, r.trajectory).ok;
 
-  if (options.trajectory_dir) {
+  // Dynobench's problems are judged by their rules too, and written in their format; the
+  // Python checker does not read their files.
+  const bool dynobench = is_dynobench_problem(job.problem_file);
+  if (dynobench) {
+    const DynobenchProblem d = read_dynobench_problem(job.problem_file);
+    rec["dynobench_rules_ok"] = check_dynobench_rules(p, d.scene, r.trajectory.states, r.trajectory.controls).accepted;
+  }
+  if (options.trajectory_dir && dynobench) {
+    std::filesystem::create_directories(*options.trajectory_dir);
+    const auto base = (*options.trajectory_dir / safe_file_name(job.id)).string();
+    std::ofstream(base + ".traj.json") << plan_result_json(r, p, job.seed).dump() << "\n";
+    std::ofstream(base + ".yaml") << dynobench_solution_yaml(r.trajectory, *p.model);
+    rec["trajectory_file"] = base + ".traj.json";
+  } else if (options.trajectory_dir) {
     std::filesystem::create_directories(*options.trajectory_dir);
     const auto base = *options.trajectory_dir / safe_file_name(job.id);
     const auto traj_path = base.string() + ".traj.json", prob_path = base.string() + ".problem.json";

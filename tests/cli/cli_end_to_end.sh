@@ -122,5 +122,33 @@ else bad "problems: $(cat "$tmp/err")"; fi
 "$bin" problems "$src/maps/forest.problem.json" --random 0 >/dev/null 2>"$tmp/err"
 if [ $? -eq 2 ] && grep -qF -- "--random must be between" "$tmp/err"; then ok; else bad "problems --random 0: $(cat "$tmp/err")"; fi
 
+# Dynobench: plan one of their problems into their format, judge it by both rules, refuse a
+# tampered copy and a bad --rules, and bench it (each run judged by their rules).
+dyno="$src/../shared/dynobench"
+if [ -d "$dyno/envs" ]; then
+  park="$dyno/envs/unicycle1_v0/parallelpark_0.yaml"
+  if "$bin" plan "$park" --seed 2 --out "$tmp/park.yaml" 2>"$tmp/err" && grep -q '^actions:' "$tmp/park.yaml"; then ok
+  else bad "plan a Dynobench problem: $(cat "$tmp/err")"; fi
+  for rules in dynobench ours; do
+    if "$bin" verify "$park" "$tmp/park.yaml" --rules $rules >"$tmp/out" 2>"$tmp/err" && grep -q '"accepted": true' "$tmp/out"; then ok
+    else bad "verify --rules $rules: $(cat "$tmp/out" "$tmp/err")"; fi
+  done
+  # A state nudged 5 cm off its Euler step (the 11th state's x).
+  awk '/^  - \[/ && ++n == 11 { sub(/\[[^,]*/, "[9") } { print }' "$tmp/park.yaml" >"$tmp/nudged.yaml"
+  "$bin" verify "$park" "$tmp/nudged.yaml" --rules dynobench >"$tmp/out" 2>"$tmp/err"
+  if [ $? -eq 1 ] && grep -q '"accepted": false' "$tmp/out"; then ok; else bad "tampered solution: $(cat "$tmp/out" "$tmp/err")"; fi
+  "$bin" verify "$park" "$tmp/park.yaml" --rules theirs >/dev/null 2>"$tmp/err"
+  if [ $? -eq 2 ] && grep -qF -- "--rules must be ours or dynobench" "$tmp/err"; then ok; else bad "verify --rules theirs: $(cat "$tmp/err")"; fi
+  "$bin" verify "$src/maps/forest.problem.json" "$tmp/park.yaml" --rules dynobench >/dev/null 2>"$tmp/err"
+  if [ $? -eq 2 ]; then ok; else bad "dynobench rules on our problem: $(cat "$tmp/err")"; fi
+  if "$bin" bench --problem "$park" --planner bowconnect --trials 2 --out "$tmp/dbench" >/dev/null 2>"$tmp/err" &&
+     [ "$(grep -c '"dynobench_rules_ok":true' "$tmp/dbench/runs.jsonl")" = 2 ]; then ok
+  else bad "bench a Dynobench problem: $(cat "$tmp/err")"; fi
+  "$bin" check "$dyno/envs/quad2d_v0/quad_bugtrap.yaml" >/dev/null 2>"$tmp/err"
+  if [ $? -eq 2 ] && grep -qF "only systems with dt = 0.1 s" "$tmp/err"; then ok; else bad "quad2d refused: $(cat "$tmp/err")"; fi
+else
+  echo "skipping Dynobench: $dyno is absent"
+fi
+
 echo "$passes passed, $fails failed"
 [ $fails -eq 0 ]
