@@ -1,6 +1,7 @@
 #include "plan/solution.hpp"
 
 #include "core/robot_checks.hpp"
+#include "model/steering.hpp"
 #include "metrics/feasibility.hpp"
 
 namespace bowc {
@@ -25,6 +26,50 @@ std::optional<Trajectory> assemble_solution(const Problem& problem, std::vector<
     return std::nullopt;
   }
   return t;
+}
+
+std::optional<Trajectory> shortcut_to_goal_state(const Problem& problem, const Trajectory& t) {
+  const MotionModel& m = *problem.model;
+  const SteeringFunction* steering = m.steering();
+  if (!problem.goal_state || !steering || t.controls.empty()) return std::nullopt;
+  const std::size_t n = t.controls.size();
+  // Greedy, from the start: at every third state, the farthest later state (every third, and
+  // the goal state itself) that the steering reaches in fewer steps, in sight and free of
+  // obstacles, is jumped to. Targets the steering declines (a moving state, for a model that
+  // steers only to rest) are skipped by their score.
+  std::vector<Control> out;
+  State cur = t.states[0];
+  bool changed = false;
+  for (std::size_t i = 0; i < n;) {
+    bool jumped = false;
+    for (std::size_t j = n; i % 3 == 0 && j >= i + 3 && !jumped; j = (j == n ? (n - 1) / 3 * 3 : j - 3)) {
+      const State& target = j == n ? problem.goal_state->state : t.states[j];
+      const double score = steering->score(cur, target);
+      if (score < 0.0 || score >= kDt * static_cast<double>(j - i) - 1e-9) continue;
+      if (!problem.world->motion_free(m.position(cur), m.position(target), problem.robot_radius)) continue;
+      BridgeCounters counters;
+      auto bridge = steering->steer(cur, target, counters);
+      if (!bridge || bridge->controls.size() >= j - i) continue;
+      bool free = true;
+      for (std::size_t k = 0; k + 1 < bridge->states.size() && free; ++k)
+        free = robot_motion_free(problem, bridge->states[k], bridge->states[k + 1], problem.robot_radius);
+      if (!free) continue;
+      out.insert(out.end(), bridge->controls.begin(), bridge->controls.end());
+      cur = bridge->states.back();
+      i = j;
+      jumped = changed = true;
+    }
+    if (jumped) continue;
+    out.push_back(t.controls[i]);
+    cur = m.step(cur, t.controls[i]);
+    ++i;
+  }
+  if (!changed || out.size() >= n) return std::nullopt;
+  auto shorter = assemble_solution(problem, std::move(out));
+  if (!shorter) return std::nullopt;
+  shorter->planner = t.planner;
+  shorter->planning_time_s = t.planning_time_s;
+  return shorter;
 }
 
 }  // namespace bowc

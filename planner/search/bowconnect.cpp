@@ -140,6 +140,7 @@ struct Search {
   std::string solution_kind;
   Clock::time_point t0;
   double first_solution_time = 0.0;
+  long shortcut_steps = 0;  // steps the goal shortcut took off the solution
   std::string last_reject;
 
   bool should_stop() const {
@@ -155,8 +156,16 @@ struct Search {
   }
 
   void offer(Trajectory t, const std::string& kind) {
+    // Shortened before the lock: another worker's offer meanwhile simply wins.
+    long saved = 0;
+    if (params.goal_shortcut && !stop.load(std::memory_order_relaxed))
+      if (auto shorter = shortcut_to_goal_state(problem, t)) {
+        saved = static_cast<long>(t.controls.size() - shorter->controls.size());
+        t = std::move(*shorter);
+      }
     std::lock_guard lock(solution_mutex);
     if (solution) return;
+    shortcut_steps = saved;
     first_solution_time = seconds_since(t0);
     solution = std::move(t);
     solution_kind = kind;
@@ -503,7 +512,7 @@ bool add_chain(Search& s, Worker& w, int parent, const Rollout& r, int count) {
 bool steer_to_goal_state(Search& s, Worker& w, int first_new, int last_new) {
   const Problem& p = s.problem;
   const SteeringFunction* steering = s.policy.steering;
-  if (!p.goal_state || !steering || w.dir != Direction::Forward) return true;
+  if (!p.goal_state || !steering || w.dir != Direction::Forward || !s.params.goal_steering) return true;
   int tries = 2;
   for (int i = last_new; i >= first_new && tries > 0 && !s.stop; i -= 3) {
     const Vec3 pos = w.tree.position(i);
@@ -931,6 +940,7 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
     out.trajectory = std::move(*s.solution);
     out.first_solution_time_s = s.first_solution_time;
     out.stats["solution"] = s.solution_kind;
+    out.stats["goal_shortcut_steps"] = s.shortcut_steps;
   } else {
     const bool cancelled = req.cancel && req.cancel->load();
     out.message = cancelled ? "cancelled" : "no solution within the time limit";

@@ -35,5 +35,29 @@ TEST(DynobenchPlanning, TheUnicyclesSolveTheirProblemsWithAnswersBothRulesAccept
   }
 }
 
+// goal_shortcut: the same deterministic search, its answer never longer with the shortcut and
+// shorter on some seed, every answer still accepted by both rules.
+TEST(DynobenchPlanning, TheGoalShortcutNeverLengthensAnAnswer) {
+  const auto root = test::dynobench_dir();
+  if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
+  int shorter = 0;
+  for (const char* system : {"unicycle1_v0", "unicycle2_v0"}) {
+    const DynobenchProblem d = read_dynobench_problem(*root / "envs" / system / "bugtrap_0.yaml");
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const PlanResult on = test::plan_with(d.problem, "bow", seed, 10.0, {{"deterministic", true}});
+      const PlanResult off = test::plan_with(d.problem, "bow", seed, 10.0, {{"deterministic", true}, {"goal_shortcut", false}});
+      ASSERT_TRUE(on.solved && off.solved) << system << " seed " << seed;
+      EXPECT_LE(on.trajectory.controls.size(), off.trajectory.controls.size()) << system << " seed " << seed;
+      EXPECT_EQ(off.trajectory.controls.size() - on.trajectory.controls.size(), on.stats["goal_shortcut_steps"].get<std::size_t>());
+      shorter += on.trajectory.controls.size() < off.trajectory.controls.size();
+      for (const PlanResult* r : {&on, &off}) {
+        EXPECT_TRUE(check_feasibility(d.problem, r->trajectory).ok);
+        EXPECT_TRUE(check_dynobench_rules(d.problem, d.scene, r->trajectory.states, r->trajectory.controls).accepted);
+      }
+    }
+  }
+  EXPECT_GT(shorter, 0);
+}
+
 }  // namespace
 }  // namespace bowc
