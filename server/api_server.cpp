@@ -98,7 +98,8 @@ nlohmann::json models_json() {
     const auto m = make_model(name);
     nlohmann::json limits = nlohmann::json::array();
     for (const auto& l : m->limit_specs())
-      limits.push_back({{"name", l.name}, {"default", l.default_value}, {"unit", l.unit}, {"description", l.description}});
+      limits.push_back({{"name", l.name}, {"default", l.default_value}, {"unit", l.unit}, {"description", l.description},
+                        {"signed", l.signed_value}});  // signed: zero or negative allowed (a lowest speed)
     std::vector<std::string> states(m->state_names().begin(), m->state_names().end());
     std::vector<std::string> controls(m->control_names().begin(), m->control_names().end());
     std::vector<std::string> units(m->control_units().begin(), m->control_units().end());

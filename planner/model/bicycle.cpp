@@ -1,14 +1,17 @@
 #include "model/bicycle.hpp"
 
+#include <stdexcept>
+
 namespace bowc {
 
-const std::array<LimitSpec, 5>& Bicycle::specs() {
-  static const std::array<LimitSpec, 5> s{{
+const std::array<LimitSpec, 6>& Bicycle::specs() {
+  static const std::array<LimitSpec, 6> s{{
       {"wheelbase", 0.69, "m", "distance between the axles"},
       {"v_max", 1.0, "m/s", "largest forward speed"},
       {"a_max", 0.5, "m/s^2", "largest acceleration command magnitude"},
       {"delta_max", 0.6981, "rad", "largest steering angle"},
       {"delta_rate_max", 0.6981, "rad/s", "largest steering-rate command magnitude"},
+      {"v_min", 0.0, "m/s", "lowest speed: 0 drives forward only, a negative value lets it reverse", true},
   }};
   return s;
 }
@@ -20,6 +23,8 @@ Bicycle::Bicycle(const std::map<std::string, double>& overrides) : limits_(specs
   a_max_ = limits_.get("a_max");
   delta_max_ = limits_.get("delta_max");
   delta_rate_max_ = limits_.get("delta_rate_max");
+  v_min_ = limits_.get("v_min");
+  if (v_min_ > 0.0) throw std::invalid_argument("v_min must not be above 0 (the car must be able to stop)");
   steering_.emplace(*this, StopAndGoSteering::Car{wheelbase_, a_max_, delta_max_, delta_rate_max_, v_max_});
 }
 
@@ -42,7 +47,7 @@ std::span<const std::string> Bicycle::control_units() const {
 }
 
 State Bicycle::step(const State& s, const Control& u) const {
-  const double a = clamp(u[0], -s[3] / kDt, (v_max_ - s[3]) / kDt);
+  const double a = clamp(u[0], (v_min_ - s[3]) / kDt, (v_max_ - s[3]) / kDt);
   const double dr = clamp(u[1], (-delta_max_ - s[4]) / kDt, (delta_max_ - s[4]) / kDt);
   const double inv_l = 1.0 / wheelbase_;
   const FixedState<5> x0 = s.head<5>();
@@ -59,18 +64,18 @@ State Bicycle::step(const State& s, const Control& u) const {
 // which also keeps the forward step's own control limiting inactive.
 std::optional<MotionModel::ReverseStep> Bicycle::reverse_step(const State& s1, const Control& command) const {
   Control u(2);
-  u[0] = clamp(clamp(command[0], -a_max_, a_max_), (s1[3] - v_max_) / kDt, s1[3] / kDt);
+  u[0] = clamp(clamp(command[0], -a_max_, a_max_), (s1[3] - v_max_) / kDt, (s1[3] - v_min_) / kDt);
   u[1] = clamp(clamp(command[1], -delta_rate_max_, delta_rate_max_), (s1[4] - delta_max_) / kDt,
                (s1[4] + delta_max_) / kDt);
   State s0 = s1;
-  s0[3] = clamp(s1[3] - kDt * u[0], 0.0, v_max_);
+  s0[3] = clamp(s1[3] - kDt * u[0], v_min_, v_max_);
   s0[4] = clamp(s1[4] - kDt * u[1], -delta_max_, delta_max_);
   s0 = recover_pose(s1, s0, 2, 2, [&](const State& x) { return step(x, u); });
   return ReverseStep{s0, u};
 }
 
 Control Bicycle::window_control(const State& s, const Control& z, bool backward) const {
-  const double v_t = v_max_ * z[0], d_t = delta_max_ * (2.0 * z[1] - 1.0);
+  const double v_t = v_min_ + (v_max_ - v_min_) * z[0], d_t = delta_max_ * (2.0 * z[1] - 1.0);
   const double sign = backward ? -1.0 : 1.0;  // backwards in time, approaching the target means the opposite rate
   return Eigen::Vector2d(clamp(sign * (v_t - s[3]) / 0.5, -a_max_, a_max_),
                          clamp(sign * (d_t - s[4]) / 0.3, -delta_rate_max_, delta_rate_max_));
@@ -83,6 +88,7 @@ Control Bicycle::control_upper() const { return Eigen::Vector2d(a_max_, delta_ra
 
 std::pair<State, State> Bicycle::velocity_box() const {
   State lo = State::Zero(kStateDim), hi = State::Zero(kStateDim);
+  lo[3] = v_min_;
   lo[4] = -delta_max_;
   hi[3] = v_max_;
   hi[4] = delta_max_;
@@ -90,7 +96,7 @@ std::pair<State, State> Bicycle::velocity_box() const {
 }
 
 std::string Bicycle::state_limit_violation(const State& s, double tol) const {
-  if (s[3] < -tol || s[3] > v_max_ + tol) return "speed out of limits";
+  if (s[3] < v_min_ - tol || s[3] > v_max_ + tol) return "speed out of limits";
   if (std::abs(s[4]) > delta_max_ + tol) return "steering angle out of limits";
   return {};
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Kinematic bicycle with front steering (MODELS.md): state [x, y, theta, v, delta], control
 // [a, delta_rate]. The control is limited at the start of each step so that v and delta end
-// the step within their limits; the returned control is the one given.
+// the step within their limits; the returned control is the one given. Forward only by
+// default; a negative v_min lets it reverse.
 #include <map>
 #include <optional>
 
@@ -14,7 +15,7 @@ class Bicycle final : public MotionModel {
  public:
   static constexpr int kStateDim = 5;
   static constexpr int kControlDim = 2;
-  static const std::array<LimitSpec, 5>& specs();
+  static const std::array<LimitSpec, 6>& specs();
 
   explicit Bicycle(const std::map<std::string, double>& overrides = {});
   Bicycle(const Bicycle&) = delete;  // its steering function refers to it
@@ -33,8 +34,9 @@ class Bicycle final : public MotionModel {
   double limit(std::string_view n) const override { return limits_.get(n); }
   // A car: no turning in place, forward only, and its control limiting stops it exactly.
   ModelCapabilities capabilities() const override {
-    return {.turns_in_place = false, .min_turning_radius_m = wheelbase_ / std::tan(delta_max_), .reverses = false,
-            .holonomic = false, .rests_exactly = true, .max_speed = v_max_, .max_turn_rate = v_max_ * std::tan(delta_max_) / wheelbase_};
+    return {.turns_in_place = false, .min_turning_radius_m = wheelbase_ / std::tan(delta_max_), .reverses = v_min_ < 0.0,
+            .holonomic = false, .rests_exactly = true, .max_speed = std::max(v_max_, -v_min_),
+            .max_turn_rate = std::max(v_max_, -v_min_) * std::tan(delta_max_) / wheelbase_};
   }
   const SteeringFunction* steering() const override { return &*steering_; }
 
@@ -51,8 +53,9 @@ class Bicycle final : public MotionModel {
   std::string state_limit_violation(const State& s, double tol) const override;
 
  private:
-  LimitTable<5> limits_;
+  LimitTable<6> limits_;
   double wheelbase_, v_max_, a_max_, delta_max_, delta_rate_max_;
+  double v_min_ = 0.0;  // below 0: it may reverse
   std::optional<StopAndGoSteering> steering_;  // made once the limits are known
 };
 

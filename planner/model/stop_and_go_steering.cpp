@@ -176,20 +176,25 @@ std::optional<Bridge> StopAndGoSteering::steer(const State& from, const State& t
   // 1. Brake to rest, wheels held.
   std::vector<Control> head;
   State p = from;
-  for (int k = 0; k < 200 && p[3] > 1e-12; ++k) {
-    head.push_back(Eigen::Vector2d(-c.a_max, 0.0));
+  // Forward, the step's own limiting stops it exactly at 0 under -a_max; a car that may
+  // reverse (or is reversing) is given the deceleration that stops it within the step.
+  const bool reversible = model.capabilities().reverses;
+  for (int k = 0; k < 200 && std::abs(p[3]) > 1e-12; ++k) {
+    const double a = !reversible ? -c.a_max : std::clamp(-p[3] / kDt, -c.a_max, c.a_max);
+    head.push_back(Eigen::Vector2d(a, 0.0));
     p = model.step(p, head.back());
   }
   // 3b. The target's approach from rest (wheels held), found backwards in time.
   std::vector<Control> tail;  // forward-time order, filled reversed
   State q = to;
-  for (int k = 0; k < 200 && q[3] > 1e-12; ++k) {
-    auto r = model.reverse_step(q, Eigen::Vector2d(c.a_max, 0.0));
+  for (int k = 0; k < 200 && std::abs(q[3]) > 1e-12; ++k) {
+    // Backwards in time the speed shrinks toward 0 and must not cross it.
+    auto r = model.reverse_step(q, Eigen::Vector2d(q[3] > 0.0 ? std::min(c.a_max, q[3] / kDt) : std::max(-c.a_max, q[3] / kDt), 0.0));
     if (!r) return std::nullopt;
     q = r->state;
     tail.push_back(r->control);
   }
-  if (p[3] > 1e-9 || q[3] > 1e-9) return std::nullopt;
+  if (std::abs(p[3]) > 1e-9 || std::abs(q[3]) > 1e-9) return std::nullopt;
   std::reverse(tail.begin(), tail.end());
   // 2. The Dubins path from rest to rest, re-aimed until the integration lands on q.
   Vec3 aim = pose_of(q);

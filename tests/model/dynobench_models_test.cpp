@@ -148,5 +148,30 @@ TEST(DynobenchModels, StopTurnDriveTurnEndsAtRestOnItsTarget) {
   EXPECT_LT(steer->score(vec({0, 0, 0, 0, 0}), vec({1, 0, 0, 0.2, 0})), 0.0);
 }
 
+// Our bicycle may reverse when its v_min is negative (issue 20): the step's limiting then
+// stops at v_min instead of 0, its window law targets speeds down to v_min, and its
+// stop-and-go steering brakes a reversing car to rest too. The default stays forward only.
+TEST(BicycleReversing, VMinBelowZeroLetsItDriveBackwards) {
+  auto forward = make_model("bicycle");
+  EXPECT_FALSE(forward->capabilities().reverses);
+  EXPECT_DOUBLE_EQ(forward->step(vec({0, 0, 0, 0, 0}), ctl(-0.5, 0))[3], 0.0);  // stays at rest
+  auto car = make_model("bicycle", {{"v_min", -0.5}});
+  EXPECT_TRUE(car->capabilities().reverses);
+  State s = vec({0, 0, 0, 0, 0});
+  for (int k = 0; k < 20; ++k) s = car->step(s, ctl(-0.5, 0));
+  EXPECT_DOUBLE_EQ(s[3], -0.5);  // limited at v_min
+  EXPECT_LT(s[0], -0.3);         // and moved backwards
+  EXPECT_EQ(car->state_limit_violation(s, 1e-9), "");
+  EXPECT_NE(car->state_limit_violation(vec({0, 0, 0, -0.6, 0}), 1e-9), "");
+  EXPECT_THROW(make_model("bicycle", {{"v_min", 0.2}}), InputError);
+  // Steering from a reversing state to a forward one ends on it exactly.
+  BridgeCounters c;
+  auto b = car->steering()->steer(vec({0, 0, 0, -0.3, 0.1}), vec({3, 1, 0.5, 0.4, 0}), c);
+  ASSERT_TRUE(b);
+  State x = vec({0, 0, 0, -0.3, 0.1});
+  for (const Control& u : b->controls) x = car->step(x, u);
+  EXPECT_LT(state_distance(*car, x, vec({3, 1, 0.5, 0.4, 0})), 1e-6);
+}
+
 }  // namespace
 }  // namespace bowc

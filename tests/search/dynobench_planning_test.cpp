@@ -1,9 +1,11 @@
-// BOWConnect on Dynobench's problems: what it solves is accepted by their rules and by ours
+// BOWConnect on Dynobench's problems, and our bicycle reversing (issue 20): what it solves is accepted by their rules and by ours
 // (exact replay, swept rectangles, the goal state within its tolerance). How often and how
 // fast are the benchmark's to say (docs/MEASUREMENTS.md), not a unit test's.
 #include <gtest/gtest.h>
 
 #include "io/dynobench_problem.hpp"
+#include "io/json_text.hpp"
+#include "io/problem.hpp"
 #include "metrics/dynobench_rules.hpp"
 #include "metrics/feasibility.hpp"
 #include "support/plan_support.hpp"
@@ -57,6 +59,37 @@ TEST(DynobenchPlanning, TheGoalShortcutNeverLengthensAnAnswer) {
     }
   }
   EXPECT_GT(shorter, 0);
+}
+
+}  // namespace
+}  // namespace bowc
+
+namespace bowc {
+namespace {
+
+// The paper's narrow passages, whose goals lie behind a car that starts facing away in a
+// corridor too narrow to turn in: unsolvable forward only, solved once v_min lets it reverse.
+TEST(ReversingBicycle, SolvesThePaperNarrowPassages) {
+  const auto paper = test::paper_maps_dir();
+  if (!paper) GTEST_SKIP() << "../shared/paper-maps is absent";
+  const nlohmann::json set = read_json_file(*paper / "problems.json");
+  for (const char* name : {"narrow-passage-1", "narrow-passage-2"}) {
+    nlohmann::json p;
+    for (const auto& q : set["problems"])
+      if (q["name"] == name) p = q;
+    ASSERT_FALSE(p.is_null()) << name;
+    p["model"] = "bicycle";
+    p["limits"]["bicycle"]["v_min"] = -0.5;
+    p["time_limit_s"] = 10.0;
+    WorldCache cache;
+    const Problem problem = parse_problem(p, *paper, {}, cache, name);
+    const PlanResult r = test::plan_with(problem, "bowconnect", 1, 10.0, {});
+    ASSERT_TRUE(r.solved) << name << ": " << r.message;
+    EXPECT_TRUE(check_feasibility(problem, r.trajectory).ok) << name;
+    double slowest = 0.0;
+    for (const State& s : r.trajectory.states) slowest = std::min(slowest, s[3]);
+    EXPECT_LT(slowest, -0.05) << name << ": it should have reversed";
+  }
 }
 
 }  // namespace
