@@ -16,16 +16,6 @@
 
 namespace bowc::cli {
 
-namespace {
-bool opens_with_brace(const std::string& path) {
-  std::ifstream in(path);
-  char c = 0;
-  while (in.get(c))
-    if (!std::isspace(static_cast<unsigned char>(c))) return c == '{';
-  return false;
-}
-}  // namespace
-
 int verify_command(const std::vector<std::string>& argv) {
   const Args args(argv, {"--rules"});
   if (args.positional().size() != 2)

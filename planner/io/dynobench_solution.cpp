@@ -8,6 +8,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "model/model_base.hpp"
 #include "util/input_error.hpp"
 
 namespace bowc {
@@ -36,8 +37,6 @@ std::vector<V> rows(const YAML::Node& root, const char* key, int width) {
   }
   return out;
 }
-
-double wrapped(double a) { return a - 2.0 * std::numbers::pi * std::floor((a + std::numbers::pi) / (2.0 * std::numbers::pi)); }
 
 }  // namespace
 
@@ -69,7 +68,7 @@ std::string dynobench_solution_yaml(const Trajectory& t, const MotionModel& mode
   out << "num_states: " << t.states.size() << "\nstates:\n";
   for (const State& s : t.states) {
     out << "  - [";
-    for (int i = 0; i < s.size(); ++i) out << (i ? ", " : "") << (angle(i) ? wrapped(s[i]) : s[i]);
+    for (int i = 0; i < s.size(); ++i) out << (i ? ", " : "") << (angle(i) ? wrap_angle(s[i]) : s[i]);
     out << "]\n";
   }
   out << "num_actions: " << t.controls.size() << "\nactions:\n";

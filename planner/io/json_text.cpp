@@ -1,5 +1,6 @@
 #include "io/json_text.hpp"
 
+#include <cctype>
 #include <fstream>
 #include <sstream>
 #include <vector>
@@ -177,6 +178,14 @@ std::string nonfinite_literal(const nlohmann::json& j) {
   const auto& s = j.get_ref<const std::string&>();
   if (s.rfind(kMarker, 0) != 0) return {};
   return s.substr(kMarker.size());
+}
+
+bool opens_with_brace(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  char c = 0;
+  while (in.get(c))
+    if (!std::isspace(static_cast<unsigned char>(c))) return c == '{';
+  return false;
 }
 
 }  // namespace bowc

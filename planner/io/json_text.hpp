@@ -20,6 +20,9 @@ inline constexpr std::size_t kMaxJsonDepth = 64;
 nlohmann::json parse_json_text(std::string_view text, const std::string& source);
 // Reads and parses a file; a missing or unreadable file is an InputError too.
 nlohmann::json read_json_file(const std::filesystem::path& path, const std::string& field = "");
+// Whether the file's first non-blank character is '{': ours are JSON objects, and a file
+// that is not may be one of Dynobench's YAML problems or solutions.
+bool opens_with_brace(const std::filesystem::path& path);
 
 // j as text, with any invalid UTF-8 in its strings replaced by U+FFFD instead of throwing:
 // for output that echoes what users sent (error messages, paths, logs).

@@ -208,17 +208,6 @@ Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base
   return p;
 }
 
-namespace {
-// A file that does not open with '{' may be one of Dynobench's YAML problems.
-bool opens_with_brace(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  char c = 0;
-  while (in.get(c))
-    if (!std::isspace(static_cast<unsigned char>(c))) return c == '{';
-  return false;
-}
-}  // namespace
-
 LoadedProblems load_problems(const std::filesystem::path& path, const ProblemOptions& options) {
   if (!opens_with_brace(path) && is_dynobench_problem(path)) {
     DynobenchProblem d = read_dynobench_problem(path);
