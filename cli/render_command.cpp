@@ -6,6 +6,7 @@
 #include "args.hpp"
 #include "commands.hpp"
 #include "io/json_text.hpp"
+#include "io/dynobench_problem.hpp"
 #include "io/problem.hpp"
 #include "core/trajectory.hpp"
 #include "io/trajectory_json.hpp"
@@ -19,7 +20,7 @@ namespace bowc::cli {
 namespace {
 // A file is a problem when it names a map and a start; otherwise it is a map.
 bool looks_like_problem(const std::filesystem::path& path) {
-  if (path.extension() == ".yaml" || path.extension() == ".yml") return false;
+  if (path.extension() == ".yaml" || path.extension() == ".yml") return is_dynobench_problem(path);  // else a ROS map
   const auto j = read_json_file(path);
   return j.is_object() && (j.contains("problems") || (j.contains("map") && j.contains("start")));
 }
@@ -53,12 +54,20 @@ int render_command(const std::vector<std::string>& argv) {
     if (auto tpath = args.value("--trajectory")) {
       const Trajectory t = trajectory_from_json(read_json_file(*tpath, "--trajectory"), *p.model);
       const auto vel = p.model->velocity_indices();
-      for (const auto& s : t.states) {
+      for (std::size_t k = 0; k < t.states.size(); ++k) {
+        const State& s = t.states[k];
         scene.path.push_back(p.model->position(s));
-        // Speed: the norm of the translational velocity components.
+        // Speed: the norm of the translational velocity components; a model with no speed in
+        // its state (Dynobench's kinematic ones) by the step to the next position.
         double v2 = 0.0;
-        if (d == 3) v2 = s[4] * s[4] + s[5] * s[5] + s[6] * s[6];
-        else v2 = s[vel[0]] * s[vel[0]];
+        if (vel.empty()) {
+          const std::size_t j = std::min(k + 1, t.states.size() - 1), i = j == k ? (k > 0 ? k - 1 : k) : k;
+          v2 = (p.model->position(t.states[j]) - p.model->position(t.states[i])).squaredNorm() / (t.dt * t.dt);
+        } else if (d == 3) {
+          v2 = s[4] * s[4] + s[5] * s[5] + s[6] * s[6];
+        } else {
+          v2 = s[vel[0]] * s[vel[0]];
+        }
         scene.speeds.push_back(std::sqrt(v2));
       }
       scene.max_speed = std::max(1e-9, *std::max_element(scene.speeds.begin(), scene.speeds.end()));

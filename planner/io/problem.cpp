@@ -221,6 +221,11 @@ LoadedProblems load_problems(const std::filesystem::path& path, const ProblemOpt
     out.set_index.push_back(-1);
     return out;
   }
+  const std::string ext = path.extension().string();
+  if ((ext == ".yaml" || ext == ".yml") && std::filesystem::exists(path) && !opens_with_brace(path))
+    throw InputError("problem", "'" + path.filename().string() +
+                                    "' is YAML but not a Dynobench problem (no environment and robots): our problems are "
+                                    "JSON (docs/FORMATS.md), and a ROS map's YAML is a map, named by a problem's \"map\"");
   const nlohmann::json j = read_json_file(path);
   const auto base = path.parent_path();
   WorldCache cache;

@@ -144,6 +144,14 @@ if [ -d "$dyno/envs" ]; then
   if "$bin" bench --problem "$park" --planner bowconnect --trials 2 --out "$tmp/dbench" >/dev/null 2>"$tmp/err" &&
      [ "$(grep -c '"dynobench_rules_ok":true' "$tmp/dbench/runs.jsonl")" = 2 ]; then ok
   else bad "bench a Dynobench problem: $(cat "$tmp/err")"; fi
+  # render draws their problem and our trajectory (a model with no speed in its state once crashed it)
+  "$bin" plan "$park" --seed 2 --out "$tmp/park.json" 2>/dev/null
+  if "$bin" render "$park" --trajectory "$tmp/park.json" --out "$tmp/park.png" >/dev/null 2>"$tmp/err" && [ -s "$tmp/park.png" ]; then ok
+  else bad "render a Dynobench problem: $(cat "$tmp/err")"; fi
+  printf 'image: room.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n' >"$tmp/room.yaml"  # a ROS map's YAML, given to plan
+  "$bin" plan "$tmp/room.yaml" >/dev/null 2>"$tmp/err"; rc=$?
+  if [ $rc -eq 2 ] && grep -qF "is YAML but not a Dynobench problem" "$tmp/err"; then ok
+  else bad "plan a ROS map: $(cat "$tmp/err")"; fi
   "$bin" check "$dyno/envs/quad2d_v0/quad_bugtrap.yaml" >/dev/null 2>"$tmp/err"
   if [ $? -eq 2 ] && grep -qF "only systems with dt = 0.1 s" "$tmp/err"; then ok; else bad "quad2d refused: $(cat "$tmp/err")"; fi
 else
