@@ -238,16 +238,19 @@ void Run::start() {
   });
 }
 
-void Run::finish(RunOutcome o) {
+void Run::finish(RunOutcome o, std::string last_event) {
+  {
+    std::lock_guard lock(mutex_);
+    result_ = std::move(o.trajectory);
+    message_ = std::move(o.message);
+    planning_time_s_ = o.planning_time_s;
+    wall_time_s_ = o.wall_time_s;
+    state_ = o.status;
+    finished_at_ = Clock::now();
+    tree_arrived_.notify_all();
+  }
+  if (!last_event.empty()) log_->append(std::move(last_event));
   log_->close();
-  std::lock_guard lock(mutex_);
-  result_ = std::move(o.trajectory);
-  message_ = std::move(o.message);
-  planning_time_s_ = o.planning_time_s;
-  wall_time_s_ = o.wall_time_s;
-  state_ = o.status;
-  finished_at_ = Clock::now();
-  tree_arrived_.notify_all();
 }
 
 void Run::execute_here() { finish(perform_run(id_, job_, *recorder_, gate_, cancel_)); }
@@ -308,6 +311,9 @@ void Run::read_child() {
   std::string hung;
   Frame kind{};
   std::string payload;
+  // The done event is held until the result is stored (finish()): a client that reads it and
+  // then asks for the run must find its trajectory there, however loaded the machine.
+  std::string done_event;
   for (;;) {
     const PlannerProcess::Read r = process_->read(kind, payload, 250);
     if (r == PlannerProcess::Read::End) break;
@@ -316,7 +322,10 @@ void Run::read_child() {
       continue;
     }
     if (kind == Frame::Event) {
-      log_->append(std::move(payload));
+      if (!done_event.empty()) log_->append(std::move(done_event));  // not the last after all
+      done_event.clear();
+      if (payload.find("\"type\":\"done\"") != std::string::npos) done_event = std::move(payload);
+      else log_->append(std::move(payload));
     } else if (kind == Frame::Tree) {
       nlohmann::json tree = nlohmann::json::parse(payload, nullptr, false);
       std::lock_guard lock(mutex_);
@@ -334,7 +343,8 @@ void Run::read_child() {
     payload = std::string();
   }
   const std::string ended = process_->wait(!hung.empty());
-  if (outcome && hung.empty() && ended.empty()) return finish(std::move(*outcome));
+  if (outcome && hung.empty() && ended.empty()) return finish(std::move(*outcome), std::move(done_event));
+  if (!done_event.empty()) log_->append(std::move(done_event));
   const std::string what = describe_failure(hung, ended, "ended without a result");
   std::cerr << dump_json({{"event", "planner_process_failed"}, {"run", id_}, {"what", what}}) << std::endl;
   fail_without_child(what, "the run failed: " + what, started);

@@ -91,7 +91,9 @@ class Run {
   void execute_isolated();  // --isolation process: a planner process plans, this thread reads it
   void plan_in_child(ChildChannel& channel) const;  // in the planner process
   void read_child();        // execute_isolated's loop over the child's frames
-  void finish(RunOutcome outcome);
+  // Stores the outcome, then appends `last_event` (the planner's done event, held back so that
+  // a client who sees it finds the result in GET /api/runs/ID), then closes the history.
+  void finish(RunOutcome outcome, std::string last_event = {});
   void fail_without_child(std::string message, const std::string& error, Clock::time_point since);
   bool over_locked() const;  // done, failed or cancelled; under mutex_
 

@@ -1,8 +1,10 @@
 // Past --max-run-watchers streams of one run, a new client is told so and closed with 1013
 // (try again later); the clients already watching get the whole run.
+#include <atomic>
 #include <chrono>
 #include <future>
 #include <thread>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -36,6 +38,40 @@ TEST(StreamClients, PastTheCapANewClientIsToldToTryAgainLater) {
   }
   // Once they have gone, the run's stream is open to a new client again.
   EXPECT_EQ(read_stream(s.ws_port(), path, 10.0).close_code, 1000);
+}
+
+// A client that has read a run's stream to its done event and asks for the run at once finds
+// its result there, on a busy machine too (two threads spinning beside the server): the done
+// event is published only once the result is stored.
+TEST(StreamClients, TheRunHoldsItsResultOnceItsStreamSaysDone) {
+  ServerProcess s;
+  std::atomic<bool> spin{true};
+  std::vector<std::thread> burners;
+  for (int i = 0; i < 2; ++i)
+    burners.emplace_back([&] {
+      volatile double x = 0;
+      while (spin) x = x + 1.0;
+    });
+  int checked = 0;
+  for (int k = 0; k < 25; ++k) {
+    const auto c = http(s.http_port(), "POST", "/api/runs", nlohmann::json{{"map", "forest"}, {"seed", k + 1}}.dump());
+    ASSERT_EQ(c.status, 201) << c.body;
+    const std::string id = c.json()["id"];
+    // Asked the moment the done message arrives, as the studio does, not once the stream closes.
+    nlohmann::json run;
+    const auto r = read_stream(s.ws_port(), "/runs/" + id, 30.0, [&](const nlohmann::json& m) {
+      if (m["type"] == "done") run = http(s.http_port(), "GET", "/api/runs/" + id).json();
+    });
+    ASSERT_FALSE(r.messages.empty());
+    ASSERT_EQ(r.messages.back()["type"], "done");
+    if (!r.messages.back()["solved"].get<bool>()) continue;
+    EXPECT_EQ(run["status"], "done") << k;
+    EXPECT_TRUE(run["trajectory"].is_object()) << k << ": the stream said solved, the run has no trajectory yet";
+    ++checked;
+  }
+  spin = false;
+  for (auto& b : burners) b.join();
+  EXPECT_GT(checked, 20);
 }
 
 }  // namespace

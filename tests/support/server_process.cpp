@@ -274,6 +274,24 @@ StreamRead read_stream(int port, const std::string& path, double timeout_s, doub
   return out;
 }
 
+StreamRead read_stream(int port, const std::string& path, double timeout_s,
+                       const std::function<void(const nlohmann::json&)>& on_message) {
+  StreamRead out;
+  out.upgraded = websocket_frames(port, path, timeout_s, 0.0, [&](int opcode, std::string_view payload) {
+    if (opcode == 1) {
+      auto frame = nlohmann::json::parse(payload);
+      for (const auto& m : frame["messages"]) {
+        on_message(m);
+        out.messages.push_back(m);
+      }
+      out.frames.push_back(std::move(frame));
+    } else if (opcode == 8) {
+      out.close_code = close_code_of(payload);
+    }
+  });
+  return out;
+}
+
 StreamCount count_stream(int port, const std::string& path, double timeout_s, std::atomic<int>* first_frames) {
   StreamCount out;
   websocket_frames(port, path, timeout_s, 0.0, [&](int opcode, std::string_view payload) {

@@ -3,6 +3,7 @@
 // a minimal WebSocket client (RFC 6455 client side: handshake, unmasked server frames) so the
 // tests need nothing beyond the sockets API.
 #include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,9 @@ struct StreamRead {
 };
 // bytes_per_s > 0: a slow reader, taking at most that many bytes a second.
 StreamRead read_stream(int port, const std::string& path, double timeout_s = 30.0, double bytes_per_s = 0.0);
+// The same, calling on_message for each message as its frame arrives (before the stream ends).
+StreamRead read_stream(int port, const std::string& path, double timeout_s,
+                       const std::function<void(const nlohmann::json&)>& on_message);
 
 // A reader that only counts, as cheaply as a client can (a browser parses in its own process,
 // usually on another machine): frames and bytes, and whether the run's "done" came.
