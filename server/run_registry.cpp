@@ -124,7 +124,7 @@ RunOutcome perform_run(const std::string& id, const PlanJob& job, RunRecorder& r
   done["wall_time_s"] = o.wall_time_s;
   done["trajectory"] = o.trajectory.is_object() ? o.trajectory : nlohmann::json(nullptr);
   done["windows_skipped"] = recorder.skipped_windows();
-  recorder.emit(done);
+  o.done = std::move(done);  // published by the caller once the result is stored
   return o;
 }
 
@@ -238,7 +238,7 @@ void Run::start() {
   });
 }
 
-void Run::finish(RunOutcome o, std::string last_event) {
+void Run::finish(RunOutcome o, const std::function<void()>& publish_done) {
   {
     std::lock_guard lock(mutex_);
     result_ = std::move(o.trajectory);
@@ -249,11 +249,15 @@ void Run::finish(RunOutcome o, std::string last_event) {
     finished_at_ = Clock::now();
     tree_arrived_.notify_all();
   }
-  if (!last_event.empty()) log_->append(std::move(last_event));
+  if (publish_done) publish_done();
   log_->close();
 }
 
-void Run::execute_here() { finish(perform_run(id_, job_, *recorder_, gate_, cancel_)); }
+void Run::execute_here() {
+  RunOutcome o = perform_run(id_, job_, *recorder_, gate_, cancel_);
+  const nlohmann::json done = o.done;
+  finish(std::move(o), [&] { recorder_->emit(done); });
+}
 
 // In the planner process: touches only what the run was made with (job_, id_) and what it
 // makes itself, never the server's objects (a server thread may have held their locks at the
@@ -276,6 +280,7 @@ void Run::plan_in_child(ChildChannel& channel) const {
       }
     });
     o = perform_run(id_, job_, recorder, gate, cancel);
+    recorder.emit(o.done);  // the server holds it back until the result frame is stored
   }
   channel.send(Frame::Tree, dump_json(recorder.tree()));
   channel.send(Frame::Result, dump_json(outcome_json(o)));
@@ -343,7 +348,9 @@ void Run::read_child() {
     payload = std::string();
   }
   const std::string ended = process_->wait(!hung.empty());
-  if (outcome && hung.empty() && ended.empty()) return finish(std::move(*outcome), std::move(done_event));
+  if (outcome && hung.empty() && ended.empty()) return finish(std::move(*outcome), [&] {
+      if (!done_event.empty()) log_->append(std::move(done_event));
+    });
   if (!done_event.empty()) log_->append(std::move(done_event));
   const std::string what = describe_failure(hung, ended, "ended without a result");
   std::cerr << dump_json({{"event", "planner_process_failed"}, {"run", id_}, {"what", what}}) << std::endl;

@@ -10,6 +10,7 @@
 #include <chrono>
 #include <condition_variable>
 #include <map>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <set>
@@ -56,6 +57,7 @@ struct RunOutcome {
   std::string message;
   double planning_time_s = 0.0;  // excludes time paused
   double wall_time_s = 0.0;      // from the planner's start to its answer, pauses included
+  nlohmann::json done;           // the stream's done event, published after the result is stored (not sent between processes)
 };
 
 class Run {
@@ -91,9 +93,9 @@ class Run {
   void execute_isolated();  // --isolation process: a planner process plans, this thread reads it
   void plan_in_child(ChildChannel& channel) const;  // in the planner process
   void read_child();        // execute_isolated's loop over the child's frames
-  // Stores the outcome, then appends `last_event` (the planner's done event, held back so that
-  // a client who sees it finds the result in GET /api/runs/ID), then closes the history.
-  void finish(RunOutcome outcome, std::string last_event = {});
+  // Stores the outcome, then publishes the done event (held back so that a client who sees
+  // it finds the result in GET /api/runs/ID), then closes the history.
+  void finish(RunOutcome outcome, const std::function<void()>& publish_done = {});
   void fail_without_child(std::string message, const std::string& error, Clock::time_point since);
   bool over_locked() const;  // done, failed or cancelled; under mutex_
 

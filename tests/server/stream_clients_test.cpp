@@ -41,37 +41,47 @@ TEST(StreamClients, PastTheCapANewClientIsToldToTryAgainLater) {
 }
 
 // A client that has read a run's stream to its done event and asks for the run at once finds
-// its result there, on a busy machine too (two threads spinning beside the server): the done
-// event is published only once the result is stored.
+// its result there, on a busy machine too (two threads spinning beside the server), whether
+// plans run in their own processes or on the server's threads: the done event is published
+// only once the result is stored.
 TEST(StreamClients, TheRunHoldsItsResultOnceItsStreamSaysDone) {
-  ServerProcess s;
-  std::atomic<bool> spin{true};
-  std::vector<std::thread> burners;
-  for (int i = 0; i < 2; ++i)
-    burners.emplace_back([&] {
-      volatile double x = 0;
-      while (spin) x = x + 1.0;
-    });
-  int checked = 0;
-  for (int k = 0; k < 25; ++k) {
-    const auto c = http(s.http_port(), "POST", "/api/runs", nlohmann::json{{"map", "forest"}, {"seed", k + 1}}.dump());
-    ASSERT_EQ(c.status, 201) << c.body;
-    const std::string id = c.json()["id"];
-    // Asked the moment the done message arrives, as the studio does, not once the stream closes.
-    nlohmann::json run;
-    const auto r = read_stream(s.ws_port(), "/runs/" + id, 30.0, [&](const nlohmann::json& m) {
-      if (m["type"] == "done") run = http(s.http_port(), "GET", "/api/runs/" + id).json();
-    });
-    ASSERT_FALSE(r.messages.empty());
-    ASSERT_EQ(r.messages.back()["type"], "done");
-    if (!r.messages.back()["solved"].get<bool>()) continue;
-    EXPECT_EQ(run["status"], "done") << k;
-    EXPECT_TRUE(run["trajectory"].is_object()) << k << ": the stream said solved, the run has no trajectory yet";
-    ++checked;
+  for (const char* isolation : {"process", "thread"}) {
+    ServerProcess s({"--isolation", isolation});
+    // Two threads spinning beside the server, stopped however the test ends.
+    struct Burners {
+      std::atomic<bool> spin{true};
+      std::vector<std::thread> threads;
+      Burners() {
+        for (int i = 0; i < 2; ++i)
+          threads.emplace_back([this] {
+            volatile double x = 0;
+            while (spin) x = x + 1.0;
+          });
+      }
+      ~Burners() {
+        spin = false;
+        for (auto& t : threads) t.join();
+      }
+    } burners;
+    int checked = 0;
+    for (int k = 0; k < 20; ++k) {
+      const auto c = http(s.http_port(), "POST", "/api/runs", nlohmann::json{{"map", "forest"}, {"seed", k + 1}}.dump());
+      ASSERT_EQ(c.status, 201) << c.body;
+      const std::string id = c.json()["id"];
+      // Asked the moment the done message arrives, as the studio does, not once the stream closes.
+      nlohmann::json run;
+      const auto r = read_stream(s.ws_port(), "/runs/" + id, 30.0, [&](const nlohmann::json& m) {
+        if (m["type"] == "done") run = http(s.http_port(), "GET", "/api/runs/" + id).json();
+      });
+      ASSERT_FALSE(r.messages.empty());
+      ASSERT_EQ(r.messages.back()["type"], "done");
+      if (!r.messages.back()["solved"].get<bool>()) continue;
+      EXPECT_EQ(run["status"], "done") << isolation << " " << k;
+      EXPECT_TRUE(run["trajectory"].is_object()) << isolation << " " << k << ": the stream said solved, the run has no trajectory yet";
+      ++checked;
+    }
+    EXPECT_GT(checked, 15) << isolation;
   }
-  spin = false;
-  for (auto& b : burners) b.join();
-  EXPECT_GT(checked, 20);
 }
 
 }  // namespace
