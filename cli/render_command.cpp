@@ -58,11 +58,14 @@ int render_command(const std::vector<std::string>& argv) {
         const State& s = t.states[k];
         scene.path.push_back(p.model->position(s));
         // Speed: the norm of the translational velocity components; a model with no speed in
-        // its state (Dynobench's kinematic ones) by the step to the next position.
+        // its state (Dynobench's kinematic ones) by the step to the next position (the last
+        // state: from the one before).
         double v2 = 0.0;
         if (vel.empty()) {
-          const std::size_t j = std::min(k + 1, t.states.size() - 1), i = j == k ? (k > 0 ? k - 1 : k) : k;
-          v2 = (p.model->position(t.states[j]) - p.model->position(t.states[i])).squaredNorm() / (t.dt * t.dt);
+          if (t.states.size() > 1) {
+            const std::size_t a = k + 1 < t.states.size() ? k : k - 1;
+            v2 = (p.model->position(t.states[a + 1]) - p.model->position(t.states[a])).squaredNorm() / (t.dt * t.dt);
+          }
         } else if (d == 3) {
           v2 = s[4] * s[4] + s[5] * s[5] + s[6] * s[6];
         } else {

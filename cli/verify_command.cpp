@@ -1,12 +1,10 @@
 // bowconnect verify PROBLEM TRAJECTORY [--rules ours|dynobench]: judge a trajectory.
-#include <fstream>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
 #include "args.hpp"
 #include "commands.hpp"
-#include "io/dynobench_problem.hpp"
 #include "io/dynobench_solution.hpp"
 #include "io/json_text.hpp"
 #include "io/problem.hpp"
@@ -45,11 +43,10 @@ int verify_command(const std::vector<std::string>& argv) {
   nlohmann::json out = {{"rules", rules}, {"problem", p.name}, {"model", m.name()}, {"states", t.states.size()}};
   bool accepted = false;
   if (rules == "dynobench") {
-    if (!loaded.json.front().contains("dynobench"))
+    if (!loaded.dynobench_scene)
       throw UsageError("--rules dynobench judges Dynobench problems (YAML with environment and robots); " + problem_file +
                        " is one of ours: use --rules ours");
-    const DynobenchProblem d = read_dynobench_problem(problem_file);
-    const DynobenchVerdict v = check_dynobench_rules(d.problem, d.scene, t.states, t.controls);
+    const DynobenchVerdict v = check_dynobench_rules(p, *loaded.dynobench_scene, t.states, t.controls);
     accepted = v.accepted;
     out["reasons"] = v.reasons;
     out["start_distance"] = v.start_distance;

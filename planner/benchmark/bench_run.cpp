@@ -7,7 +7,6 @@
 #include <spawn.h>
 
 #include "benchmark/build_info.hpp"
-#include "io/dynobench_problem.hpp"
 #include "io/dynobench_solution.hpp"
 #include "io/json_text.hpp"
 #include "io/plan_json.hpp"
@@ -55,10 +54,14 @@ int run_verifier(const std::string& verifier, const std::filesystem::path& probl
 
 }  // namespace
 
-Problem load_job_problem(const BenchJob& job) {
+Problem load_job_problem(const BenchJob& job, std::optional<DynobenchScene>* dynobench) {
   ProblemOptions o;
   o.model = job.model;
-  if (job.problem_index < 0) return load_problems(job.problem_file, o).problems.front();
+  if (job.problem_index < 0) {
+    LoadedProblems loaded = load_problems(job.problem_file, o);
+    if (dynobench) *dynobench = std::move(loaded.dynobench_scene);
+    return std::move(loaded.problems.front());
+  }
   const nlohmann::json j = read_json_file(job.problem_file);
   if (!j.contains("problems") || !j["problems"].is_array() || job.problem_index >= static_cast<int>(j["problems"].size()))
     throw InputError("job.problem_index", "job.problem_index " + std::to_string(job.problem_index) + " is not a problem of " +
@@ -82,7 +85,8 @@ nlohmann::json failed_run_record(const BenchJob& job, const std::string& error) 
 
 nlohmann::json run_job(const BenchJob& job, const RunOptions& options) {
   nlohmann::json rec = base_record(job);
-  const Problem p = load_job_problem(job);
+  std::optional<DynobenchScene> dynobench;
+  const Problem p = load_job_problem(job, &dynobench);
   PlanOverrides o;
   o.planner = job.planner;
   o.seed = job.seed;
@@ -109,11 +113,8 @@ nlohmann::json run_job(const BenchJob& job, const RunOptions& options) {
 
   // Dynobench's problems are judged by their rules too, and written in their format; the
   // Python checker does not read their files.
-  const bool dynobench = is_dynobench_problem(job.problem_file);
-  if (dynobench) {
-    const DynobenchProblem d = read_dynobench_problem(job.problem_file);
-    rec["dynobench_rules_ok"] = check_dynobench_rules(p, d.scene, r.trajectory.states, r.trajectory.controls).accepted;
-  }
+  if (dynobench)
+    rec["dynobench_rules_ok"] = check_dynobench_rules(p, *dynobench, r.trajectory.states, r.trajectory.controls).accepted;
   if (options.trajectory_dir && dynobench) {
     std::filesystem::create_directories(*options.trajectory_dir);
     const auto base = (*options.trajectory_dir / safe_file_name(job.id)).string();

@@ -25,7 +25,9 @@ struct RunOptions {
 
 // The job's problem with its model (throws InputError when the file or index is wrong).
 struct Problem;
-Problem load_job_problem(const BenchJob& job);
+struct DynobenchScene;
+// dynobench, when given, receives a Dynobench problem's scene (for their rules).
+Problem load_job_problem(const BenchJob& job, std::optional<DynobenchScene>* dynobench = nullptr);
 
 nlohmann::json run_job(const BenchJob& job, const RunOptions& options = {});
 

@@ -1,6 +1,8 @@
 #pragma once
 // The two questions every planner asks of a problem's robot, answered in one place for
 // both kinds of robot: the disc of our own problems and the rectangles of Dynobench's.
+#include <vector>
+
 #include "core/problem.hpp"
 
 namespace bowc {
@@ -10,6 +12,13 @@ namespace bowc {
 inline bool robot_motion_free(const Problem& p, const State& a, const State& b, double radius) {
   if (p.footprint) return p.footprint->motion_free(*p.world, a, b);
   return p.world->motion_free(p.model->position(a), p.model->position(b), radius);
+}
+
+// The robot along consecutive states (a bridge's): each step as robot_motion_free.
+inline bool robot_path_free(const Problem& p, const std::vector<State>& states, double radius) {
+  for (std::size_t k = 0; k + 1 < states.size(); ++k)
+    if (!robot_motion_free(p, states[k], states[k + 1], radius)) return false;
+  return true;
 }
 
 // Whether state s has reached the goal: the goal state within its tolerance, else the goal

@@ -58,17 +58,11 @@ DynobenchSolution read_dynobench_solution(const std::filesystem::path& file, con
 std::string dynobench_solution_yaml(const Trajectory& t, const MotionModel& model) {
   std::ostringstream out;
   out << std::setprecision(17);
-  auto angle = [&](int i) {
-    if (i == model.heading_index()) return true;
-    for (int a : model.other_angle_indices())
-      if (a == i) return true;
-    return false;
-  };
   out << "cost: " << t.dt * static_cast<double>(t.controls.size()) << "\n";
   out << "num_states: " << t.states.size() << "\nstates:\n";
   for (const State& s : t.states) {
     out << "  - [";
-    for (int i = 0; i < s.size(); ++i) out << (i ? ", " : "") << (angle(i) ? wrap_angle(s[i]) : s[i]);
+    for (int i = 0; i < s.size(); ++i) out << (i ? ", " : "") << (model.is_angle(i) ? wrap_angle(s[i]) : s[i]);
     out << "]\n";
   }
   out << "num_actions: " << t.controls.size() << "\nactions:\n";

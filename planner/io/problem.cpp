@@ -1,8 +1,6 @@
 #include "io/problem.hpp"
 
-#include <cctype>
 #include <cmath>
-#include <fstream>
 #include <sstream>
 
 #include "io/dynobench_problem.hpp"
@@ -209,23 +207,27 @@ Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base
 }
 
 LoadedProblems load_problems(const std::filesystem::path& path, const ProblemOptions& options) {
-  if (!opens_with_brace(path) && is_dynobench_problem(path)) {
-    DynobenchProblem d = read_dynobench_problem(path);
-    if (options.model && *options.model != d.system)
-      throw InputError("model", "a Dynobench problem is planned with its own system (" + d.system + "), not " +
-                                    (options.model_flag.empty() ? std::string("model") : options.model_flag) + " " + *options.model);
-    LoadedProblems out;
-    out.json.push_back({{"name", d.problem.name}, {"model", d.system},
-                        {"dynobench", std::filesystem::absolute(path).lexically_normal().string()}});
-    out.problems.push_back(std::move(d.problem));
-    out.set_index.push_back(-1);
-    return out;
+  if (!opens_with_brace(path)) {
+    if (is_dynobench_problem(path)) {
+      DynobenchProblem d = read_dynobench_problem(path);
+      if (options.model && *options.model != d.system)
+        throw InputError("model", "a Dynobench problem is planned with its own system (" + d.system + "), not " +
+                                      (options.model_flag.empty() ? std::string("model") : options.model_flag) + " " +
+                                      *options.model);
+      LoadedProblems out;
+      out.json.push_back({{"name", d.problem.name}, {"model", d.system},
+                          {"dynobench", std::filesystem::absolute(path).lexically_normal().string()}});
+      out.problems.push_back(std::move(d.problem));
+      out.set_index.push_back(-1);
+      out.dynobench_scene = std::move(d.scene);
+      return out;
+    }
+    const std::string ext = path.extension().string();
+    if ((ext == ".yaml" || ext == ".yml") && std::filesystem::exists(path))
+      throw InputError("problem", "'" + path.filename().string() +
+                                      "' is YAML but not a Dynobench problem (no environment and robots): our problems are "
+                                      "JSON (docs/FORMATS.md), and a ROS map's YAML is a map, named by a problem's \"map\"");
   }
-  const std::string ext = path.extension().string();
-  if ((ext == ".yaml" || ext == ".yml") && std::filesystem::exists(path) && !opens_with_brace(path))
-    throw InputError("problem", "'" + path.filename().string() +
-                                    "' is YAML but not a Dynobench problem (no environment and robots): our problems are "
-                                    "JSON (docs/FORMATS.md), and a ROS map's YAML is a map, named by a problem's \"map\"");
   const nlohmann::json j = read_json_file(path);
   const auto base = path.parent_path();
   WorldCache cache;

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/problem.hpp"
+#include "metrics/dynobench_rules.hpp"
 #include "world/world.hpp"
 
 namespace bowc {
@@ -52,6 +53,7 @@ struct LoadedProblems {
   bool is_set = false;
   std::vector<int> set_index;  // for a set: each problem's index in "problems"
   std::vector<nlohmann::json> json;  // each problem's object as written
+  std::optional<DynobenchScene> dynobench_scene;  // a Dynobench problem's bounds and boxes, for their rules
 };
 LoadedProblems load_problems(const std::filesystem::path& path, const ProblemOptions& options);
 

@@ -67,12 +67,9 @@ FeasibilityReport check_feasibility(const Problem& problem, const Trajectory& t,
       fail("a control has the wrong size");
       return r;
     }
-    const State next = m.step(t.states[k], t.controls[k]);
-    State e = (next - t.states[k + 1]).cwiseAbs();
-    e[h] = std::abs(wrap_angle(next[h] - t.states[k + 1][h]));
-    for (int a : m.other_angle_indices()) e[a] = std::abs(wrap_angle(next[a] - t.states[k + 1][a]));
-    if (e.maxCoeff() > r.max_replay_error) {
-      r.max_replay_error = e.maxCoeff();
+    const double e = state_distance(m, m.step(t.states[k], t.controls[k]), t.states[k + 1]);
+    if (e > r.max_replay_error) {
+      r.max_replay_error = e;
       worst_at = k + 1;
     }
   }

@@ -34,6 +34,20 @@ inline FixedState<N> euler(const FixedState<N>& s, double h, F&& f) {
 // An angle in [-pi, pi), as Dynobench's systems keep theirs.
 inline double wrap_angle(double a) { return a - 2.0 * std::numbers::pi * std::floor((a + std::numbers::pi) / (2.0 * std::numbers::pi)); }
 
+// How a robot that turns in place drives straight from pose (x, y, heading) to the point
+// (tx, ty): facing it, or, when it may reverse and that turns less, facing away with a
+// negative speed. A point on the pose keeps the heading.
+struct Facing {
+  double heading;
+  double sign;  // +1 forwards, -1 reversing
+};
+inline Facing facing(double x, double y, double heading, double tx, double ty, bool may_reverse) {
+  const double face = std::hypot(tx - x, ty - y) > 1e-12 ? std::atan2(ty - y, tx - x) : heading;
+  if (may_reverse && std::abs(wrap_angle(face + std::numbers::pi - heading)) < std::abs(wrap_angle(face - heading)))
+    return {wrap_angle(face + std::numbers::pi), -1.0};
+  return {face, 1.0};
+}
+
 // Limit values in the order of the model's LimitSpec table.
 template <std::size_t K>
 class LimitTable {

@@ -74,6 +74,13 @@ Control MotionModel::sample_unit(Rng& rng) const {
   return z;
 }
 
+bool MotionModel::is_angle(int i) const {
+  if (i == heading_index()) return true;
+  for (int a : other_angle_indices())
+    if (a == i) return true;
+  return false;
+}
+
 std::vector<std::vector<int>> MotionModel::distance_groups() const {
   std::vector<std::vector<int>> g(1);
   for (int i = 0; i < position_dim(); ++i) g[0].push_back(i);

@@ -79,6 +79,8 @@ class MotionModel {
   virtual std::span<const int> velocity_indices() const = 0;  // zero at rest
   // Angles besides the heading (a trailer's), likewise compared modulo 2 pi.
   virtual std::span<const int> other_angle_indices() const { return {}; }
+  // Whether state component i is an angle: the heading or one of other_angle_indices().
+  bool is_angle(int i) const;
   // The groups of state components a weighted state distance sums over (core/goal_state.hpp),
   // in Dynobench's order: the position, the heading, each other angle, then each velocity
   // component on its own (a model whose velocities form a vector overrides this).

@@ -100,15 +100,8 @@ double TurnDriveTurn::score(const State& from, const State& to) const {
 
 std::optional<Bridge> TurnDriveTurn::steer(const State& from, const State& to, BridgeCounters& counters) const {
   ++counters.attempts;
-  const double dx = to[0] - from[0], dy = to[1] - from[1];
-  const double d = std::hypot(dx, dy);
-  // Drive facing the target, or (when it may reverse and that turns less) facing away.
-  double face = d > 1e-12 ? std::atan2(dy, dx) : from[2];
-  double sign = 1.0;
-  if (m_.v_min_ < 0.0 && std::abs(wrap_angle(face + std::numbers::pi - from[2])) < std::abs(wrap_angle(face - from[2]))) {
-    face = wrap_angle(face + std::numbers::pi);
-    sign = -1.0;
-  }
+  const double d = std::hypot(to[0] - from[0], to[1] - from[1]);
+  const auto [face, sign] = facing(from[0], from[1], from[2], to[0], to[1], m_.v_min_ < 0.0);
   Bridge b;
   b.states.push_back(from);
   auto leg = [&](double total, double lo, double hi, bool turning) {

@@ -163,13 +163,8 @@ std::optional<Bridge> StopTurnDriveTurn::steer(const State& from, const State& t
   }
   const State rest = b.states.back();
   if (rest[3] != 0.0 || rest[4] != 0.0) return std::nullopt;
-  const double dx = to[0] - rest[0], dy = to[1] - rest[1];
-  double d = std::hypot(dx, dy);
-  double face = d > 1e-12 ? std::atan2(dy, dx) : rest[2];
-  if (m_.v_min_ < 0.0 && std::abs(wrap_angle(face + std::numbers::pi - rest[2])) < std::abs(wrap_angle(face - rest[2]))) {
-    face = wrap_angle(face + std::numbers::pi);
-    d = -d;
-  }
+  const auto [face, sign] = facing(rest[0], rest[1], rest[2], to[0], to[1], m_.v_min_ < 0.0);
+  const double d = sign * std::hypot(to[0] - rest[0], to[1] - rest[1]);
   auto leg = [&](double total, bool turning) {
     const double speed = turning ? m_.omega_max_ : (total >= 0.0 ? m_.v_max_ : -m_.v_min_);
     const auto p = profile(total, turning ? m_.alpha_max_ : m_.a_max_, speed);

@@ -28,7 +28,7 @@ std::optional<Trajectory> assemble_solution(const Problem& problem, std::vector<
   return t;
 }
 
-std::optional<Trajectory> shortcut_to_goal_state(const Problem& problem, const Trajectory& t) {
+std::optional<Trajectory> shorten_by_steering(const Problem& problem, const Trajectory& t) {
   const MotionModel& m = *problem.model;
   const SteeringFunction* steering = m.steering();
   if (!problem.goal_state || !steering || t.controls.empty()) return std::nullopt;
@@ -49,11 +49,8 @@ std::optional<Trajectory> shortcut_to_goal_state(const Problem& problem, const T
       if (!problem.world->motion_free(m.position(cur), m.position(target), problem.robot_radius)) continue;
       BridgeCounters counters;
       auto bridge = steering->steer(cur, target, counters);
-      if (!bridge || bridge->controls.size() >= j - i) continue;
-      bool free = true;
-      for (std::size_t k = 0; k + 1 < bridge->states.size() && free; ++k)
-        free = robot_motion_free(problem, bridge->states[k], bridge->states[k + 1], problem.robot_radius);
-      if (!free) continue;
+      if (!bridge || bridge->controls.size() >= j - i || !robot_path_free(problem, bridge->states, problem.robot_radius))
+        continue;
       out.insert(out.end(), bridge->controls.begin(), bridge->controls.end());
       cur = bridge->states.back();
       i = j;

@@ -19,6 +19,6 @@ std::optional<Trajectory> assemble_solution(const Problem& problem, std::vector<
 // jumps (from each third state to the farthest later one, or the goal state, that the steering
 // reaches sooner, in sight and free of obstacles), replayed from the start and checked again;
 // nullopt when nothing is shorter. A tree's path winds; the steered jumps are straight.
-std::optional<Trajectory> shortcut_to_goal_state(const Problem& problem, const Trajectory& t);
+std::optional<Trajectory> shorten_by_steering(const Problem& problem, const Trajectory& t);
 
 }  // namespace bowc

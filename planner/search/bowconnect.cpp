@@ -159,7 +159,7 @@ struct Search {
     // Shortened before the lock: another worker's offer meanwhile simply wins.
     long saved = 0;
     if (params.goal_shortcut && !stop.load(std::memory_order_relaxed))
-      if (auto shorter = shortcut_to_goal_state(problem, t)) {
+      if (auto shorter = shorten_by_steering(problem, t)) {
         saved = static_cast<long>(t.controls.size() - shorter->controls.size());
         t = std::move(*shorter);
       }
@@ -369,10 +369,7 @@ bool try_bridge(Search& s, Worker& w, const Worker& fw, int fi, const State& f, 
     ev.bridge_error = bridge->error;
     if (s.request.observer)
       for (const auto& st : bridge->states) ev.bridge.push_back(m.position(st));
-    bool free = true;
-    for (std::size_t k = 0; k + 1 < bridge->states.size() && free; ++k)
-      free = robot_motion_free(s.problem, bridge->states[k], bridge->states[k + 1], s.radius);
-    if (free) {
+    if (robot_path_free(s.problem, bridge->states, s.radius)) {
       std::vector<Control> controls = forward_controls(fw, fi);
       controls.insert(controls.end(), bridge->controls.begin(), bridge->controls.end());
       controls.insert(controls.end(), back_controls.begin(), back_controls.end());
@@ -522,11 +519,7 @@ bool steer_to_goal_state(Search& s, Worker& w, int first_new, int last_new) {
     --tries;
     ++w.connection_attempts;
     auto bridge = steering->steer(f, p.goal_state->state, w.bridges);
-    if (!bridge) continue;
-    bool free = true;
-    for (std::size_t k = 0; k + 1 < bridge->states.size() && free; ++k)
-      free = robot_motion_free(p, bridge->states[k], bridge->states[k + 1], s.radius);
-    if (!free) continue;
+    if (!bridge || !robot_path_free(p, bridge->states, s.radius)) continue;
     std::vector<Control> controls = forward_controls(w, i);
     controls.insert(controls.end(), bridge->controls.begin(), bridge->controls.end());
     std::string why;

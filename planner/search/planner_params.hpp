@@ -34,7 +34,7 @@ struct BowParams {
   bool split_from_frontier = true;  // ... rooted at the forward tree's best node, not at the start
   bool backward_connects = true;  // backward workers do all the connecting; forward trees grow as BOW's
   bool goal_steering = true;      // forward trees steer new nodes near a goal state straight to it
-  bool goal_shortcut = true;      // a solution's tail is replaced by the earliest shorter steered one
+  bool goal_shortcut = true;      // a solution is shortened by steered jumps before it is returned
   // The other workers start once worker 0 has run this many windows: one tree solves most of
   // our problems in fewer, sooner than a second could start and help (docs/MEASUREMENTS.md,
   // "Where BOWConnect's milliseconds went").
