@@ -20,21 +20,11 @@
 #include <array>
 #include <optional>
 
+#include "model/dubins.hpp"
 #include "model/motion_model.hpp"
 #include "model/steering.hpp"
 
 namespace bowc {
-
-// A forward-only Dubins path between poses (x, y, heading) for turning radius R:
-// three segments of type 'L' (left arc), 'S' (straight) or 'R' (right arc), lengths in m.
-struct DubinsPath {
-  std::array<char, 3> types{};
-  std::array<double, 3> lengths{};
-  double total = 0.0;
-};
-std::optional<DubinsPath> dubins_shortest(const Vec3& from_pose, const Vec3& to_pose, double radius);
-// The exact end pose of a Dubins path (geometry, no integration).
-Vec3 dubins_end(const Vec3& from_pose, const DubinsPath& path, double radius);
 
 struct StopAndGoOptions {
   double max_path = 6.0;        // longest Dubins path (m) worth trying

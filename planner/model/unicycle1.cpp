@@ -1,5 +1,7 @@
 #include "model/unicycle1.hpp"
 
+#include "model/dubins_euler_steering.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -23,7 +25,11 @@ Unicycle1::Unicycle1(std::string name, const std::array<LimitSpec, 4>& specs, co
   omega_max_ = limits_.get("omega_max");
   if (v_min_ > v_max_) throw std::invalid_argument("v_min must not exceed v_max");
   if (omega_min_ > omega_max_) throw std::invalid_argument("omega_min must not exceed omega_max");
-  if (v_min_ <= 0.0 && v_max_ >= 0.0 && omega_min_ < 0.0 && omega_max_ > 0.0) steering_.emplace(*this);
+  const bool turns_both_ways = omega_min_ < 0.0 && omega_max_ > 0.0;
+  if (turns_both_ways && v_min_ <= 0.0 && v_max_ >= 0.0)
+    steering_ = std::make_unique<TurnDriveTurn>(*this);
+  else if (turns_both_ways && v_min_ > 0.0)
+    steering_ = std::make_unique<DubinsEulerSteering>(*this, UnicycleBounds{v_min_, v_max_, omega_min_, omega_max_});
 }
 
 std::span<const std::string> Unicycle1::state_names() const {
@@ -40,7 +46,7 @@ std::span<const std::string> Unicycle1::control_units() const {
 }
 
 ModelCapabilities Unicycle1::capabilities() const {
-  const bool in_place = steering_.has_value();
+  const bool in_place = v_min_ <= 0.0 && v_max_ >= 0.0 && omega_min_ < 0.0 && omega_max_ > 0.0;
   const double turn = std::max(std::abs(omega_min_), std::abs(omega_max_));
   return {.turns_in_place = in_place,
           .min_turning_radius_m = in_place || turn == 0.0 ? 0.0 : std::min(std::abs(v_min_), std::abs(v_max_)) / turn,
@@ -101,7 +107,8 @@ double TurnDriveTurn::score(const State& from, const State& to) const {
 std::optional<Bridge> TurnDriveTurn::steer(const State& from, const State& to, BridgeCounters& counters) const {
   ++counters.attempts;
   const double d = std::hypot(to[0] - from[0], to[1] - from[1]);
-  const auto [face, sign] = facing(from[0], from[1], from[2], to[0], to[1], m_.v_min_ < 0.0);
+  const Facing f = facing(from[0], from[1], from[2], to[0], to[1], m_.v_min_ < 0.0);
+  const double face = f.heading, sign = f.sign;  // plain names: clang 14 cannot capture structured bindings
   Bridge b;
   b.states.push_back(from);
   auto leg = [&](double total, double lo, double hi, bool turning) {

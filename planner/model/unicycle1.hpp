@@ -5,6 +5,7 @@
 // variants differ only in their bounds, which are this model's limits (v_min below zero
 // lets it reverse; v_min above zero means it cannot turn in place).
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -54,8 +55,9 @@ class Unicycle1 final : public MotionModel {
   double limit(std::string_view n) const override { return limits_.get(n); }
   // No velocity in the state, so every pose is a state it can start from ("at rest").
   ModelCapabilities capabilities() const override;
-  // Rotate, drive straight, rotate: exact under Euler steps when it can turn in place.
-  const SteeringFunction* steering() const override { return steering_ ? &*steering_ : nullptr; }
+  // Rotate, drive straight, rotate, when it can turn in place; a Dubins path solved on the
+  // Euler steps when it cannot turn in place and only drives forwards.
+  const SteeringFunction* steering() const override { return steering_.get(); }
 
   State step(const State& s, const Control& u) const override;
   // Exact: the earlier heading from omega, then the position from the earlier heading.
@@ -71,6 +73,6 @@ class Unicycle1 final : public MotionModel {
   std::string name_;
   LimitTable<4> limits_;
   double v_min_, v_max_, omega_min_, omega_max_;
-  std::optional<TurnDriveTurn> steering_;
+  std::unique_ptr<const SteeringFunction> steering_;
 };
 }  // namespace bowc

@@ -163,7 +163,8 @@ std::optional<Bridge> StopTurnDriveTurn::steer(const State& from, const State& t
   }
   const State rest = b.states.back();
   if (rest[3] != 0.0 || rest[4] != 0.0) return std::nullopt;
-  const auto [face, sign] = facing(rest[0], rest[1], rest[2], to[0], to[1], m_.v_min_ < 0.0);
+  const Facing f = facing(rest[0], rest[1], rest[2], to[0], to[1], m_.v_min_ < 0.0);
+  const double face = f.heading, sign = f.sign;  // plain names: clang 14 cannot capture structured bindings
   const double d = sign * std::hypot(to[0] - rest[0], to[1] - rest[1]);
   auto leg = [&](double total, bool turning) {
     const double speed = turning ? m_.omega_max_ : (total >= 0.0 ? m_.v_max_ : -m_.v_min_);

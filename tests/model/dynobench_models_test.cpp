@@ -116,8 +116,9 @@ TEST(DynobenchModels, TurnDriveTurnReachesItsTargetExactly) {
     EXPECT_GT(steer->score(from, to), 0.0);
   }
   EXPECT_GT(reversed, 0);  // it drives backwards when that turns less
-  EXPECT_EQ(make_model("unicycle1_v1")->steering(), nullptr);
-  EXPECT_EQ(make_model("unicycle1_v0", {{"v_min", 0.1}})->steering(), nullptr);
+  // Forward-only, it has the Dubins steering instead (dubins_euler_steering_test.cpp); turning
+  // one way only, none.
+  EXPECT_EQ(make_model("unicycle1_v0", {{"v_min", 0.1}, {"omega_min", 0.0}})->steering(), nullptr);
 }
 
 // Brake, turn, drive, turn: the second-order unicycle comes to rest exactly at a target at
