@@ -25,6 +25,17 @@ CarTrailer::CarTrailer(const std::map<std::string, double>& overrides) : limits_
   hitch_ = limits_.get("hitch_length");
   if (v_min_ > v_max_) throw std::invalid_argument("v_min must not exceed v_max");
   if (phi_max_ >= std::numbers::pi / 2) throw std::invalid_argument("phi_max must be below pi/2");
+  if (v_max_ > 0.0 && phi_max_ > 0.0) {
+    // Arcs at half the steering lock: a tighter arc folds the trailer (its angle lags the
+    // car's over a hitch length), and Newton needs room to meet the trailer's angle.
+    DubinsSteeringSpec d;
+    d.arc_speed = d.straight_speed = 0.8 * v_max_;
+    d.left_radius = d.right_radius = wheelbase_ / std::tan(0.5 * phi_max_);
+    d.min_speed = 0.1 * v_max_;
+    d.pieces = 3;
+    d.control = [l = wheelbase_](double v, double k) { return Control(Eigen::Vector2d(v, std::atan(k * l))); };
+    steering_.emplace(*this, std::move(d));
+  }
 }
 
 std::span<const int> CarTrailer::other_angle_indices() const {

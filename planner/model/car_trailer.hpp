@@ -5,7 +5,9 @@
 //   x' = v cos theta0, y' = v sin theta0, theta0' = v / l tan phi, theta1' = v / d sin(theta0 - theta1),
 // angles not wrapped (io/dynobench wraps them on the way out). It reverses when v_min < 0.
 #include <map>
+#include <optional>
 
+#include "model/dubins_steering.hpp"
 #include "model/model_base.hpp"
 
 namespace bowc {
@@ -18,6 +20,8 @@ class CarTrailer final : public MotionModel {
 
   // Throws std::invalid_argument when v_min lies above v_max.
   explicit CarTrailer(const std::map<std::string, double>& overrides = {});
+  CarTrailer(const CarTrailer&) = delete;  // its steering function refers to it
+  CarTrailer& operator=(const CarTrailer&) = delete;
 
   std::string_view name() const override { return "car1_v0"; }
   int state_dim() const override { return kStateDim; }
@@ -37,6 +41,9 @@ class CarTrailer final : public MotionModel {
             .max_turn_rate = v_max_ * std::tan(phi_max_) / wheelbase_};
   }
 
+  // Forwards along a Dubins path, the trailer's angle met by the segments' controls.
+  const SteeringFunction* steering() const override { return steering_ ? &*steering_ : nullptr; }
+
   State step(const State& s, const Control& u) const override;
   // Exact but for the trailer's angle, which solves t + c sin(theta0 - t) = theta1 by Newton
   // (|c| = dt |v| / d is small, so it converges in a few iterations).
@@ -52,6 +59,7 @@ class CarTrailer final : public MotionModel {
  private:
   LimitTable<5> limits_;
   double v_min_, v_max_, phi_max_, wheelbase_, hitch_;
+  std::optional<DubinsSteering> steering_;
 };
 
 }  // namespace bowc

@@ -1,6 +1,6 @@
 #include "model/unicycle1.hpp"
 
-#include "model/dubins_euler_steering.hpp"
+#include "model/dubins_steering.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -29,7 +29,7 @@ Unicycle1::Unicycle1(std::string name, const std::array<LimitSpec, 4>& specs, co
   if (turns_both_ways && v_min_ <= 0.0 && v_max_ >= 0.0)
     steering_ = std::make_unique<TurnDriveTurn>(*this);
   else if (turns_both_ways && v_min_ > 0.0)
-    steering_ = std::make_unique<DubinsEulerSteering>(*this, UnicycleBounds{v_min_, v_max_, omega_min_, omega_max_});
+    steering_ = std::make_unique<DubinsSteering>(*this, dubins_spec());
 }
 
 std::span<const std::string> Unicycle1::state_names() const {
@@ -43,6 +43,20 @@ std::span<const std::string> Unicycle1::control_names() const {
 std::span<const std::string> Unicycle1::control_units() const {
   static const std::string u[] = {"m/s", "rad/s"};
   return u;
+}
+
+// Arcs a little above the least speed at 90% of each side's turn rate, straights near the
+// top speed: room for the segments' controls to move every way.
+DubinsSteeringSpec Unicycle1::dubins_spec() const {
+  DubinsSteeringSpec d;
+  d.arc_speed = v_min_ + 0.1 * (v_max_ - v_min_);
+  d.straight_speed = v_max_ - 0.1 * (v_max_ - v_min_);
+  d.left_radius = d.arc_speed / (0.9 * omega_max_);
+  d.right_radius = d.arc_speed / (0.9 * -omega_min_);
+  d.min_speed = v_min_;
+  d.max_path = 6.0 + 2.0 * std::numbers::pi * std::max(d.left_radius, d.right_radius);  // and one full turn
+  d.control = [](double v, double k) { return Control(Eigen::Vector2d(v, k * v)); };
+  return d;
 }
 
 ModelCapabilities Unicycle1::capabilities() const {

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "model/dubins_steering.hpp"
 #include "model/model_base.hpp"
 #include "model/steering.hpp"
 
@@ -70,6 +71,7 @@ class Unicycle1 final : public MotionModel {
 
  private:
   friend class TurnDriveTurn;
+  DubinsSteeringSpec dubins_spec() const;
   std::string name_;
   LimitTable<4> limits_;
   double v_min_, v_max_, omega_min_, omega_max_;

@@ -1,11 +1,11 @@
-// The forward-only unicycle's steering: a Dubins path whose segments' controls are solved on
-// the Euler steps, so that the model's own replay lands on the target exactly, within bounds,
-// or the steering says it cannot.
+// Steering along Dubins paths, solved on the model's own steps (model/dubins_steering.hpp,
+// model/segment_shooting.hpp): the replay lands on the target in every component, within
+// bounds and forwards, or the steering says it cannot.
+#include <cmath>
 #include <cstdio>
 
 #include <gtest/gtest.h>
 
-#include "model/dubins.hpp"
 #include "model/model_registry.hpp"
 #include "model/steering.hpp"
 #include "util/rng.hpp"
@@ -15,18 +15,25 @@ namespace {
 
 State pose(double x, double y, double th) { return Eigen::Vector3d(x, y, th); }
 
-// Random pose pairs up to 3 m apart, for both of Dynobench's forward-only unicycles (v2 turns
-// right at half its left rate).
-TEST(DubinsEulerSteering, ReplaysOntoItsTargetWithinBounds) {
-  for (const char* name : {"unicycle1_v1", "unicycle1_v2"}) {
+// Random pairs up to about 4 m apart; the trailer's angle within 0.5 rad of the car's, as a
+// tree's states have it after a little driving.
+TEST(DubinsSteering, ReplaysOntoItsTargetWithinBoundsAndForwards) {
+  for (const char* name : {"unicycle1_v1", "unicycle1_v2", "car1_v0"}) {
     auto m = make_model(name);
     const SteeringFunction* steer = m->steering();
     ASSERT_NE(steer, nullptr) << name;
     Rng rng(21);
+    auto random_state = [&] {
+      State s(m->state_dim());
+      s[0] = rng.uniform(-1.5, 1.5);
+      s[1] = rng.uniform(-1.5, 1.5);
+      s[2] = rng.uniform(-4, 4);
+      if (m->state_dim() == 4) s[3] = s[2] + rng.uniform(-0.5, 0.5);
+      return s;
+    };
     int solved = 0, tried = 0;
     for (int t = 0; t < 400; ++t) {
-      const State from = pose(rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5), rng.uniform(-4, 4));
-      const State to = pose(rng.uniform(-1.5, 1.5), rng.uniform(-1.5, 1.5), rng.uniform(-4, 4));
+      const State from = random_state(), to = random_state();
       if (steer->score(from, to) < 0.0) continue;
       ++tried;
       BridgeCounters c;
@@ -37,7 +44,7 @@ TEST(DubinsEulerSteering, ReplaysOntoItsTargetWithinBounds) {
       State s = from;
       for (std::size_t k = 0; k < b->controls.size(); ++k) {
         ASSERT_TRUE(m->control_within_bounds(b->controls[k], 0.0)) << name << " " << t;
-        ASSERT_GE(b->controls[k][0], 0.25) << "never slower than v_min";
+        ASSERT_GT(b->controls[k][0], 0.0) << "forwards only";
         s = m->step(s, b->controls[k]);
         ASSERT_EQ(s, b->states[k + 1]) << "the bridge's states are the model's own steps";
       }
@@ -45,14 +52,16 @@ TEST(DubinsEulerSteering, ReplaysOntoItsTargetWithinBounds) {
       EXPECT_EQ(c.solved, 1);
     }
     std::printf("[ dubins bridge ] %s: %d scored <= max_path of 400, %d solved\n", name, tried, solved);
-    EXPECT_GT(tried, 350) << name;
-    EXPECT_GE(solved, tried * 95 / 100) << name << ": Newton on the Euler steps should nearly always converge";
+    EXPECT_GT(tried, 250) << name;
+    // The trailer's angle is the hard part: two thirds of these pairs (a bridge is tried on
+    // several pairs a window).
+    EXPECT_GE(solved, tried * (m->state_dim() == 4 ? 60 : 95) / 100) << name;
   }
 }
 
-// A straight ahead target is a single straight segment; a target behind it needs a loop, and
-// one past the longest path tried is declined without steps.
-TEST(DubinsEulerSteering, StraightLoopsAndTooFar) {
+// A straight ahead target is one straight segment; a target behind needs a loop (it cannot
+// reverse); one past the longest path tried is declined without a step.
+TEST(DubinsSteering, StraightLoopsAndTooFar) {
   auto m = make_model("unicycle1_v1");
   const SteeringFunction* steer = m->steering();
   BridgeCounters c;
@@ -63,7 +72,7 @@ TEST(DubinsEulerSteering, StraightLoopsAndTooFar) {
   ASSERT_TRUE(behind);
   double turned = 0.0;
   for (const Control& u : behind->controls) turned += std::abs(u[1]) * kDt;
-  EXPECT_GT(turned, 3.0) << "it cannot reverse, so it turns round";
+  EXPECT_GT(turned, 3.0);
   EXPECT_LT(steer->score(pose(0, 0, 0), pose(20, 0, 0)), 0.0);
   const long steps = c.steps;
   EXPECT_FALSE(steer->steer(pose(0, 0, 0), pose(20, 0, 0), c));

@@ -1,0 +1,65 @@
+#include "model/dubins_steering.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "model/segment_shooting.hpp"
+
+namespace bowc {
+
+std::optional<DubinsPath> DubinsSteering::path(const State& from, const State& to, double* radius) const {
+  const Vec3 a(from[0], from[1], from[2]), b(to[0], to[1], to[2]);
+  const double tight = std::min(spec_.left_radius, spec_.right_radius), wide = std::max(spec_.left_radius, spec_.right_radius);
+  if (tight < wide) {
+    const char other = spec_.left_radius < spec_.right_radius ? 'R' : 'L';
+    auto p = dubins_shortest(a, b, tight);
+    if (p && p->total <= spec_.max_path && std::find(p->types.begin(), p->types.end(), other) == p->types.end()) {
+      *radius = tight;
+      return p;
+    }
+  }
+  *radius = wide;
+  auto p = dubins_shortest(a, b, wide);
+  if (!p || p->total > spec_.max_path) return std::nullopt;
+  return p;
+}
+
+double DubinsSteering::score(const State& from, const State& to) const {
+  double radius;
+  const auto p = path(from, to, &radius);
+  return p ? p->total : -1.0;
+}
+
+std::optional<Bridge> DubinsSteering::steer(const State& from, const State& to, BridgeCounters& counters) const {
+  double radius;
+  const auto p = path(from, to, &radius);
+  if (!p) {
+    ++counters.attempts;
+    return std::nullopt;
+  }
+  Control lo = model_.control_lower(), hi = model_.control_upper();
+  lo[0] = std::max(lo[0], spec_.min_speed);
+  std::vector<ControlSegment> segments;
+  for (int i = 0; i < 3; ++i) {
+    const double len = p->lengths[static_cast<std::size_t>(i)];
+    if (len < 1e-9) continue;
+    const double k = dubins_curvature(p->types[static_cast<std::size_t>(i)], radius);
+    const double speed = k == 0.0 ? spec_.straight_speed : spec_.arc_speed;
+    const int n = std::max(1, static_cast<int>(std::lround(len / (speed * kDt))));
+    const Control u = spec_.control(len / (n * kDt), k);
+    for (int j = 0; j < spec_.pieces; ++j) segments.push_back({n * (j + 1) / spec_.pieces - n * j / spec_.pieces, u, lo, hi});
+  }
+  // At least as many controls as state components: halve the longest piece until so.
+  std::erase_if(segments, [](const ControlSegment& c) { return c.steps == 0; });
+  while (!segments.empty() && static_cast<int>(segments.size()) * model_.control_dim() < model_.state_dim()) {
+    auto longest = std::max_element(segments.begin(), segments.end(), [](const auto& a, const auto& b) { return a.steps < b.steps; });
+    if (longest->steps < 2) break;
+    ControlSegment half = *longest;
+    half.steps = longest->steps / 2;
+    longest->steps -= half.steps;
+    segments.insert(longest, half);
+  }
+  return shoot_segments(model_, from, to, std::move(segments), counters);
+}
+
+}  // namespace bowc
