@@ -29,6 +29,13 @@ Eigen::VectorXd difference(const MotionModel& m, const State& to, const State& f
   return d;
 }
 
+// Newton converges in a few iterations when it will at all; pairs still this far off after
+// this many rarely do, and each iteration costs a rollout per control (the car's bridges
+// were most of its planning time before this cut).
+constexpr int kMaxIterations = 20;
+constexpr int kStallCheck = 8;
+constexpr double kStallError = 1e-3;
+
 }  // namespace
 
 std::optional<Bridge> shoot_segments(const MotionModel& m, const State& from, const State& to,
@@ -48,14 +55,16 @@ std::optional<Bridge> shoot_segments(const MotionModel& m, const State& from, co
   Eigen::MatrixXd J(n, np);
   Eigen::VectorXd room(np), dp(np);
   bool converged = false;
-  for (int it = 0; it < 30; ++it) {
+  for (int it = 0; it < kMaxIterations; ++it) {
     const State end = roll(m, from, seg, 0, &starts);
     counters.steps += steps_per_roll;
     const Eigen::VectorXd r = difference(m, to, end);
-    if (r.cwiseAbs().maxCoeff() < 1e-11) {
+    const double err = r.cwiseAbs().maxCoeff();
+    if (err < 1e-11) {
       converged = true;
       break;
     }
+    if (it == kStallCheck && err > kStallError) return std::nullopt;  // far off still: rarely converges
     for (std::size_t i = 0; i < seg.size(); ++i)
       for (int c = 0; c < cd; ++c) {
         const int j = static_cast<int>(i) * cd + c;
