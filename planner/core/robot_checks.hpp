@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/problem.hpp"
+#include "model/steering.hpp"
 
 namespace bowc {
 
@@ -19,6 +20,17 @@ inline bool robot_path_free(const Problem& p, const std::vector<State>& states, 
   for (std::size_t k = 0; k + 1 < states.size(); ++k)
     if (!robot_motion_free(p, states[k], states[k + 1], radius)) return false;
   return true;
+}
+
+// Whether a bridge from a to b is worth steering: its preview (steering.hpp), when the
+// steering has one, is free. Counts the pairs it turns down.
+inline bool steering_preview_free(const Problem& p, const SteeringFunction& steering, const State& a, const State& b,
+                                  double radius, BridgeCounters& counters) {
+  const std::vector<State> preview = steering.preview(a, b);
+  counters.steps += static_cast<long>(preview.size());
+  if (preview.empty() || robot_path_free(p, preview, radius)) return true;
+  ++counters.preview_rejections;
+  return false;
 }
 
 // Whether state s has reached the goal: the goal state within its tolerance, else the goal

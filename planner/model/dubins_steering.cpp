@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "model/segment_shooting.hpp"
 
 namespace bowc {
 
@@ -27,16 +26,17 @@ std::optional<DubinsPath> DubinsSteering::path(const State& from, const State& t
 double DubinsSteering::score(const State& from, const State& to) const {
   double radius;
   const auto p = path(from, to, &radius);
-  return p ? p->total : -1.0;
+  if (!p) return -1.0;
+  double t = 0.0;
+  for (int i = 0; i < 3; ++i)
+    t += p->lengths[static_cast<std::size_t>(i)] / (p->types[static_cast<std::size_t>(i)] == 'S' ? spec_.straight_speed : spec_.arc_speed);
+  return t;
 }
 
-std::optional<Bridge> DubinsSteering::steer(const State& from, const State& to, BridgeCounters& counters) const {
+std::vector<ControlSegment> DubinsSteering::first_guess(const State& from, const State& to) const {
   double radius;
   const auto p = path(from, to, &radius);
-  if (!p) {
-    ++counters.attempts;
-    return std::nullopt;
-  }
+  if (!p) return {};
   Control lo = model_.control_lower(), hi = model_.control_upper();
   lo[0] = std::max(lo[0], spec_.min_speed);
   std::vector<ControlSegment> segments;
@@ -58,6 +58,27 @@ std::optional<Bridge> DubinsSteering::steer(const State& from, const State& to, 
     half.steps = longest->steps / 2;
     longest->steps -= half.steps;
     segments.insert(longest, half);
+  }
+  return segments;
+}
+
+std::vector<State> DubinsSteering::preview(const State& from, const State& to) const {
+  std::vector<State> states;
+  const std::vector<ControlSegment> segments = first_guess(from, to);
+  if (segments.empty()) return states;
+  states.push_back(from);
+  for (const auto& s : segments) {
+    const Control u = s.u.cwiseMax(s.lo).cwiseMin(s.hi);
+    for (int k = 0; k < s.steps; ++k) states.push_back(model_.step(states.back(), u));
+  }
+  return states;
+}
+
+std::optional<Bridge> DubinsSteering::steer(const State& from, const State& to, BridgeCounters& counters) const {
+  std::vector<ControlSegment> segments = first_guess(from, to);
+  if (segments.empty()) {
+    ++counters.attempts;
+    return std::nullopt;
   }
   return shoot_segments(model_, from, to, std::move(segments), counters);
 }

@@ -10,6 +10,7 @@
 
 #include "model/dubins.hpp"
 #include "model/motion_model.hpp"
+#include "model/segment_shooting.hpp"
 #include "model/steering.hpp"
 
 namespace bowc {
@@ -28,14 +29,18 @@ class DubinsSteering final : public SteeringFunction {
  public:
   DubinsSteering(const MotionModel& model, DubinsSteeringSpec spec) : model_(model), spec_(std::move(spec)) {}
 
-  // The Dubins path's length (m) between the poses, or -1 past max_path.
+  // The Dubins path's duration (s) at the first guess's speeds, or -1 past max_path.
   double score(const State& from, const State& to) const override;
   std::optional<Bridge> steer(const State& from, const State& to, BridgeCounters& counters) const override;
+  // The first guess's own steps (before Newton moves them onto the target).
+  std::vector<State> preview(const State& from, const State& to) const override;
 
  private:
   // Dubins paths have one radius: when one side turns tighter, a path turning only that way
   // may use its radius; any other uses the wider one.
   std::optional<DubinsPath> path(const State& from, const State& to, double* radius) const;
+  // The first guess along the path: a constant control per piece; empty past max_path.
+  std::vector<ControlSegment> first_guess(const State& from, const State& to) const;
 
   const MotionModel& model_;
   DubinsSteeringSpec spec_;

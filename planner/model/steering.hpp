@@ -19,7 +19,8 @@ struct Bridge {
 struct BridgeCounters {
   long attempts = 0;
   long solved = 0;
-  long steps = 0;  // model steps simulated
+  long steps = 0;              // model steps simulated
+  long preview_rejections = 0;  // pairs turned down on their preview (not attempted)
 };
 
 // The max-norm distance between two states, headings compared modulo 2 pi.
@@ -34,6 +35,14 @@ class SteeringFunction {
   // The bridge, whose controls replay from `from` to within a tight tolerance of `to` in
   // every component, or nullopt.
   virtual std::optional<Bridge> steer(const State& from, const State& to, BridgeCounters& counters) const = 0;
+  // The states of a cheap approximation of steer()'s bridge (its first guess), so that a
+  // caller may turn down a pair whose approximation sweeps a wall before paying for the
+  // exact bridge; empty when the steering has none (then every pair is worth steering).
+  virtual std::vector<State> preview(const State& from, const State& to) const {
+    (void)from;
+    (void)to;
+    return {};
+  }
 };
 
 }  // namespace bowc

@@ -48,6 +48,7 @@ std::optional<Trajectory> shorten_by_steering(const Problem& problem, const Traj
       if (score < 0.0 || score >= kDt * static_cast<double>(j - i) - 1e-9) continue;
       if (!problem.world->motion_free(m.position(cur), m.position(target), problem.robot_radius)) continue;
       BridgeCounters counters;
+      if (!steering_preview_free(problem, *steering, cur, target, problem.robot_radius, counters)) continue;
       auto bridge = steering->steer(cur, target, counters);
       if (!bridge || bridge->controls.size() >= j - i || !robot_path_free(problem, bridge->states, problem.robot_radius))
         continue;

@@ -361,6 +361,7 @@ bool try_bridge(Search& s, Worker& w, const Worker& fw, int fi, const State& f, 
     back_controls = bw.tree.controls_along(bj);
   }
   const SteeringFunction* steering = s.policy.steering;
+  if (steering && !steering_preview_free(s.problem, *steering, f, b, s.radius, w.bridges)) return false;
   auto bridge = steering ? steering->steer(f, b, w.bridges) : solve_bridge_auto(m, f, b, BridgeOptions{}, w.bridges);
   ++s.bridge_attempts;
   if (bridge) ++s.bridges_joined;
@@ -518,6 +519,7 @@ bool steer_to_goal_state(Search& s, Worker& w, int first_new, int last_new) {
     if (steering->score(f, p.goal_state->state) < 0.0) continue;
     --tries;
     ++w.connection_attempts;
+    if (!steering_preview_free(p, *steering, f, p.goal_state->state, s.radius, w.bridges)) continue;
     auto bridge = steering->steer(f, p.goal_state->state, w.bridges);
     if (!bridge || !robot_path_free(p, bridge->states, s.radius)) continue;
     std::vector<Control> controls = forward_controls(w, i);
@@ -770,6 +772,7 @@ nlohmann::json worker_stats(const Worker& w) {
           {"gate_rejections", w.gate_rejections},
           {"sight_rejections", w.sight_rejections},
           {"bridges_solved", w.bridges.solved},
+          {"bridge_previews_rejected", w.bridges.preview_rejections},
           {"rejected_solutions", w.rejected_solutions},
           {"lattice_expansions", w.lattice ? w.lattice->expansions() : 0},
           {"lattice_nodes", w.lattice_nodes},

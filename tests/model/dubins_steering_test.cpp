@@ -59,6 +59,25 @@ TEST(DubinsSteering, ReplaysOntoItsTargetWithinBoundsAndForwards) {
   }
 }
 
+// The preview is the first guess's own steps: from `from`, as many as the bridge, ending near
+// the target (Newton moves it the rest of the way).
+TEST(DubinsSteering, ItsPreviewIsTheFirstGuessNearTheBridge) {
+  auto m = make_model("car1_v0");
+  const SteeringFunction* steer = m->steering();
+  State from(4), to(4);
+  from << 0, 0, 0, 0;
+  to << 1.5, 1.0, 1.2, 1.0;
+  const std::vector<State> preview = steer->preview(from, to);
+  BridgeCounters c;
+  const auto b = steer->steer(from, to, c);
+  ASSERT_TRUE(b);
+  ASSERT_EQ(preview.size(), b->states.size());
+  EXPECT_EQ(preview.front(), from);
+  EXPECT_LT((preview.back().head<2>() - to.head<2>()).norm(), 0.3);
+  EXPECT_GT(state_distance(*m, preview.back(), to), 1e-6) << "a first guess, not the answer";
+  EXPECT_TRUE(steer->preview(from, (State(4) << 30, 0, 0, 0).finished()).empty()) << "past max_path";
+}
+
 // A straight ahead target is one straight segment; a target behind needs a loop (it cannot
 // reverse); one past the longest path tried is declined without a step.
 TEST(DubinsSteering, StraightLoopsAndTooFar) {

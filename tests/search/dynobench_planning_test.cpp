@@ -1,6 +1,10 @@
 // BOWConnect on Dynobench's problems, and our bicycle reversing (issue 20): what it solves is accepted by their rules and by ours
 // (exact replay, swept rectangles, the goal state within its tolerance). How often and how
 // fast are the benchmark's to say (docs/MEASUREMENTS.md), not a unit test's.
+#include <string>
+#include <utility>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "io/dynobench_problem.hpp"
@@ -14,13 +18,18 @@
 namespace bowc {
 namespace {
 
-// The unicycles, which steer exactly to their goal states; BOWConnect and BOW alike.
-TEST(DynobenchPlanning, TheUnicyclesSolveTheirProblemsWithAnswersBothRulesAccept) {
+// The systems that steer exactly to their goal states (unicycle1_v1's kink is unsolved:
+// docs/MEASUREMENTS.md); BOWConnect and BOW alike.
+TEST(DynobenchPlanning, TheSteeredSystemsSolveTheirProblemsWithAnswersBothRulesAccept) {
   const auto root = test::dynobench_dir();
   if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
-  for (const char* system : {"unicycle1_v0", "unicycle2_v0"})
-  for (const char* name : {"bugtrap_0", "kink_0", "parallelpark_0"}) {
-    const DynobenchProblem d = read_dynobench_problem(*root / "envs" / system / (std::string(name) + ".yaml"));
+  const std::vector<std::pair<std::string, std::string>> problems = {
+      {"unicycle1_v0", "bugtrap_0"}, {"unicycle1_v0", "kink_0"}, {"unicycle1_v0", "parallelpark_0"},
+      {"unicycle2_v0", "bugtrap_0"}, {"unicycle2_v0", "kink_0"}, {"unicycle2_v0", "parallelpark_0"},
+      {"unicycle1_v2", "wall_0"},    {"car1_v0", "bugtrap_0"},    {"car1_v0", "kink_0"},
+      {"car1_v0", "parallelpark_0"}};
+  for (const auto& [system, name] : problems) {
+    const DynobenchProblem d = read_dynobench_problem(*root / "envs" / system / (name + ".yaml"));
     int solved = 0;
     for (std::uint64_t seed = 1; seed <= 2; ++seed) {
       const PlanResult r = test::plan_with(d.problem, seed == 1 ? "bowconnect" : "bow", seed, 10.0, {});
@@ -33,8 +42,21 @@ TEST(DynobenchPlanning, TheUnicyclesSolveTheirProblemsWithAnswersBothRulesAccept
       EXPECT_LE(theirs.goal_distance, 0.03);
       EXPECT_EQ(theirs.max_collision, 0.0) << name;  // ours sweep the rectangles: no contact at all
     }
-    EXPECT_GE(solved, 1) << name << ": no seed solved it, so nothing was checked";
+    EXPECT_GE(solved, 1) << system << " " << name << ": no seed solved it, so nothing was checked";
   }
+}
+
+// The car parks by its backward tree; the forward tree's jumps to the goal state, forwards
+// into the slot, sweep the neighbours, and their Dubins previews say so before Newton runs.
+TEST(DynobenchPlanning, BridgePreviewsTurnDownPairsThatSweepAWall) {
+  const auto root = test::dynobench_dir();
+  if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
+  const DynobenchProblem d = read_dynobench_problem(*root / "envs" / "car1_v0" / "parallelpark_0.yaml");
+  const PlanResult r = test::plan_with(d.problem, "bowconnect", 1, 10.0, {{"deterministic", true}});
+  ASSERT_TRUE(r.solved);
+  long rejected = 0;
+  for (const auto& w : r.stats["workers"]) rejected += w["bridge_previews_rejected"].get<long>();
+  EXPECT_GT(rejected, 0);
 }
 
 // goal_shortcut: the same deterministic search, its answer never longer with the shortcut and
