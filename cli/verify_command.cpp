@@ -37,6 +37,7 @@ int verify_command(const std::vector<std::string>& argv) {
     t.states = std::move(s.states);
     t.controls = std::move(s.actions);
     t.model = std::string(m.name());
+    t.dt = m.dt();
   }
   t.solved = true;
 

@@ -114,7 +114,7 @@ nlohmann::json models_json() {
                  {"position_dim", m->position_dim()},
                  // Dynobench's systems are false: their problems name them (the studio offers the others).
                  {"default_for_maps", std::find(defaults.begin(), defaults.end(), name) != defaults.end()},
-                 {"dt", kDt},
+                 {"dt", m->dt()},
                  {"limits", limits}});
   }
   return a;

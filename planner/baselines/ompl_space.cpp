@@ -137,7 +137,7 @@ class ModelPropagator final : public oc::StatePropagator {
     const MotionModel& m = *p_.model;
     State s = read_state(from, m.state_dim());
     const Control u = read_control(control, m.control_dim());
-    const long steps = std::lround(duration / kDt);
+    const long steps = std::lround(duration / m.dt());
     for (long k = 0; k < steps; ++k) {
       const State next = m.step(s, u);
       counters_->propagation_steps.fetch_add(1, std::memory_order_relaxed);
@@ -284,7 +284,7 @@ OmplProblem make_ompl_problem(const Problem& problem, const OmplParams& params, 
   out.si = std::make_shared<oc::SpaceInformation>(space, cspace);
   out.si->setStatePropagator(std::make_shared<ModelPropagator>(out.si.get(), problem, out.counters));
   out.si->setStateValidityChecker(std::make_shared<ModelValidityChecker>(out.si, problem, out.counters));
-  out.si->setPropagationStepSize(kDt);
+  out.si->setPropagationStepSize(model->dt());
   out.si->setMinMaxControlDuration(static_cast<unsigned>(params.min_control_steps),
                                    static_cast<unsigned>(params.max_control_steps));
   out.si->setup();
@@ -302,7 +302,7 @@ std::vector<Control> per_step_controls(const oc::PathControl& path, const Motion
   auto& p = const_cast<oc::PathControl&>(path);  // OMPL 1.5 has no const accessors for controls
   for (std::size_t i = 0; i < p.getControlCount(); ++i) {
     const Control u = read_control(p.getControl(i), model.control_dim());
-    const long steps = std::lround(p.getControlDuration(i) / kDt);
+    const long steps = std::lround(p.getControlDuration(i) / model.dt());
     for (long k = 0; k < steps; ++k) out.push_back(u);
   }
   return out;

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <utility>
+#include <vector>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -53,11 +55,13 @@ YAML::Node required(const YAML::Node& parent, const char* key, const std::string
 
 // Their parameter names -> our limits; applied where the model has the limit (a car's
 // max_angular_vel bounds nothing of its state, for one).
-const std::map<std::string, std::string>& limit_names() {
-  static const std::map<std::string, std::string> m = {
+// Their parameter names, ours for them (a name goes to whichever of ours the model has).
+const std::vector<std::pair<std::string, std::string>>& limit_names() {
+  static const std::vector<std::pair<std::string, std::string>> m = {
       {"max_vel", "v_max"},           {"min_vel", "v_min"},       {"max_angular_vel", "omega_max"},
       {"min_angular_vel", "omega_min"}, {"max_acc_abs", "a_max"}, {"max_angular_acc", "alpha_max"},
-      {"max_steering_abs", "phi_max"}, {"l", "wheelbase"},
+      {"max_steering_abs", "phi_max"}, {"l", "wheelbase"},        {"l", "arm"},
+      {"max_f", "u_max"},             {"m", "mass"},              {"I", "inertia"},
   };
   return m;
 }
@@ -117,13 +121,12 @@ DynobenchProblem read_dynobench_problem(const std::filesystem::path& file) {
                                            out.model_file.lexically_normal().string() + " (Dynobench's layout: envs/SYSTEM/ beside models/)");
   const YAML::Node params = load_yaml(out.model_file, out.model_file.filename().string());
   const std::string mf = out.model_file.filename().string();
-  out.dt = params["dt"] ? number(params["dt"], mf + ": dt") : kDt;
-  if (std::abs(out.dt - kDt) > 1e-12)
-    throw InputError("robots[0].type", out.system + " steps with dt = " + std::to_string(out.dt) +
-                                           " s; only systems with dt = 0.1 s are supported so far");
-
   LimitOverrides limits;
   auto model = make_model(out.system, {}, "robots[0].type");
+  out.dt = params["dt"] ? number(params["dt"], mf + ": dt") : model->dt();
+  if (std::abs(out.dt - model->dt()) > 1e-12)
+    throw InputError(mf + ": dt", mf + " says dt = " + std::to_string(out.dt) + " s, but our " + out.system +
+                                      " steps at " + std::to_string(model->dt()) + " s");
   for (const auto& [theirs, ours] : limit_names()) {
     if (!params[theirs]) continue;
     bool has = false;

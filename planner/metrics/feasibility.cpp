@@ -26,7 +26,7 @@ FeasibilityReport check_feasibility(const Problem& problem, const Trajectory& t,
   if (opt.check_solved && !t.solved) fail("not solved");
   if (!t.model.empty() && t.model != m.name())
     fail("trajectory model '" + t.model + "' is not the problem's '" + std::string(m.name()) + "'");
-  if (std::abs(t.dt - kDt) > 1e-12) fail("dt is " + std::to_string(t.dt) + ", not 0.1");
+  if (std::abs(t.dt - m.dt()) > 1e-12) fail("dt is " + std::to_string(t.dt) + ", not the model's " + std::to_string(m.dt()));
   if (t.states.size() < 2) {
     fail("a trajectory needs at least two states");
     return r;

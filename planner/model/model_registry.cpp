@@ -8,6 +8,7 @@
 
 #include "model/bicycle.hpp"
 #include "model/car_trailer.hpp"
+#include "model/quad2d.hpp"
 #include "model/quadrotor.hpp"
 #include "model/unicycle.hpp"
 #include "model/unicycle1.hpp"
@@ -44,6 +45,7 @@ std::vector<ModelEntry>& registry() {
       unicycle1("unicycle1_v2", 0.25, 0.5, -0.25, 0.5),
       {"unicycle2_v0", Unicycle2::specs(), [](const auto& o) { return std::make_unique<Unicycle2>(o); }, false},
       {"car1_v0", CarTrailer::specs(), [](const auto& o) { return std::make_unique<CarTrailer>(o); }, false},
+      {"quad2d_v0", Quad2d::specs(), [](const auto& o) { return std::make_unique<Quad2d>(o); }, false},
   };
   return e;
 }

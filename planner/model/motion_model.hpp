@@ -21,7 +21,7 @@
 
 namespace bowc {
 
-inline constexpr double kDt = 0.1;  // the control period of MODELS.md; fixed by the spec
+inline constexpr double kDt = 0.1;  // our models' control period (MODELS.md); a model may declare its own (dt())
 
 class SteeringFunction;  // model/steering.hpp
 
@@ -97,6 +97,10 @@ class MotionModel {
   // An exact steering function between two states (OMPL's steer()), or nullptr: planners
   // then bridge with the generic shooting solver (search/bridge_solver.hpp).
   virtual const SteeringFunction* steering() const { return nullptr; }
+
+  // The model's control period (s): one step() lasts this long. Ours are 0.1 s (kDt);
+  // Dynobench's planar quadrotor steps at 0.01 s.
+  virtual double dt() const { return kDt; }
 
   virtual State step(const State& s, const Control& u) const = 0;
 

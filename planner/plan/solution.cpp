@@ -45,7 +45,7 @@ std::optional<Trajectory> shorten_by_steering(const Problem& problem, const Traj
     for (std::size_t j = n; i % 3 == 0 && j >= i + 3 && !jumped; j = (j == n ? (n - 1) / 3 * 3 : j - 3)) {
       const State& target = j == n ? problem.goal_state->state : t.states[j];
       const double score = steering->score(cur, target);
-      if (score < 0.0 || score >= kDt * static_cast<double>(j - i) - 1e-9) continue;
+      if (score < 0.0 || score >= m.dt() * static_cast<double>(j - i) - 1e-9) continue;
       if (!problem.world->motion_free(m.position(cur), m.position(target), problem.robot_radius)) continue;
       BridgeCounters counters;
       if (!steering_preview_free(problem, *steering, cur, target, problem.robot_radius, counters)) continue;

@@ -726,7 +726,7 @@ void iterate(Search& s, Worker& w) {
   if (w.guide) {
     double best = CostToGo::kUnreachable;
     for (int k = first_new; k < w.tree.size(); ++k) best = std::min(best, w.guide->cost(w.tree.node(k).state, w.tree.position(k)));
-    const bool progressed = best <= guided_from - 0.1 * kDt * res.commit * s.policy.max_speed;
+    const bool progressed = best <= guided_from - 0.1 * m.dt() * res.commit * s.policy.max_speed;
     if (guided_from < CostToGo::kUnreachable && !progressed) {
       w.tree.record_failure(near);
       w.guide->record_failure(w.tree.position(near));
@@ -749,7 +749,7 @@ void iterate(Search& s, Worker& w) {
     const Vec3 p1 = m.position(e);
     const double before = car_approach_cost(w.tree.node(near).state, h, p0, target, (target - p0).norm(), car_turn, back);
     const double after = car_approach_cost(e, h, p1, target, (target - p1).norm(), car_turn, back);
-    if (after >= before - 0.1 * kDt * res.commit) w.tree.record_failure(near);
+    if (after >= before - 0.1 * m.dt() * res.commit) w.tree.record_failure(near);
   }
   if (w.dir == Direction::Backward && bridges_do_not_close(s)) {
     turn_forward(s, w);

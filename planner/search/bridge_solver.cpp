@@ -129,11 +129,11 @@ std::optional<Bridge> solve_bridge_auto(const MotionModel& model, const State& f
   // quarters of its top speed.
   const double v = model.velocity_indices().empty() ? std::max(0.1, 0.75 * model.capabilities().max_speed)
                                                     : std::max(0.1, 0.5 * (std::sqrt(vf) + std::sqrt(vt)));
-  const int n0 = std::clamp(static_cast<int>(std::lround(d / v / kDt)), 3, 40);
+  const int n0 = std::clamp(static_cast<int>(std::lround(d / v / model.dt())), 3, 40);
   // A horizon near d / v leaves a lagged model no time to match the velocities as well: the
   // quadrotor's (tau = 0.5 s) needs some 8 lags (docs/MEASUREMENTS.md, "What connecting
   // costs"); the unicycle's lag (0.1 s) settles within its speed-based horizons.
-  const int settle = static_cast<int>(std::lround(opt.settle_lags * model.velocity_lag_s() / kDt));
+  const int settle = static_cast<int>(std::lround(opt.settle_lags * model.velocity_lag_s() / model.dt()));
   if (settle > n0) {
     BridgeOptions o = opt;
     o.blocks = opt.settle_blocks;

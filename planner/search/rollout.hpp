@@ -10,7 +10,7 @@
 
 namespace bowc {
 
-inline constexpr int kMaxWindowSteps = 100;  // window_s <= 10 s at dt = 0.1 s
+inline constexpr int kMaxWindowSteps = 1000;  // window_s <= 10 s at the shortest dt, 0.01 s
 
 struct Rollout {
   // Room for max_steps steps, allocated once: a worker's rollouts are its largest scratch, and
