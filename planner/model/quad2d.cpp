@@ -7,11 +7,14 @@
 namespace bowc {
 
 namespace {
-// The cascade's gains: an attitude loop (critically damped at 15 rad/s) well inside the
-// velocity loop (kVelocityLag) and the hover's position loop (critically damped at 2 rad/s).
-constexpr double kAttitudeP = 225.0, kAttitudeD = 30.0;
+// The cascade's gains: an attitude loop (a tilt-rate target kTiltGain x the tilt error, within
+// kMaxTiltRate, tracked at kRateGain: critically damped at 15 rad/s) well inside the velocity
+// loop (kVelocityLag) and the hover's position loop (critically damped at 2 rad/s). The rate
+// target keeps a quadrotor turning over (Dynobench's recovery problems start upside down)
+// within its tilt-rate limit.
+constexpr double kTiltGain = 7.5, kRateGain = 30.0, kMaxTiltRate = 7.6;
 constexpr double kMaxTilt = 0.6;                    // rad: the controller never asks for more
-constexpr double kMaxAx = 3.0, kMinAy = -3.0, kMaxAy = 2.0;  // m/s^2: within the thrust at that tilt
+constexpr double kMaxAx = 3.0, kMinAy = -3.0, kMaxAy = 2.6;  // m/s^2: within the thrust at that tilt
 constexpr double kHoverP = 4.0, kHoverD = 4.0;
 constexpr int kMaxHoverSteps = 1500;  // 15 s
 constexpr double kHoverTolerance = 1e-6;
@@ -90,11 +93,19 @@ Control Quad2d::thrust_for(const State& s, double ax, double ay, bool reverse) c
   const double fx = mass_ * ax, fy = mass_ * (ay + kG);
   const double tilt = clamp(std::atan2(-fx, fy), -kMaxTilt, kMaxTilt);
   const double thrust = std::max(0.0, -fx * std::sin(s[2]) + fy * std::cos(s[2]));
-  // Backwards in time the tilt rate's sign flips, and so does its damping term.
-  const double alpha = kAttitudeP * (tilt - s[2]) + (reverse ? kAttitudeD : -kAttitudeD) * s[5];
-  const double diff = inertia_ * alpha / arm_;
-  const double unit = mass_ * kG / 2.0;
-  return Eigen::Vector2d(clamp((thrust + diff) / 2.0 / unit, 0.0, u_max_), clamp((thrust - diff) / 2.0 / unit, 0.0, u_max_));
+  // Backwards in time the tilt rate's sign flips: so does the rate the loop tracks.
+  const double rate_max = std::min(kMaxTiltRate, 0.95 * omega_max_);
+  const double rate = clamp(kTiltGain * wrap_angle(tilt - s[2]), -rate_max, rate_max);
+  const double alpha = kRateGain * (rate + (reverse ? s[5] : -s[5]));
+  // The rotors' split keeps the torque and gives up thrust where one would leave [0, u_max]:
+  // upside down, where thrust is no use, the whole torque still turns it over.
+  const double unit = mass_ * kG / 2.0, f_max = u_max_ * unit;
+  const double diff = clamp(inertia_ * alpha / arm_, -f_max, f_max);
+  double f1 = (thrust + diff) / 2.0, f2 = (thrust - diff) / 2.0;
+  const double low = std::min(f1, f2), high = std::max(f1, f2);
+  if (low < 0.0) f1 -= low, f2 -= low;
+  else if (high > f_max) f1 -= high - f_max, f2 -= high - f_max;
+  return Eigen::Vector2d(clamp(f1 / unit, 0.0, u_max_), clamp(f2 / unit, 0.0, u_max_));
 }
 
 Control Quad2d::window_control(const State& s, const Control& z, bool backward) const {

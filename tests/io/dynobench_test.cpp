@@ -6,6 +6,8 @@
 #include <fstream>
 #include <numbers>
 
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
@@ -39,23 +41,14 @@ fs::path reference_of(const fs::path& root, const fs::path& problem) {
 TEST(Dynobench, ReadsEveryProblemOrSaysWhyNot) {
   const auto root = test::dynobench_dir();
   if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
-  int read = 0, refused = 0;
+  int read = 0;
   for (const fs::path& f : problem_files(*root)) {
     ASSERT_TRUE(is_dynobench_problem(f)) << f;
     const std::string system = f.parent_path().filename().string();
-    if (system.rfind("quad2d", 0) == 0) {
-      // The planar quadrotor steps at 0.01 s: not yet.
-      try {
-        read_dynobench_problem(f);
-        ADD_FAILURE() << f << " should be refused";
-      } catch (const InputError& e) {
-        EXPECT_EQ(e.field(), "robots[0].type");
-        EXPECT_NE(std::string(e.what()).find("dt = 0.1 s"), std::string::npos) << e.what();
-        ++refused;
-      }
-      continue;
-    }
+    const bool quad = system == "quad2d_v0";
     const DynobenchProblem d = read_dynobench_problem(f);
+    EXPECT_DOUBLE_EQ(d.dt, quad ? 0.01 : 0.1) << f;
+    EXPECT_DOUBLE_EQ(d.problem.model->dt(), d.dt) << f;
     const Problem& p = d.problem;
     EXPECT_EQ(p.model->name(), system);
     ASSERT_TRUE(p.start_full && p.goal_state && p.footprint) << f;
@@ -67,8 +60,8 @@ TEST(Dynobench, ReadsEveryProblemOrSaysWhyNot) {
     EXPECT_EQ(d.scene.obstacles.size(), y["environment"]["obstacles"].size());
     EXPECT_DOUBLE_EQ(p.goal_state->tolerance, 0.03);
     EXPECT_EQ(p.footprint->parts().size(), system == "car1_v0" ? 2u : 1u) << f;
-    EXPECT_DOUBLE_EQ(p.footprint->parts()[0].length, 0.5);
-    EXPECT_DOUBLE_EQ(p.footprint->parts()[0].width, 0.25);
+    EXPECT_DOUBLE_EQ(p.footprint->parts()[0].length, quad ? 0.6 : 0.5);
+    EXPECT_DOUBLE_EQ(p.footprint->parts()[0].width, quad ? 0.2 : 0.25);
     // load_problems recognises the file by its content, as the CLI's plan and check do.
     ProblemOptions po;
     const LoadedProblems loaded = load_problems(f, po);
@@ -76,8 +69,30 @@ TEST(Dynobench, ReadsEveryProblemOrSaysWhyNot) {
     EXPECT_EQ(loaded.json.front()["model"], system);
     ++read;
   }
-  EXPECT_EQ(read, 11);
-  EXPECT_EQ(refused, 7);
+  EXPECT_EQ(read, 18);
+}
+
+// A model file whose dt is not the step of our model of that system is refused by name.
+TEST(Dynobench, AModelFileWithAnotherDtIsRefused) {
+  const auto root = test::dynobench_dir();
+  if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
+  const fs::path dir = fs::temp_directory_path() / ("bowc_dyno_dt_" + std::to_string(::getpid()));
+  fs::create_directories(dir / "envs" / "quad2d_v0");
+  fs::create_directories(dir / "models");
+  fs::copy_file(*root / "envs" / "quad2d_v0" / "empty_0.yaml", dir / "envs" / "quad2d_v0" / "empty_0.yaml");
+  {
+    YAML::Node m = YAML::LoadFile((*root / "models" / "quad2d_v0.yaml").string());
+    m["dt"] = 0.05;
+    std::ofstream(dir / "models" / "quad2d_v0.yaml") << m;
+  }
+  try {
+    read_dynobench_problem(dir / "envs" / "quad2d_v0" / "empty_0.yaml");
+    ADD_FAILURE() << "a dt of 0.05 s should be refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "quad2d_v0.yaml: dt");
+    EXPECT_NE(std::string(e.what()).find("steps at 0.01"), std::string::npos) << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 TEST(Dynobench, TheirReferenceSolutionsPassTheirRulesWithTheGoalDistancesTheyRecord) {
@@ -85,7 +100,6 @@ TEST(Dynobench, TheirReferenceSolutionsPassTheirRulesWithTheGoalDistancesTheyRec
   if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
   int checked = 0;
   for (const fs::path& f : problem_files(*root)) {
-    if (f.parent_path().filename().string().rfind("quad2d", 0) == 0) continue;
     const DynobenchProblem d = read_dynobench_problem(f);
     const fs::path ref = reference_of(*root, f);
     const DynobenchSolution s = read_dynobench_solution(ref, *d.problem.model);
@@ -104,7 +118,7 @@ TEST(Dynobench, TheirReferenceSolutionsPassTheirRulesWithTheGoalDistancesTheyRec
     EXPECT_FALSE(check_feasibility(d.problem, t).ok) << f;
     ++checked;
   }
-  EXPECT_EQ(checked, 11);
+  EXPECT_EQ(checked, 18);
 }
 
 TEST(Dynobench, TamperedSolutionsAreRefused) {
