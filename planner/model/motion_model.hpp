@@ -2,7 +2,7 @@
 // A motion model, after OMPL's split of state space / control space / propagator, folded
 // into one small interface because our three robots share everything but their ODE:
 //
-//   step(s, u)        one classical RK4 step of dt = 0.1 s under a zero-order-hold control,
+//   step(s, u)        one step of dt() (0.1 s: classical RK4 for ours) under a zero-order-hold control,
 //                     with exactly the saturation laws of docs/MODELS.md;
 //   step_back(s1, u)  the state s0 with step(s0, u) == s1 (Newton on the RK4 map), so that
 //                     backward trees, replayed forward, reproduce themselves;

@@ -9,13 +9,13 @@ namespace bowc {
 namespace {
 // The cascade's gains: an attitude loop (a tilt-rate target kTiltGain x the tilt error, within
 // kMaxTiltRate, tracked at kRateGain: critically damped at 15 rad/s) well inside the velocity
-// loop (kVelocityLag) and the hover's position loop (critically damped at 2 rad/s). The rate
+// loop (kVelocityLag) and the hover's position loop (critically damped at 3 rad/s). The rate
 // target keeps a quadrotor turning over (Dynobench's recovery problems start upside down)
 // within its tilt-rate limit.
 constexpr double kTiltGain = 7.5, kRateGain = 30.0, kMaxTiltRate = 7.6;
 constexpr double kMaxTilt = 0.6;                    // rad: the controller never asks for more
 constexpr double kMaxAx = 3.0, kMinAy = -3.0, kMaxAy = 2.6;  // m/s^2: within the thrust at that tilt
-constexpr double kHoverP = 4.0, kHoverD = 4.0;
+constexpr double kHoverP = 9.0, kHoverD = 6.0;
 constexpr int kMaxHoverSteps = 1500;  // 15 s
 constexpr double kHoverTolerance = 1e-6;
 }  // namespace

@@ -80,7 +80,7 @@ class Quad2d final : public MotionModel {
   Control thrust_for(const State& s, double ax, double ay, bool reverse) const;
 
  private:
-  static constexpr double kCruise = 1.0;       // m/s: the window's velocity targets
+  static constexpr double kCruise = 2.0;       // m/s: the window's velocity targets
   static constexpr double kVelocityLag = 0.5;  // s
   LimitTable<6> limits_;
   double u_max_, v_max_, omega_max_, mass_, inertia_, arm_;

@@ -55,7 +55,7 @@ expect_reject "start in collision" "$tmp/collide.json" "start is inside an obsta
 mk offmap '[1, 1, 0]' '[19, 9]'
 expect_reject "goal off the map" "$tmp/offmap.json" "goal is off the map"
 mk tank '[1, 1, 0]' '[9, 9]' tank
-expect_reject "unknown model" "$tmp/tank.json" "unknown model 'tank': expected unicycle, bicycle, quadrotor, unicycle1_v0, unicycle1_v1, unicycle1_v2, unicycle2_v0 or car1_v0"
+expect_reject "unknown model" "$tmp/tank.json" "unknown model 'tank': expected unicycle, bicycle, quadrotor, unicycle1_v0, unicycle1_v1, unicycle1_v2, unicycle2_v0, car1_v0 or quad2d_v0"
 printf 'image: missing.png\nresolution: 0.05\norigin: [0, 0, 0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n' >"$tmp/ros.yaml"
 mk noimage '[1, 1, 0]' '[2, 2]' unicycle '"ros.yaml"'
 expect_reject "missing image" "$tmp/noimage.json" "missing.png"
@@ -152,8 +152,13 @@ if [ -d "$dyno/envs" ]; then
   "$bin" plan "$tmp/room.yaml" >/dev/null 2>"$tmp/err"; rc=$?
   if [ $rc -eq 2 ] && grep -qF "is YAML but not a Dynobench problem" "$tmp/err"; then ok
   else bad "plan a ROS map: $(cat "$tmp/err")"; fi
-  "$bin" check "$dyno/envs/quad2d_v0/quad_bugtrap.yaml" >/dev/null 2>"$tmp/err"
-  if [ $? -eq 2 ] && grep -qF "only systems with dt = 0.1 s" "$tmp/err"; then ok; else bad "quad2d refused: $(cat "$tmp/err")"; fi
+  # the planar quadrotor steps at 0.01 s: its answer says so, and both rules accept it
+  column="$dyno/envs/quad2d_v0/quad_obs_column.yaml"
+  if "$bin" plan "$column" --seed 1 --out "$tmp/column.yaml" >/dev/null 2>"$tmp/err" &&
+     "$bin" plan "$column" --seed 1 2>/dev/null | grep -q '"dt": 0.01' &&
+     "$bin" verify "$column" "$tmp/column.yaml" --rules dynobench >/dev/null 2>>"$tmp/err" &&
+     "$bin" verify "$column" "$tmp/column.yaml" >/dev/null 2>>"$tmp/err"; then ok
+  else bad "plan and verify quad2d: $(cat "$tmp/err")"; fi
 else
   echo "skipping Dynobench: $dyno is absent"
 fi

@@ -76,7 +76,7 @@ TEST(ProblemValidation, StartAndGoalMustBeFreeAndOnTheMap) {
 
 TEST(ProblemValidation, ModelsAndLimits) {
   expect_error([&] { test::make_problem({{"model", "tank"}}); }, "model",
-               "unknown model 'tank': expected unicycle, bicycle, quadrotor, unicycle1_v0, unicycle1_v1, unicycle1_v2, unicycle2_v0 or car1_v0");
+               "unknown model 'tank': expected unicycle, bicycle, quadrotor, unicycle1_v0, unicycle1_v1, unicycle1_v2, unicycle2_v0, car1_v0 or quad2d_v0");
   expect_error([&] { test::make_problem({{"model", "quadrotor"}, {"start", {0, 0, 1, 0}}}); }, "model",
                "moves in 3-D but the map is 2-D");
   expect_error([&] { test::make_problem({{"limits", {{"car", {{"v_max", 1}}}}}}); }, "limits.car", "unknown model 'car'");

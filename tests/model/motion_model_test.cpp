@@ -186,7 +186,7 @@ TEST(ModelRegistry, RejectsUnknownModelsAndLimitsWithActionableMessages) {
   } catch (const InputError& e) {
     EXPECT_STREQ(e.what(),
                  "unknown model 'tank': expected unicycle, bicycle, quadrotor, unicycle1_v0, unicycle1_v1, unicycle1_v2, "
-                 "unicycle2_v0 or car1_v0");
+                 "unicycle2_v0, car1_v0 or quad2d_v0");
     EXPECT_EQ(e.field(), "model");
   }
   try {

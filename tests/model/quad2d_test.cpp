@@ -73,8 +73,8 @@ TEST(Quad2d, TheWindowLawTracksAVelocityWithinTheLimits) {
         }
         // Forwards the velocity approaches the target; backwards in time, states run back,
         // so the forward-time velocity there is the target too.
-        EXPECT_NEAR(s[3], 2.0 * z[0] - 1.0, 0.05) << backward;
-        EXPECT_NEAR(s[4], 2.0 * z[1] - 1.0, 0.05) << backward;
+        EXPECT_NEAR(s[3], 2.0 * (2.0 * z[0] - 1.0), 0.05) << backward;  // [-2, 2] m/s
+        EXPECT_NEAR(s[4], 2.0 * (2.0 * z[1] - 1.0), 0.05) << backward;
         EXPECT_NEAR(std::remainder(s[2], 2.0 * std::numbers::pi), 0.0, 0.5) << backward;
       }
 }

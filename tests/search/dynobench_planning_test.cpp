@@ -27,7 +27,7 @@ TEST(DynobenchPlanning, TheSteeredSystemsSolveTheirProblemsWithAnswersBothRulesA
       {"unicycle1_v0", "bugtrap_0"}, {"unicycle1_v0", "kink_0"}, {"unicycle1_v0", "parallelpark_0"},
       {"unicycle2_v0", "bugtrap_0"}, {"unicycle2_v0", "kink_0"}, {"unicycle2_v0", "parallelpark_0"},
       {"unicycle1_v2", "wall_0"},    {"car1_v0", "bugtrap_0"},    {"car1_v0", "kink_0"},
-      {"car1_v0", "parallelpark_0"}};
+      {"car1_v0", "parallelpark_0"}, {"quad2d_v0", "quad_bugtrap"}, {"quad2d_v0", "quad_obs_column"}};
   for (const auto& [system, name] : problems) {
     const DynobenchProblem d = read_dynobench_problem(*root / "envs" / system / (name + ".yaml"));
     int solved = 0;
