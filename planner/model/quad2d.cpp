@@ -40,6 +40,7 @@ Quad2d::Quad2d(const std::map<std::string, double>& overrides) : limits_(specs()
   mass_ = limits_.get("mass");
   inertia_ = limits_.get("inertia");
   arm_ = limits_.get("arm");
+  cruise_ = std::min(kCruise, 0.8 * v_max_);
   if (u_max_ <= 1.0) throw std::invalid_argument("u_max must exceed 1 (it could not hover)");
   steering_.emplace(*this);
 }
@@ -109,7 +110,7 @@ Control Quad2d::thrust_for(const State& s, double ax, double ay, bool reverse) c
 }
 
 Control Quad2d::window_control(const State& s, const Control& z, bool backward) const {
-  const double vx = kCruise * (2.0 * z[0] - 1.0), vy = kCruise * (2.0 * z[1] - 1.0);
+  const double vx = cruise_ * (2.0 * z[0] - 1.0), vy = cruise_ * (2.0 * z[1] - 1.0);
   const double sign = backward ? -1.0 : 1.0;  // as for unicycle2: approaching the target in reverse time
   return thrust_for(s, sign * (vx - s[3]) / kVelocityLag, sign * (vy - s[4]) / kVelocityLag, backward);
 }

@@ -58,14 +58,14 @@ class Quad2d final : public MotionModel {
   // It moves in any direction by tilting; a hover is exact (u = 1, 1 at zero tilt).
   ModelCapabilities capabilities() const override {
     return {.turns_in_place = true, .min_turning_radius_m = 0.0, .reverses = true, .holonomic = true,
-            .rests_exactly = true, .step_keeps_limits = false, .max_speed = kCruise, .max_turn_rate = omega_max_};
+            .rests_exactly = true, .step_keeps_limits = false, .max_speed = cruise_, .max_turn_rate = omega_max_};
   }
   const SteeringFunction* steering() const override { return &*steering_; }
 
   State step(const State& s, const Control& u) const override;
   // Exact: the earlier tilt rate, tilt, velocities, then position; nullopt past a limit.
   std::optional<ReverseStep> reverse_step(const State& s1, const Control& command) const override;
-  // z = a target velocity in [-kCruise, kCruise]^2, tracked with a time constant of
+  // z = a target velocity in [-cruise, cruise]^2 (kCruise, or 0.8 v_max when that is less), tracked with a time constant of
   // kVelocityLag by tilting (backwards in time, the law that converges in reverse time).
   Control window_control(const State& s, const Control& z, bool backward) const override;
   double velocity_lag_s() const override { return kVelocityLag; }
@@ -83,7 +83,7 @@ class Quad2d final : public MotionModel {
   static constexpr double kCruise = 2.0;       // m/s: the window's velocity targets
   static constexpr double kVelocityLag = 0.5;  // s
   LimitTable<6> limits_;
-  double u_max_, v_max_, omega_max_, mass_, inertia_, arm_;
+  double u_max_, v_max_, omega_max_, mass_, inertia_, arm_, cruise_;
   std::optional<HoverSteering> steering_;
 };
 

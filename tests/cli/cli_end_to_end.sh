@@ -155,7 +155,7 @@ if [ -d "$dyno/envs" ]; then
   # the planar quadrotor steps at 0.01 s: its answer says so, and both rules accept it
   column="$dyno/envs/quad2d_v0/quad_obs_column.yaml"
   if "$bin" plan "$column" --seed 1 --out "$tmp/column.yaml" >/dev/null 2>"$tmp/err" &&
-     "$bin" plan "$column" --seed 1 2>/dev/null | grep -q '"dt": 0.01' &&
+     "$bin" plan "$column" --seed 1 --out "$tmp/column.json" 2>/dev/null && grep -q '"dt": 0.01' "$tmp/column.json" &&
      "$bin" verify "$column" "$tmp/column.yaml" --rules dynobench >/dev/null 2>>"$tmp/err" &&
      "$bin" verify "$column" "$tmp/column.yaml" >/dev/null 2>>"$tmp/err"; then ok
   else bad "plan and verify quad2d: $(cat "$tmp/err")"; fi

@@ -81,12 +81,17 @@ TEST(MotionModel, RandomControlsKeepStatesWithinLimits) {
   }
 }
 
+// At rest under a zero command; the planar quadrotor's rest is a hover, at its hold control (1, 1).
 TEST(MotionModel, RestStaysAtRestUnderZeroCommand) {
   for (const auto& name : model_names()) {
     auto m = make_model(name);
+    const bool quad = name == "quad2d_v0";
     std::vector<double> pose(static_cast<std::size_t>(m->pose_dim()), 0.5);
+    if (quad) {
+      pose.back() = 0.0;  // its "heading" is its tilt: a hover is upright
+    }
     const State s = m->rest_state(pose);
-    Control u = Control::Zero(m->control_dim());
+    const Control u = quad ? m->hold_control(s) : Control::Zero(m->control_dim());
     const State next = m->step(s, u);
     EXPECT_LT((next - s).cwiseAbs().maxCoeff(), 1e-15) << name;
   }
@@ -225,7 +230,9 @@ TEST(MotionModel, ReverseStepIsAnExactForwardStepBackwards) {
       for (int k = 0; k < 50; ++k) {
         if (k % 10 == 0)
           for (int i = 0; i < z.size(); ++i) z[i] = unit(rng);
-        auto r = m->reverse_step(states.back(), m->control_from_unit(z));
+        // A model whose limits are constraints grows backwards under BOW's own law.
+        const Control command = m->capabilities().step_keeps_limits ? m->control_from_unit(z) : m->window_control(states.back(), z, true);
+        auto r = m->reverse_step(states.back(), command);
         if (!r) break;
         ASSERT_TRUE(m->control_within_bounds(r->control, 1e-12)) << name;
         ASSERT_EQ(m->state_limit_violation(r->state, 1e-12), "") << name;

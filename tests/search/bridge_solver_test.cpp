@@ -13,6 +13,12 @@ namespace {
 TEST(BridgeSolver, ReachesReachableTargetsInEveryComponent) {
   for (const auto& name : model_names()) {
     auto m = make_model(name);
+    if (m->dt() < kDt) {
+      // The planar quadrotor: its solver horizons (at most 40 steps) would be 0.4 s, and its
+      // trees are joined by its own steering, never by this solver.
+      EXPECT_NE(m->steering(), nullptr) << name;
+      continue;
+    }
     Rng rng(41);
     int solved = 0, tried = 0;
     double worst = 0.0;

@@ -93,11 +93,12 @@ TEST_F(Api, InformationEndpoints) {
   EXPECT_EQ(img.body.substr(1, 3), "PNG");
 
   auto models = http(port(), "GET", "/api/models").json();
-  ASSERT_EQ(models.size(), 8u);  // ours, then Dynobench's systems
+  ASSERT_EQ(models.size(), 9u);  // ours, then Dynobench's systems
   EXPECT_EQ(models[0]["state_names"].size(), 5u);
   int offered = 0;
   for (const auto& model : models) offered += model["default_for_maps"].get<bool>();
   EXPECT_EQ(offered, 3);  // the studio offers our own three on our maps
+  for (const auto& model : models) EXPECT_DOUBLE_EQ(model["dt"].get<double>(), model["name"] == "quad2d_v0" ? 0.01 : 0.1);
   for (const auto& model : models) {
     EXPECT_EQ(model["control_units"].size(), model["control_names"].size()) << model["name"];
     for (std::size_t i = 0; i < model["control_names"].size(); ++i)
