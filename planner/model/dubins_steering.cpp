@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace bowc {
 
 std::optional<DubinsPath> DubinsSteering::path(const State& from, const State& to, double* radius) const {
@@ -45,8 +44,9 @@ std::vector<ControlSegment> DubinsSteering::first_guess(const State& from, const
     if (len < 1e-9) continue;
     const double k = dubins_curvature(p->types[static_cast<std::size_t>(i)], radius);
     const double speed = k == 0.0 ? spec_.straight_speed : spec_.arc_speed;
-    const int n = std::max(1, static_cast<int>(std::lround(len / (speed * kDt))));
-    const Control u = spec_.control(len / (n * kDt), k);
+    const double dt = model_.dt();
+    const int n = std::max(1, static_cast<int>(std::lround(len / (speed * dt))));
+    const Control u = spec_.control(len / (n * dt), k);
     for (int j = 0; j < spec_.pieces; ++j) segments.push_back({n * (j + 1) / spec_.pieces - n * j / spec_.pieces, u, lo, hi});
   }
   // At least as many controls as state components: halve the longest piece until so.

@@ -62,12 +62,15 @@ std::span<const std::string> Quad2d::control_units() const {
   return u;
 }
 
-State Quad2d::step(const State& s, const Control& u) const {
+Vec3 Quad2d::accelerations(double theta, const Control& u) const {
   const double f1 = u[0] * mass_ * kG / 2.0, f2 = u[1] * mass_ * kG / 2.0;
+  return Vec3(-(f1 + f2) * std::sin(theta) / mass_, (f1 + f2) * std::cos(theta) / mass_ - kG, arm_ * (f1 - f2) / inertia_);
+}
+
+State Quad2d::step(const State& s, const Control& u) const {
   FixedState<6> x = euler<6>(s.head<6>(), dt(), [&](const FixedState<6>& q) {
     FixedState<6> d;
-    d << q[3], q[4], q[5], -(f1 + f2) * std::sin(q[2]) / mass_, (f1 + f2) * std::cos(q[2]) / mass_ - kG,
-        arm_ * (f1 - f2) / inertia_;
+    d << q[3], q[4], q[5], accelerations(q[2], u);
     return d;
   });
   return x;
@@ -76,12 +79,13 @@ State Quad2d::step(const State& s, const Control& u) const {
 std::optional<MotionModel::ReverseStep> Quad2d::reverse_step(const State& s1, const Control& command) const {
   Control u(2);
   u << clamp(command[0], 0.0, u_max_), clamp(command[1], 0.0, u_max_);
-  const double f1 = u[0] * mass_ * kG / 2.0, f2 = u[1] * mass_ * kG / 2.0, h = dt();
+  const double h = dt();
   State s0(6);
-  s0[5] = s1[5] - h * (arm_ * (f1 - f2) / inertia_);
+  s0[5] = s1[5] - h * accelerations(0.0, u)[2];  // the tilt acceleration does not depend on the tilt
   s0[2] = s1[2] - h * s0[5];
-  s0[3] = s1[3] - h * (-(f1 + f2) * std::sin(s0[2]) / mass_);
-  s0[4] = s1[4] - h * ((f1 + f2) * std::cos(s0[2]) / mass_ - kG);
+  const Vec3 a = accelerations(s0[2], u);
+  s0[3] = s1[3] - h * a[0];
+  s0[4] = s1[4] - h * a[1];
   s0[0] = s1[0] - h * s0[3];
   s0[1] = s1[1] - h * s0[4];
   if (!state_limit_violation(s0, 0.0).empty()) return std::nullopt;

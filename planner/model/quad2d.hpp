@@ -18,7 +18,7 @@ namespace bowc {
 class Quad2d;
 
 // To a state at rest (a hover: Dynobench's quadrotor goals are), by the position controller:
-// simulated until every component is within 1e-9 of the target, or declined.
+// simulated until every component is within 1e-6 of the target, or declined.
 class HoverSteering final : public SteeringFunction {
  public:
   explicit HoverSteering(const Quad2d& m) : m_(m) {}
@@ -82,6 +82,8 @@ class Quad2d final : public MotionModel {
  private:
   static constexpr double kCruise = 2.0;       // m/s: the window's velocity targets
   static constexpr double kVelocityLag = 0.5;  // s
+  // (xdd, ydd, thetadd) at tilt theta under u: the one statement of its dynamics.
+  Vec3 accelerations(double theta, const Control& u) const;
   LimitTable<6> limits_;
   double u_max_, v_max_, omega_max_, mass_, inertia_, arm_, cruise_;
   std::optional<HoverSteering> steering_;

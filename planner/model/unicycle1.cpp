@@ -26,7 +26,8 @@ Unicycle1::Unicycle1(std::string name, const std::array<LimitSpec, 4>& specs, co
   if (v_min_ > v_max_) throw std::invalid_argument("v_min must not exceed v_max");
   if (omega_min_ > omega_max_) throw std::invalid_argument("omega_min must not exceed omega_max");
   const bool turns_both_ways = omega_min_ < 0.0 && omega_max_ > 0.0;
-  if (turns_both_ways && v_min_ <= 0.0 && v_max_ >= 0.0)
+  in_place_ = turns_both_ways && v_min_ <= 0.0 && v_max_ >= 0.0;
+  if (in_place_)
     steering_ = std::make_unique<TurnDriveTurn>(*this);
   else if (turns_both_ways && v_min_ > 0.0)
     steering_ = std::make_unique<DubinsSteering>(*this, dubins_spec());
@@ -60,7 +61,7 @@ DubinsSteeringSpec Unicycle1::dubins_spec() const {
 }
 
 ModelCapabilities Unicycle1::capabilities() const {
-  const bool in_place = v_min_ <= 0.0 && v_max_ >= 0.0 && omega_min_ < 0.0 && omega_max_ > 0.0;
+  const bool in_place = in_place_;
   const double turn = std::max(std::abs(omega_min_), std::abs(omega_max_));
   return {.turns_in_place = in_place,
           .min_turning_radius_m = in_place || turn == 0.0 ? 0.0 : std::min(std::abs(v_min_), std::abs(v_max_)) / turn,

@@ -75,6 +75,7 @@ class Unicycle1 final : public MotionModel {
   std::string name_;
   LimitTable<4> limits_;
   double v_min_, v_max_, omega_min_, omega_max_;
+  bool in_place_;  // stops and turns both ways: it turns in place
   std::unique_ptr<const SteeringFunction> steering_;
 };
 }  // namespace bowc
