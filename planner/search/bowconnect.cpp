@@ -76,6 +76,13 @@ struct Worker {
   long failed_windows = 0;
   long rejected_solutions = 0;  // goal arrivals whose replay failed a check (should stay 0)
   long lattice_nodes = 0;       // nodes added by the lattice (lattice_frontier.hpp)
+  long lattice_phases = 0;      // times a stalled forward car tree turned to its lattice
+  bool in_lattice_phase = false;
+  long phase_expansions = 0;
+  // A forward tree's progress on the field: the least cost-to-go of its nodes, recorded in
+  // steps of kProgressStep, and the window count when it last took one (car_lattice_stall).
+  double best_field = CostToGo::kUnreachable;
+  long progress_window = 0;
   long iterations = 0;          // calls of iterate()
   // A forward tree rooted mid-way (turn_forward with split_from_frontier): the controls from
   // the start to its root. Written under the tree's lock (others read it for bridges).
@@ -103,12 +110,16 @@ struct Worker {
   Worker(int i, Direction d, double cell, int dimension, double coarse, Rng r)
       : id(i), dir(d), tree(d, cell, dimension, coarse), rng(r) {}
 
-  // Makes the window (and a forward car tree's lattice) for growing in direction d.
-  void start_growing(const Problem& p, const BowParams& bp, const GrowthPolicy& policy, double radius, Direction d) {
+  // Makes the window (and a forward car tree's lattice, best-first on `field` when there is
+  // one) for growing in direction d.
+  void start_growing(const Problem& p, const BowParams& bp, const GrowthPolicy& policy, double radius, Direction d,
+                     const CostToGo* field) {
     window.emplace(p, bp, d, radius);
     lattice.reset();
     if (bp.car_lattice && d == Direction::Forward && policy.heading_aware)
-      lattice.emplace(p, d, radius, window->commit_steps(), window->required_steps());
+      lattice.emplace(p, d, radius, window->commit_steps(), window->required_steps(), field);
+    best_field = CostToGo::kUnreachable;
+    progress_window = stats.windows;
   }
 };
 
@@ -558,6 +569,33 @@ void connect_new_nodes(Search& s, Worker& w, int first_new, int last_new) {
   w.times.connect_s += seconds_since(t);
 }
 
+// A forward tree has progressed when one of its nodes is this much nearer the goal on the
+// field than any before (m).
+constexpr double kProgressStep = 0.25;
+
+// Records the progress on the field of forward worker w's nodes from `first` on.
+void note_progress(const Search& s, Worker& w, int first) {
+  if (!s.to_goal || w.dir != Direction::Forward) return;
+  for (int k = first; k < w.tree.size(); ++k) {
+    const double c = s.to_goal->at(w.tree.position(k));
+    if (c <= w.best_field - kProgressStep || (w.best_field == CostToGo::kUnreachable && c < w.best_field)) {
+      w.best_field = c;
+      w.progress_window = w.stats.windows;
+    }
+  }
+}
+
+// Whether forward car worker w's windows have stalled: car_lattice_stall windows without
+// progress on the field. It then grows by its lattice until it progresses again, or for at
+// most kLatticePhase expansions: its lattice grows from the root, and may not overtake
+// windows that got far before they stalled (car1_v0's kink with one worker: 28k expansions
+// without progress). The next phase carries on with the same frontier.
+constexpr long kLatticePhase = 1000;
+bool stalled(const Search& s, const Worker& w) {
+  return w.lattice && s.params.car_lattice_stall > 0 && s.to_goal &&
+         w.stats.windows - w.progress_window >= s.params.car_lattice_stall;
+}
+
 // Grows a forward car tree by one lattice expansion (lattice_frontier.hpp) and looks for
 // connections from what it added. False when the lattice is exhausted.
 bool grow_lattice(Search& s, Worker& w) {
@@ -571,6 +609,9 @@ bool grow_lattice(Search& s, Worker& w) {
   w.times.window_s += seconds_since(t);
   if (w.guide)
     for (int k = first_new; k < w.tree.size(); ++k) w.guide->add(k, w.tree.node(k).state, w.tree.position(k));
+  note_progress(s, w, first_new);
+  // A lattice passing the goal state steers to it, as a window's nodes do.
+  if (w.tree.size() > first_new && !steer_to_goal_state(s, w, first_new, w.tree.size() - 1)) return true;
   if (!more || s.stop || w.tree.size() == first_new) return more;
   connect_new_nodes(s, w, first_new, w.tree.size() - 1);
   return true;
@@ -616,7 +657,7 @@ void turn_forward(Search& s, Worker& w) {
     std::unique_lock lock(w.tree.mutex());
     w.prefix = std::move(prefix);
   }
-  w.start_growing(p, s.params, s.policy, s.radius, Direction::Forward);
+  w.start_growing(p, s.params, s.policy, s.radius, Direction::Forward, s.to_goal.get());
   w.tree.add_root(root, m.position(root));
   if (s.to_goal) {
     w.guide.emplace(*s.to_goal, m, s.guide_ahead, false);
@@ -645,6 +686,13 @@ void iterate(Search& s, Worker& w) {
     s.request.gate->before_window(w.id);
     if (s.should_stop()) return;
   }
+  if (stalled(s, w)) {
+    if (!w.in_lattice_phase) ++w.lattice_phases, w.phase_expansions = 0;
+    w.in_lattice_phase = true;
+    if (++w.phase_expansions <= kLatticePhase && grow_lattice(s, w)) return;
+    w.progress_window = w.stats.windows;  // the phase is over: the windows' turn again
+  }
+  w.in_lattice_phase = false;
   const MotionModel& m = *s.problem.model;
   auto t = Clock::now();
   const bool car = s.policy.heading_aware;
@@ -718,6 +766,7 @@ void iterate(Search& s, Worker& w) {
   const int first_new = w.tree.size();
   t = Clock::now();
   if (!add_chain(s, w, near, r, res.commit)) return;
+  note_progress(s, w, first_new);
   if (!steer_to_goal_state(s, w, first_new, w.tree.size() - 1)) return;
   // A guided window that gains too little on the field counts against its node, or the best
   // node, stuck against a wall, would win every guided window; and its nodes do not join the
@@ -776,6 +825,7 @@ nlohmann::json worker_stats(const Worker& w) {
           {"rejected_solutions", w.rejected_solutions},
           {"lattice_expansions", w.lattice ? w.lattice->expansions() : 0},
           {"lattice_nodes", w.lattice_nodes},
+          {"lattice_phases", w.lattice_phases},
           {"guided_windows", w.guided_windows},
           {"turned_forward_at_window", w.turned_forward_at},
           {"prefix_steps", w.prefix.size()},
@@ -851,14 +901,15 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
       if (!g) continue;  // no free rest state found near the goal: this worker sits out
       w->tree.add_root(*g, p.model->position(*g));
     }
-    if (i == 0) w->start_growing(p, params, s.policy, s.radius, d);
+    if (i == 0) w->start_growing(p, params, s.policy, s.radius, d, d == Direction::Forward ? s.to_goal.get() : nullptr);
     s.workers.push_back(std::move(w));
   }
   // What a worker needs to grow that the others never read, made when it joins (on its own
   // thread): its window, and a backward worker's guide. A worker that never joins (the plan
   // ended within stagger_windows) then costs only its tree's root.
   auto prepare = [&s, &p, &params, start](Worker& w) {
-    if (!w.window) w.start_growing(p, params, s.policy, s.radius, w.dir);
+    if (!w.window)
+      w.start_growing(p, params, s.policy, s.radius, w.dir, w.dir == Direction::Forward ? s.to_goal.get() : nullptr);
     if (!params.guidance || w.dir != Direction::Backward || w.guide) return;
     // Stoppable: a plan solved meanwhile should not wait for the rest of this field.
     std::call_once(s.to_start_once, [&] {

@@ -19,12 +19,14 @@ constexpr double kVelocityBinShare = 1.0 / 3.0;
 }  // namespace
 
 LatticeFrontier::LatticeFrontier(const Problem& problem, Direction direction, double radius, int commit_steps,
-                                 int required_steps)
+                                 int required_steps, const CostToGo* field)
     : problem_(problem),
       direction_(direction),
       radius_(radius),
       required_steps_(std::clamp(required_steps, 1, kMaxWindowSteps)),
       inv_position_bin_(1.0 / (kPositionBinRadii * problem.robot_radius)),
+      field_(field),
+      inv_speed_(1.0 / std::max(1e-9, problem.model->capabilities().max_speed)),
       rollout_(required_steps_) {
   const MotionModel& m = *problem.model;
   const int commit = std::clamp(commit_steps, 1, required_steps_);
@@ -45,6 +47,16 @@ LatticeFrontier::LatticeFrontier(const Problem& problem, Direction direction, do
     velocity_lo_.push_back(lo[i]);
     inv_velocity_bin_.push_back(hi[i] > lo[i] ? 1.0 / (kVelocityBinShare * (hi[i] - lo[i])) : 0.0);
   }
+}
+
+void LatticeFrontier::push(const MotionTree& tree, int node, double time) {
+  double priority = time;
+  if (field_) {
+    // Off the field (a cell the field's inflation closed): last, but not dropped.
+    const double c = field_->at(tree.position(node));
+    priority += c < CostToGo::kUnreachable ? c * inv_speed_ : 1e9;
+  }
+  frontier_.push({priority, time, queued_++, node});
 }
 
 std::uint64_t LatticeFrontier::key(const State& s) const {

@@ -16,9 +16,16 @@
 // needs 176k states to leave intel's start pocket, with bins of 0.6 robot radii, 15 degrees
 // and about a third of each velocity range 5.6k (bench/bicycle_reach.cpp).
 //
+// Given a cost-to-go field, the frontier is best-first rather than breadth-first: a node's
+// priority is its time from the root plus its field cost over the top speed (A*, as
+// iDb-A*'s search over its motion primitives). The bins go to the first states that reach
+// them, and breadth first those face every way: out of unicycle1_v1's kink pocket (1.5 m
+// wide, left by a U-turn at full lock) it runs out after some 420 expansions, where
+// best-first reaches the goal (docs/MEASUREMENTS.md, "A lattice that turns round").
+//
 // Deterministic (it draws no random numbers); its rollouts reuse one buffer.
 #include <cstdint>
-#include <deque>
+#include <queue>
 #include <unordered_set>
 #include <vector>
 
@@ -26,6 +33,7 @@
 #include "plan/direction.hpp"
 #include "search/motion_tree.hpp"
 #include "search/rollout.hpp"
+#include "world/cost_to_go.hpp"
 
 namespace bowc {
 
@@ -33,7 +41,9 @@ class LatticeFrontier {
  public:
   // commit_steps: a piece's longest length (children also at 5 and 10 steps when shorter);
   // required_steps: collision-free steps a primitive needs, as for a BOW candidate.
-  LatticeFrontier(const Problem& problem, Direction direction, double radius, int commit_steps, int required_steps);
+  // field: the tree's cost-to-go (best-first order), or null (breadth-first, by time).
+  LatticeFrontier(const Problem& problem, Direction direction, double radius, int commit_steps, int required_steps,
+                  const CostToGo* field = nullptr);
 
   // Expands the next frontier node of `tree` (the root first, on the first call): every
   // lattice setpoint is rolled out, and each piece reaching a new bin is handed to
@@ -47,6 +57,14 @@ class LatticeFrontier {
 
  private:
   std::uint64_t key(const State& s) const;
+  struct Entry {
+    double priority;
+    double time;  // from the root (s)
+    long order;   // ties go to the first queued
+    int node;
+    bool operator<(const Entry& o) const { return priority != o.priority ? priority > o.priority : order > o.order; }
+  };
+  void push(const MotionTree& tree, int node, double time);
 
   const Problem& problem_;
   Direction direction_;
@@ -57,7 +75,10 @@ class LatticeFrontier {
   std::vector<Control> setpoints_;    // the lattice in [0,1]^m
   double inv_position_bin_;
   std::vector<double> velocity_lo_, inv_velocity_bin_;
-  std::deque<int> frontier_;
+  const CostToGo* field_;
+  double inv_speed_;  // the model's top speed, inverted: field metres into seconds
+  std::priority_queue<Entry> frontier_;
+  long queued_ = 0;
   std::unordered_set<std::uint64_t> seen_;
   long expansions_ = 0;
   Rollout rollout_;
@@ -66,12 +87,13 @@ class LatticeFrontier {
 template <class Add>
 bool LatticeFrontier::expand(const MotionTree& tree, RolloutCounters& counters, Add&& add) {
   if (seen_.empty()) {  // the first call: the root is the frontier
-    frontier_.push_back(0);
+    push(tree, 0, 0.0);
     seen_.insert(key(tree.node(0).state));
   }
   if (frontier_.empty()) return false;
-  const int from = frontier_.front();
-  frontier_.pop_front();
+  const Entry top = frontier_.top();
+  frontier_.pop();
+  const int from = top.node;
   ++expansions_;
   const State origin = tree.node(from).state;
   const Vec3 here = problem_.model->position(origin);
@@ -87,7 +109,8 @@ bool LatticeFrontier::expand(const MotionTree& tree, RolloutCounters& counters, 
     const int first = add(from, rollout_, last);
     if (first < 0) return true;
     for (std::size_t j = 0; j < child_steps_.size() && child_steps_[j] <= last; ++j)
-      if (seen_.insert(child_keys_[j]).second) frontier_.push_back(first + child_steps_[j] - 1);
+      if (seen_.insert(child_keys_[j]).second)
+        push(tree, first + child_steps_[j] - 1, top.time + child_steps_[j] * problem_.model->dt());
   }
   return true;
 }

@@ -40,7 +40,8 @@ const ParamTable<BowParams>& bow_param_table() {
       {"car_cell_cap", &P::car_cell_cap, 0, 1000, "models that cannot turn in place: at most this many nodes per robot-radius cell are window starts (0 = all)", &kCarsOnly},
       {"car_cell_cap_per_heading", &P::car_cell_cap_per_heading, 0, 100, "models that cannot turn in place: beyond car_cell_cap, this many more window starts per cell for each 45-degree facet of the heading (0 = none)", &kCarsOnly},
       {"car_retire_no_progress", &P::car_retire_no_progress, 0, 1, "models that cannot turn in place: a window that commits motion but gets no nearer its target counts as a failure of its node", &kCarsOnly},
-      {"car_lattice", &P::car_lattice, 0, 1, "models that cannot turn in place: once every window start of the forward tree has retired, it grows breadth first by the setpoints {0, 0.5, 1}^m (for the bicycle stop/half/full speed x right lock/straight/left lock) instead of from its root alone", &kCarsOnly},
+      {"car_lattice", &P::car_lattice, 0, 1, "models that cannot turn in place: once every window start of the forward tree has retired, it grows breadth first by the setpoints {0, 0.5, 1}^m (for the bicycle stop/half/full speed x right lock/straight/left lock) instead of from its root alone; with guidance best-first on the field, not breadth first", &kCarsOnly},
+      {"car_lattice_stall", &P::car_lattice_stall, 0, 100000, "models that cannot turn in place, with car_lattice and guidance: after this many windows that bring the forward tree no 0.25 m nearer the goal on the field, it grows by its lattice until a node does (0 = only once every window start has retired)", &kCarsOnly},
   });
   return table;
 }

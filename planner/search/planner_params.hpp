@@ -51,6 +51,9 @@ struct BowParams {
   int car_cell_cap_per_heading = 1;  // and this many more per 45-degree heading facet
   bool car_retire_no_progress = true;  // a window that gets no nearer its target counts against its node
   bool car_lattice = true;          // a stalled forward tree grows by a lattice (lattice_frontier.hpp)
+  // ... also once this many windows have not brought it 0.25 m nearer on the field (0: only
+  // when every window start has retired), until one does.
+  int car_lattice_stall = 200;
 };
 
 const ParamTable<BowParams>& bow_param_table();

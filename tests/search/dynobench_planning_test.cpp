@@ -18,15 +18,14 @@
 namespace bowc {
 namespace {
 
-// The systems that steer exactly to their goal states (unicycle1_v1's kink is unsolved:
-// docs/MEASUREMENTS.md); BOWConnect and BOW alike.
+// The systems that steer exactly to their goal states; BOWConnect and BOW alike.
 TEST(DynobenchPlanning, TheSteeredSystemsSolveTheirProblemsWithAnswersBothRulesAccept) {
   const auto root = test::dynobench_dir();
   if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
   const std::vector<std::pair<std::string, std::string>> problems = {
       {"unicycle1_v0", "bugtrap_0"}, {"unicycle1_v0", "kink_0"}, {"unicycle1_v0", "parallelpark_0"},
       {"unicycle2_v0", "bugtrap_0"}, {"unicycle2_v0", "kink_0"}, {"unicycle2_v0", "parallelpark_0"},
-      {"unicycle1_v2", "wall_0"},    {"car1_v0", "bugtrap_0"},    {"car1_v0", "kink_0"},
+      {"unicycle1_v1", "kink_0"},    {"unicycle1_v2", "wall_0"},  {"car1_v0", "bugtrap_0"},  {"car1_v0", "kink_0"},
       {"car1_v0", "parallelpark_0"}, {"quad2d_v0", "quad_bugtrap"}, {"quad2d_v0", "quad_obs_column"}};
   for (const auto& [system, name] : problems) {
     const DynobenchProblem d = read_dynobench_problem(*root / "envs" / system / (name + ".yaml"));
@@ -44,6 +43,25 @@ TEST(DynobenchPlanning, TheSteeredSystemsSolveTheirProblemsWithAnswersBothRulesA
     }
     EXPECT_GE(solved, 1) << system << " " << name << ": no seed solved it, so nothing was checked";
   }
+}
+
+// unicycle1_v1's forward tree starts in a pocket it can leave only by a U-turn at full lock:
+// its windows stall (car_lattice_stall) and it turns to its best-first lattice, which finds
+// the way out. Deterministic, so the same search every time.
+TEST(DynobenchPlanning, AStalledForwardTreeTurnsToItsLatticeAndLeavesThePocket) {
+  const auto root = test::dynobench_dir();
+  if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
+  const DynobenchProblem d = read_dynobench_problem(*root / "envs" / "unicycle1_v1" / "kink_0.yaml");
+  const PlanResult r = test::plan_with(d.problem, "bowconnect", 1, 20.0, {{"deterministic", true}});
+  ASSERT_TRUE(r.solved);
+  EXPECT_TRUE(check_feasibility(d.problem, r.trajectory).ok);
+  long phases = 0, lattice_nodes = 0;
+  for (const auto& w : r.stats["workers"]) {
+    phases += w["lattice_phases"].get<long>();
+    lattice_nodes += w["lattice_nodes"].get<long>();
+  }
+  EXPECT_GE(phases, 1);
+  EXPECT_GT(lattice_nodes, 0);
 }
 
 // The car parks by its backward tree; the forward tree's jumps to the goal state, forwards

@@ -1,15 +1,19 @@
 // The lattice a stalled car tree grows by (search/lattice_frontier.hpp): its pieces are the
 // model's own collision-free motion, it finds the full-lock turn out of a pocket, it is
-// deterministic, and in a closed room it runs out instead of growing forever.
+// deterministic, in a closed room it runs out instead of growing forever, and on a field it
+// reaches a goal through a pocket and a kink that breadth first never leaves.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
+#include "io/dynobench_problem.hpp"
 #include "search/bow_window.hpp"
 #include "search/lattice_frontier.hpp"
 #include "search/motion_tree.hpp"
 #include "support/problem_builder.hpp"
+#include "support/test_paths.hpp"
+#include "world/cost_to_go.hpp"
 
 namespace bowc {
 namespace {
@@ -18,15 +22,16 @@ struct Grown {
   MotionTree tree{Direction::Forward, 0.4, 2};
   long expansions = 0;
   bool exhausted = false;
+  bool found = false;
 };
 
 // Expands until `done` holds for a node, the lattice is exhausted, or `limit` expansions.
 template <class Done>
-void grow(const Problem& p, int limit, Done&& done, Grown& g) {
+void grow(const Problem& p, int limit, Done&& done, Grown& g, const CostToGo* field = nullptr) {
   const BowParams params;
   const double radius = p.robot_radius + params.safety_margin;
   const BowWindow window(p, params, Direction::Forward, radius);
-  LatticeFrontier lattice(p, Direction::Forward, radius, window.commit_steps(), window.required_steps());
+  LatticeFrontier lattice(p, Direction::Forward, radius, window.commit_steps(), window.required_steps(), field);
   const State start = p.start_state();
   g.tree.add_root(start, p.model->position(start));
   RolloutCounters counters;
@@ -46,6 +51,7 @@ void grow(const Problem& p, int limit, Done&& done, Grown& g) {
     }
     ++g.expansions;
   }
+  g.found = found;
   EXPECT_EQ(lattice.expansions(), g.expansions);
 }
 
@@ -96,6 +102,31 @@ TEST(LatticeFrontier, RunsOutInAClosedRoom) {
   for (int i = 0; i < g.tree.size(); ++i) {
     const State& s = g.tree.node(i).state;
     EXPECT_TRUE(s[0] > 0.4 && s[0] < 2.3 && s[1] > -1.6 && s[1] < 1.6) << i;
+  }
+}
+
+// unicycle1_v1's kink starts in a pocket 1.5 m wide, facing away from its way out: it must
+// turn round at full lock, then thread the kink. Breadth first, the lattice's coarse bins
+// are taken by the first states to reach them, which face the wrong way, and it runs out
+// in the pocket; best-first on the field, it reaches the goal. Every piece is the model's
+// own motion.
+TEST(LatticeFrontier, OnAFieldReachesAGoalBreadthFirstNeverDoes) {
+  const auto root = test::dynobench_dir();
+  if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
+  const Problem p = read_dynobench_problem(*root / "envs" / "unicycle1_v1" / "kink_0.yaml").problem;
+  const BowParams params;
+  const CostToGo field(*p.world, p.goal, p.goal_radius, p.robot_radius + params.safety_margin);
+  auto near_goal = [&](const State& s) { return std::hypot(s[0] - p.goal[0], s[1] - p.goal[1]) < 0.5; };
+  Grown breadth, best;
+  grow(p, 50000, near_goal, breadth);
+  grow(p, 50000, near_goal, best, &field);
+  EXPECT_TRUE(best.found) << "best-first never reached the goal";
+  EXPECT_TRUE(breadth.exhausted);
+  EXPECT_FALSE(breadth.found);
+  const MotionModel& m = *p.model;
+  for (int i = 1; i < best.tree.size(); ++i) {
+    const TreeNode& n = best.tree.node(i);
+    ASSERT_EQ((m.step(best.tree.node(n.parent).state, n.control) - n.state).cwiseAbs().maxCoeff(), 0.0) << i;
   }
 }
 
