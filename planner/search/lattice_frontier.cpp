@@ -50,8 +50,10 @@ LatticeFrontier::LatticeFrontier(const Problem& problem, Direction direction, do
 }
 
 void LatticeFrontier::push(const MotionTree& tree, int node, double time) {
-  double priority = time;
+  // Without a field, in the order queued (breadth first, as before there were fields).
+  double priority = 0.0;
   if (field_) {
+    priority = time;
     // Off the field (a cell the field's inflation closed): last, but not dropped.
     const double c = field_->at(tree.position(node));
     priority += c < CostToGo::kUnreachable ? c * inv_speed_ : 1e9;

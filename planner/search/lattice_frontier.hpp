@@ -41,7 +41,7 @@ class LatticeFrontier {
  public:
   // commit_steps: a piece's longest length (children also at 5 and 10 steps when shorter);
   // required_steps: collision-free steps a primitive needs, as for a BOW candidate.
-  // field: the tree's cost-to-go (best-first order), or null (breadth-first, by time).
+  // field: the tree's cost-to-go (best-first order), or null (breadth first).
   LatticeFrontier(const Problem& problem, Direction direction, double radius, int commit_steps, int required_steps,
                   const CostToGo* field = nullptr);
 
