@@ -16,6 +16,7 @@ double angle_diff(double from, double to) { return std::remainder(to - from, 2.0
 
 Footprint::Footprint(std::vector<Part> parts) : parts_(std::move(parts)) {
   if (parts_.empty()) throw std::invalid_argument("a footprint needs at least one rectangle");
+  if (parts_.size() > kMaxParts) throw std::invalid_argument("a footprint has at most 4 rectangles");
   for (std::size_t i = 0; i < parts_.size(); ++i) {
     const Part& p = parts_[i];
     if (!(p.length > 0.0) || !(p.width > 0.0) || !std::isfinite(p.length) || !std::isfinite(p.width))
@@ -28,6 +29,7 @@ Footprint::Footprint(std::vector<Part> parts) : parts_(std::move(parts)) {
     for (int k = 0; k < n; ++k)
       cover_.push_back({i, p.offset - 0.5 * p.length + (2 * k + 1) * half_slice, std::hypot(half_slice, w2)});
   }
+  bounding_ = bounding_radius();
 }
 
 OrientedBox Footprint::box(std::size_t part, const State& s) const {
@@ -47,9 +49,16 @@ double Footprint::bounding_radius() const {
   return r;
 }
 
-Vec3 Footprint::disc_centre(const Disc& d, const State& s) const {
-  const double a = s[parts_[d.part].angle_index];
-  return Vec3(s[0] + d.along * std::cos(a), s[1] + d.along * std::sin(a), 0.0);
+Vec3 Footprint::disc_centre(const Disc& d, const State& s, const double* cos_sin) const {
+  return Vec3(s[0] + d.along * cos_sin[2 * d.part], s[1] + d.along * cos_sin[2 * d.part + 1], 0.0);
+}
+
+void Footprint::part_angles(const State& s, double* cos_sin) const {
+  for (std::size_t i = 0; i < parts_.size(); ++i) {
+    const double a = s[parts_[i].angle_index];
+    cos_sin[2 * i] = std::cos(a);
+    cos_sin[2 * i + 1] = std::sin(a);
+  }
 }
 
 double Footprint::clearance_exact(const World& w, const State& s) const {
@@ -64,21 +73,32 @@ double Footprint::clearance_exact(const World& w, const State& s) const {
 
 bool Footprint::state_free(const World& w, const State& s) const {
   if (!s.allFinite()) return false;
+  const Vec3 centre(s[0], s[1], 0.0);
+  if (w.point_free(centre, bounding_)) return true;  // the disc holding every part is free
+  double cs[2 * kMaxParts];
+  part_angles(s, cs);
   bool covered = true;
-  for (const Disc& d : cover_) covered = covered && w.point_free(disc_centre(d, s), d.radius);
+  for (const Disc& d : cover_) covered = covered && w.point_free(disc_centre(d, s, cs), d.radius);
   if (covered) return true;
   return clearance_exact(w, s) >= World::kContactMargin;  // NaN (the world cannot say) is not free
 }
 
 bool Footprint::motion_free(const World& w, const State& a, const State& b) const {
   if (!a.allFinite() || !b.allFinite()) return false;
+  // The disc that holds every part at any angle, swept along the chord that (x, y) follows:
+  // one query where there is room (the footprint at each interpolated state lies inside it).
+  if (w.motion_free(Vec3(a[0], a[1], 0.0), Vec3(b[0], b[1], 0.0), bounding_)) return true;
   // The cover, swept: a disc's centre moves on an arc of the interpolation, within
   // |along| (1 - cos(dtheta / 2)) <= |along| dtheta^2 / 8 of the chord between its ends.
+  double ca[2 * kMaxParts], cb[2 * kMaxParts], dth[kMaxParts];
+  part_angles(a, ca);
+  part_angles(b, cb);
+  for (std::size_t i = 0; i < parts_.size(); ++i) dth[i] = angle_diff(a[parts_[i].angle_index], b[parts_[i].angle_index]);
   bool covered = true;
   for (const Disc& d : cover_) {
     if (!covered) break;
-    const double dth = angle_diff(a[parts_[d.part].angle_index], b[parts_[d.part].angle_index]);
-    covered = w.motion_free(disc_centre(d, a), disc_centre(d, b), d.radius + std::abs(d.along) * dth * dth / 8.0);
+    const double t = dth[d.part];
+    covered = w.motion_free(disc_centre(d, a, ca), disc_centre(d, b, cb), d.radius + std::abs(d.along) * t * t / 8.0);
   }
   if (covered) return true;
   // Exact, by conservative advancement: no point of the footprint moves faster (per unit of

@@ -3,10 +3,11 @@
 // turned by its heading, a trailer's behind the hitch and turned by its own angle
 // (Dynobench's systems). The disc robots of our own problems need none of this (a radius).
 //
-// Checks are conservative, as World's are: a cover of discs through the distance grid
-// first (fast, but it overshoots the rectangle's ends), then, where the world can say
+// Checks are conservative, as World's are: the one disc that holds the whole footprint first
+// (one query where there is room), then a cover of discs through the distance grid (fast,
+// but it overshoots the rectangle's ends), then, where the world can say
 // (World::box_clearance_exact: boxes and walls), the exact distance of each rectangle; where
-// it cannot, the cover's answer stands.
+// it cannot, the cover's answer stands. Each accepts only what is free.
 #include <vector>
 
 #include "util/types.hpp"
@@ -22,7 +23,8 @@ class Footprint {
     double offset = 0.0;  // its centre lies this far from (x, y) along that angle (a trailer: minus the hitch)
     double length = 0.0, width = 0.0;
   };
-  // Throws std::invalid_argument for no parts or a size that is not positive.
+  static constexpr std::size_t kMaxParts = 4;  // checks keep each part's angle on the stack
+  // Throws std::invalid_argument for no parts, more than kMaxParts, or a size that is not positive.
   explicit Footprint(std::vector<Part> parts);
 
   const std::vector<Part>& parts() const { return parts_; }
@@ -45,9 +47,12 @@ class Footprint {
     double along;  // from (x, y) along the part's angle
     double radius;
   };
-  Vec3 disc_centre(const Disc& d, const State& s) const;
+  // cos_sin: each part's angle's cosine and sine at s (part_angles), computed once per state.
+  Vec3 disc_centre(const Disc& d, const State& s, const double* cos_sin) const;
+  void part_angles(const State& s, double* cos_sin) const;
   std::vector<Part> parts_;
   std::vector<Disc> cover_;
+  double bounding_ = 0.0;  // bounding_radius()
 };
 
 }  // namespace bowc

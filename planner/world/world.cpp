@@ -75,8 +75,19 @@ double World::free_margin(const Vec3& p, double r) const {
 double World::box_clearance_exact(const OrientedBox& box) const {
   double best = std::numeric_limits<double>::infinity();
   if (dimension_ != 2) return std::numeric_limits<double>::quiet_NaN();
-  for (const auto& s : sources_) {
-    const double d = s->box_signed_distance(box);
+  // Every point of the rectangle is within its half-diagonal of its centre, so a source whose
+  // box is farther than that plus the best so far cannot be nearer (as in clearance_exact).
+  const double reach = std::hypot(box.half_length, box.half_width);
+  for (std::size_t s = 0; s < sources_.size(); ++s) {
+    const Aabb& b = source_boxes_[s];
+    double gap2 = 0.0;
+    for (int a = 0; a < 2; ++a) {
+      const double g = std::max({b.min[a] - box.centre[a], 0.0, box.centre[a] - b.max[a]});
+      gap2 += g * g;
+    }
+    const double gap = std::sqrt(gap2) - reach;
+    if (gap > 0.0 && gap >= best) continue;
+    const double d = sources_[s]->box_signed_distance(box);
     if (std::isnan(d)) return d;
     best = std::min(best, d);
   }

@@ -2,6 +2,7 @@
 // obstacle, where the world can say; never looser than a dense exact check along a motion;
 // conservative (the cover) where the world cannot say.
 #include <cmath>
+#include <limits>
 
 #include <Eigen/Geometry>
 
@@ -90,6 +91,29 @@ TEST(Footprint, MotionFreeIsNeverLooserThanADenseExactCheck) {
   }
   EXPECT_GT(accepted, 300);
   EXPECT_GT(refused, 300);
+}
+
+// World::box_clearance_exact skips sources whose boxes are too far to matter; what it
+// returns is still exactly the least over every source (and the walls), near and far.
+TEST(Footprint, BoxClearanceIsTheLeastOverEverySource) {
+  nlohmann::json obstacles = nlohmann::json::array();
+  Rng layout(11);
+  for (int i = 0; i < 40; ++i) {
+    const double x = layout.uniform(0.0, 19.0), y = layout.uniform(0.0, 19.0);
+    obstacles.push_back({{"type", "rect"}, {"min", {x, y}}, {"max", {x + layout.uniform(0.1, 1.0), y + layout.uniform(0.1, 1.0)}}});
+  }
+  const World w = load_vector_map({{"bounds", {{"min", {0, 0}}, {"max", {20, 20}}}}, {"obstacles", obstacles}}, ".", "map", "many");
+  Rng rng(12);
+  int hits = 0;
+  for (int t = 0; t < 3000; ++t) {
+    const OrientedBox b{Eigen::Vector2d(rng.uniform(-1, 21), rng.uniform(-1, 21)), rng.uniform(-4, 4), rng.uniform(0.05, 1.0),
+                        rng.uniform(0.05, 0.5)};
+    double least = std::numeric_limits<double>::infinity();
+    for (const auto& source : w.sources()) least = std::min(least, source->box_signed_distance(b));
+    ASSERT_EQ(w.box_clearance_exact(b), least) << t;
+    hits += least <= 0.0;
+  }
+  EXPECT_GT(hits, 300);
 }
 
 TEST(Footprint, ConservativeWhereTheWorldCannotSay) {
