@@ -578,7 +578,7 @@ void note_progress(const Search& s, Worker& w, int first) {
   if (!s.to_goal || w.dir != Direction::Forward) return;
   for (int k = first; k < w.tree.size(); ++k) {
     const double c = s.to_goal->at(w.tree.position(k));
-    if (c <= w.best_field - kProgressStep || (w.best_field == CostToGo::kUnreachable && c < w.best_field)) {
+    if (c < CostToGo::kUnreachable && (w.best_field == CostToGo::kUnreachable || c <= w.best_field - kProgressStep)) {
       w.best_field = c;
       w.progress_window = w.stats.windows;
     }
