@@ -77,8 +77,7 @@ struct Worker {
   long rejected_solutions = 0;  // goal arrivals whose replay failed a check (should stay 0)
   long lattice_nodes = 0;       // nodes added by the lattice (lattice_frontier.hpp)
   long lattice_phases = 0;      // times a stalled forward car tree turned to its lattice
-  bool in_lattice_phase = false;
-  long phase_expansions = 0;
+  long phase_expansions = 0;    // of the lattice phase under way (0: none is)
   // A forward tree's progress on the field: the least cost-to-go of its nodes, recorded in
   // steps of kProgressStep, and the window count when it last took one (car_lattice_stall).
   double best_field = CostToGo::kUnreachable;
@@ -110,8 +109,8 @@ struct Worker {
   Worker(int i, Direction d, double cell, int dimension, double coarse, Rng r)
       : id(i), dir(d), tree(d, cell, dimension, coarse), rng(r) {}
 
-  // Makes the window (and a forward car tree's lattice, best-first on `field` when there is
-  // one) for growing in direction d.
+  // Makes the window (and a forward car tree's lattice, best-first on `field`, the cost-to-go
+  // to the goal, when there is one) for growing in direction d.
   void start_growing(const Problem& p, const BowParams& bp, const GrowthPolicy& policy, double radius, Direction d,
                      const CostToGo* field) {
     window.emplace(p, bp, d, radius);
@@ -611,7 +610,7 @@ bool grow_lattice(Search& s, Worker& w) {
     for (int k = first_new; k < w.tree.size(); ++k) w.guide->add(k, w.tree.node(k).state, w.tree.position(k));
   note_progress(s, w, first_new);
   // A lattice passing the goal state steers to it, as a window's nodes do.
-  if (w.tree.size() > first_new && !steer_to_goal_state(s, w, first_new, w.tree.size() - 1)) return true;
+  if (!steer_to_goal_state(s, w, first_new, w.tree.size() - 1)) return true;
   if (!more || s.stop || w.tree.size() == first_new) return more;
   connect_new_nodes(s, w, first_new, w.tree.size() - 1);
   return true;
@@ -687,12 +686,11 @@ void iterate(Search& s, Worker& w) {
     if (s.should_stop()) return;
   }
   if (stalled(s, w)) {
-    if (!w.in_lattice_phase) ++w.lattice_phases, w.phase_expansions = 0;
-    w.in_lattice_phase = true;
-    if (++w.phase_expansions <= kLatticePhase && grow_lattice(s, w)) return;
+    if (w.phase_expansions++ == 0) ++w.lattice_phases;
+    if (w.phase_expansions <= kLatticePhase && grow_lattice(s, w)) return;
     w.progress_window = w.stats.windows;  // the phase is over: the windows' turn again
   }
-  w.in_lattice_phase = false;
+  w.phase_expansions = 0;
   const MotionModel& m = *s.problem.model;
   auto t = Clock::now();
   const bool car = s.policy.heading_aware;
@@ -901,15 +899,14 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
       if (!g) continue;  // no free rest state found near the goal: this worker sits out
       w->tree.add_root(*g, p.model->position(*g));
     }
-    if (i == 0) w->start_growing(p, params, s.policy, s.radius, d, d == Direction::Forward ? s.to_goal.get() : nullptr);
+    if (i == 0) w->start_growing(p, params, s.policy, s.radius, d, s.to_goal.get());
     s.workers.push_back(std::move(w));
   }
   // What a worker needs to grow that the others never read, made when it joins (on its own
   // thread): its window, and a backward worker's guide. A worker that never joins (the plan
   // ended within stagger_windows) then costs only its tree's root.
   auto prepare = [&s, &p, &params, start](Worker& w) {
-    if (!w.window)
-      w.start_growing(p, params, s.policy, s.radius, w.dir, w.dir == Direction::Forward ? s.to_goal.get() : nullptr);
+    if (!w.window) w.start_growing(p, params, s.policy, s.radius, w.dir, s.to_goal.get());
     if (!params.guidance || w.dir != Direction::Backward || w.guide) return;
     // Stoppable: a plan solved meanwhile should not wait for the rest of this field.
     std::call_once(s.to_start_once, [&] {

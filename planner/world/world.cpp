@@ -38,6 +38,18 @@ std::string World::summary() const {
   return os.str();
 }
 
+namespace {
+// The squared distance from p to an axis-aligned box over its first `dims` axes (0 inside).
+double squared_gap(const Aabb& box, const Vec3& p, int dims) {
+  double gap2 = 0.0;
+  for (int a = 0; a < dims; ++a) {
+    const double g = std::max({box.min[a] - p[a], 0.0, p[a] - box.max[a]});
+    gap2 += g * g;
+  }
+  return gap2;
+}
+}  // namespace
+
 double World::clearance_exact(const Vec3& p) const {
   for (int a = 0; a < dimension_; ++a)
     if (std::isnan(p[a])) return std::numeric_limits<double>::quiet_NaN();
@@ -45,12 +57,7 @@ double World::clearance_exact(const Vec3& p) const {
   for (std::size_t s = 0; s < sources_.size(); ++s) {
     // A source's distance is at least the distance to its box; inside the box it can be
     // anything, so only an outside gap may prune.
-    const Aabb& box = source_boxes_[s];
-    double gap2 = 0.0;
-    for (int a = 0; a < dimension_; ++a) {
-      const double g = std::max({box.min[a] - p[a], 0.0, p[a] - box.max[a]});
-      gap2 += g * g;
-    }
+    const double gap2 = squared_gap(source_boxes_[s], p, dimension_);
     if (gap2 > 0.0 && (best <= 0.0 || gap2 >= best * best)) continue;
     best = std::min(best, sources_[s]->signed_distance(p));
   }
@@ -78,14 +85,9 @@ double World::box_clearance_exact(const OrientedBox& box) const {
   // Every point of the rectangle is within its half-diagonal of its centre, so a source whose
   // box is farther than that plus the best so far cannot be nearer (as in clearance_exact).
   const double reach = std::hypot(box.half_length, box.half_width);
+  const Vec3 centre(box.centre[0], box.centre[1], 0.0);
   for (std::size_t s = 0; s < sources_.size(); ++s) {
-    const Aabb& b = source_boxes_[s];
-    double gap2 = 0.0;
-    for (int a = 0; a < 2; ++a) {
-      const double g = std::max({b.min[a] - box.centre[a], 0.0, box.centre[a] - b.max[a]});
-      gap2 += g * g;
-    }
-    const double gap = std::sqrt(gap2) - reach;
+    const double gap = std::sqrt(squared_gap(source_boxes_[s], centre, 2)) - reach;
     if (gap > 0.0 && gap >= best) continue;
     const double d = sources_[s]->box_signed_distance(box);
     if (std::isnan(d)) return d;
