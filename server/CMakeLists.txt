@@ -5,6 +5,8 @@ find_package(PkgConfig REQUIRED)
 # Debian's cpp-httplib is a compiled library with only a pkg-config file; its flags carry the
 # OpenSSL / zlib / Brotli macros the library was built with, which our code must match.
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# hiredis: Redis, for replicas that share runs (--redis, run_cluster.hpp).
+pkg_check_modules(HIREDIS REQUIRED IMPORTED_TARGET hiredis)
 find_path(WEBSOCKETPP_INCLUDE_DIR websocketpp/server.hpp REQUIRED)
 find_path(ASIO_INCLUDE_DIR asio.hpp REQUIRED)
 
@@ -22,10 +24,10 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_S
 
 add_library(bowc_server_core STATIC
   api_error.cpp api_server.cpp http_lobby.cpp isolated_plan.cpp map_library.cpp plan_request.cpp planner_process.cpp run_recorder.cpp
-  run_registry.cpp server_config.cpp
+  redis_client.cpp run_cluster.cpp run_registry.cpp server_config.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/openapi_text.cpp)
 target_include_directories(bowc_server_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(bowc_server_core PUBLIC bowc_planner bowc_stream PkgConfig::HTTPLIB)
+target_link_libraries(bowc_server_core PUBLIC bowc_planner bowc_stream PkgConfig::HTTPLIB PkgConfig::HIREDIS)
 
 set_source_files_properties(plan_request.cpp map_library.cpp PROPERTIES COMPILE_OPTIONS "${BOWC_FUZZ_COVERAGE}")
 

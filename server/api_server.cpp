@@ -18,6 +18,7 @@
 #include "model/model_registry.hpp"
 #include "plan_request.hpp"
 #include "planners/planner_catalog.hpp"
+#include "run_cluster.hpp"
 #include "run_registry.hpp"
 #include "stream_server.hpp"
 #include "util/input_error.hpp"
@@ -167,11 +168,21 @@ ApiServer::ApiServer(ServerConfig config)
                                                       .idle_timeout_s = config_.idle_timeout_s,
                                                       .threads = config_.http_threads})),
       maps_(std::make_unique<MapLibrary>(config_.maps_dir)), runs_(std::make_unique<RunRegistry>(config_)) {
+  if (config_.redis.empty()) {
+    config_.replica_id.clear();
+  } else {
+    if (config_.replica_id.empty()) {
+      char host[256] = "replica";
+      gethostname(host, sizeof host - 1);
+      config_.replica_id = std::string(host) + "-" + std::to_string(getpid());
+    }
+    cluster_ = std::make_unique<RunCluster>(parse_redis_address(config_.redis), config_.replica_id, *runs_, config_.run_ttl_s);
+  }
   streams_ = std::make_unique<StreamServer>(
       config_.host, config_.ws_port,
-      [this](const std::string& id) {
-        auto run = runs_->find(id);  // watching a paused run counts as touching it
-        return run ? run->log() : nullptr;
+      [this](const std::string& id) -> std::shared_ptr<EventLog> {
+        if (auto run = runs_->find(id)) return run->log();  // watching a paused run counts as touching it
+        return cluster_ ? cluster_->follow(id) : nullptr;
       },
       StreamServer::Limits{config_.max_stream_clients, config_.max_run_watchers});
   routes();
@@ -291,14 +302,17 @@ void ApiServer::install_information_routes() {
   s.Get("/api/health", guarded([this](const httplib::Request&, httplib::Response& res) {
     const RunRegistry::Retained kept = runs_->retained();
     const LobbyServer::Stats lobby = http_->stats();
-    send_json(res, {{"status", "ok"},
-                    {"active_runs", runs_->active()},
-                    {"plans_in_flight", plans_in_flight_.load()},
-                    {"finished_runs", kept.runs},
-                    {"retained_bytes", kept.bytes},
-                    {"rss_bytes", resident_bytes()},
-                    {"http_connections", {{"open", lobby.connections}, {"waiting", lobby.waiting}, {"timed_out", lobby.timed_out},
-                                          {"refused", lobby.refused}}}});
+    nlohmann::json health = {{"status", "ok"},
+                             {"active_runs", runs_->active()},
+                             {"plans_in_flight", plans_in_flight_.load()},
+                             {"finished_runs", kept.runs},
+                             {"retained_bytes", kept.bytes},
+                             {"rss_bytes", resident_bytes()},
+                             {"http_connections", {{"open", lobby.connections}, {"waiting", lobby.waiting}, {"timed_out", lobby.timed_out},
+                                                   {"refused", lobby.refused}}}};
+    // Still "ok" without Redis: plans and this replica's own runs go on.
+    if (cluster_) health["cluster"] = {{"replica", cluster_->replica()}, {"redis", cluster_->reachable() ? "ok" : "unreachable"}};
+    send_json(res, health);
   }));
 
   s.Get("/api/config", guarded([this](const httplib::Request& req, httplib::Response& res) {
@@ -395,17 +409,15 @@ void ApiServer::install_run_routes() {
     if (job.start_paused && !job.setup.info->supports_gate)
       throw ApiError(422, "cannot_pause", "planner '" + job.planner() + "' cannot be paused or stepped (bow and bowconnect can)",
                      "paused");
-    auto run = runs_->create(std::move(job));
+    std::function<void(Run&)> announce;
+    if (cluster_) announce = [this](Run& r) { cluster_->announce(r); };
+    auto run = runs_->create(std::move(job), announce);
     nlohmann::json j = run->status_json();
     j["status_url"] = "/api/runs/" + run->id();
     res.set_header("Location", "/api/runs/" + run->id());
     send_json(res, j, 201);
   });
-  auto find_run = [this](const std::string& id) {
-    auto run = runs_->find(id);
-    if (!run) throw ApiError(404, "unknown_run", "there is no run '" + clip_utf8(id, 100) + "' (it may have expired)", "id");
-    return run;
-  };
+  auto find_run = [this](const std::string& id) { return this->find_run(id); };
   httplib::Server& s = *http_;
   s.Get(R"(/api/runs/([^/]{1,200}))", guarded([find_run](const httplib::Request& req, httplib::Response& res) {
     send_json(res, find_run(req.matches[1])->status_json());
@@ -424,8 +436,7 @@ void ApiServer::install_run_routes() {
       return send_json(res, run->status_json());
     }
     if (run->finished()) throw ApiError(409, "finished", "run " + run->id() + " has finished (" + run->state() + ")");
-    if (!run->job().setup.info->supports_gate)
-      throw ApiError(422, "cannot_pause", "planner '" + run->job().planner() + "' cannot be paused or stepped");
+    if (!run->pausable()) throw ApiError(422, "cannot_pause", "planner '" + run->planner() + "' cannot be paused or stepped");
     if (action == "pause") run->pause();
     else if (action == "resume") run->resume();
     else {
@@ -440,11 +451,19 @@ void ApiServer::install_run_routes() {
   }));
 }
 
+std::shared_ptr<RunView> ApiServer::find_run(const std::string& id) {
+  std::shared_ptr<RunView> run = runs_->find(id);
+  if (!run && cluster_) run = cluster_->find(id);
+  if (!run) throw ApiError(404, "unknown_run", "there is no run '" + clip_utf8(id, 100) + "' (it may have expired)", "id");
+  return run;
+}
+
 void ApiServer::bind() {
   http_port_ = config_.port == 0 ? http_->bind_to_any_port(config_.host) : (http_->bind_to_port(config_.host, config_.port) ? config_.port : -1);
   if (http_port_ < 0) throw std::runtime_error("cannot listen on " + config_.host + ":" + std::to_string(config_.port) +
                              " (is another server on that port? choose one with --port or BOWC_PORT)");
   streams_->start();
+  if (cluster_) cluster_->start();
 }
 
 void ApiServer::serve() { http_->listen_after_bind(); }
@@ -452,6 +471,7 @@ void ApiServer::serve() { http_->listen_after_bind(); }
 void ApiServer::stop() {
   if (stopping_.exchange(true)) return;
   runs_->shutdown();
+  if (cluster_) cluster_->stop();  // after the runs: their cancelled states are published
   streams_->stop();
   http_->shutdown();
 }

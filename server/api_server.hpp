@@ -20,7 +20,9 @@ namespace bowc::server {
 
 class LobbyServer;
 class MapLibrary;
+class RunCluster;
 class RunRegistry;
+class RunView;
 class StreamServer;
 
 // What the API serves, as openapi.json names it (a test keeps the two equal).
@@ -60,11 +62,13 @@ class ApiServer {
   void body_route(const std::string& method, const std::string& pattern, BodyHandler handle);
   bool pre_route(const httplib::Request& req, httplib::Response& res);
   std::string stream_url(std::string host) const;
+  std::shared_ptr<RunView> find_run(const std::string& id);  // here or, with --redis, on another replica
 
   ServerConfig config_;
   std::unique_ptr<LobbyServer> http_;
   std::unique_ptr<MapLibrary> maps_;
   std::unique_ptr<RunRegistry> runs_;
+  std::unique_ptr<RunCluster> cluster_;  // with --redis only
   std::unique_ptr<StreamServer> streams_;
   std::vector<BodyRoute> body_routes_;
   std::atomic<bool> stopping_{false};

@@ -161,7 +161,7 @@ class ChannelSink final : public MessageSink {
 }  // namespace
 
 Run::Run(std::string id, PlanJob job, const ServerConfig& config)
-    : id_(std::move(id)), job_(std::move(job)), max_history_bytes_(config.max_run_history_bytes),
+    : id_(std::move(id)), job_(std::move(job)), replica_(config.replica_id), max_history_bytes_(config.max_run_history_bytes),
       log_(std::make_shared<EventLog>()), last_access_(Clock::now()), created_(Clock::now()) {
   if (config.isolate_planners) process_ = std::make_unique<PlannerProcess>();
   else recorder_ = std::make_unique<RunRecorder>(*log_, job_.stream, job_.problem->model->position_dim(), max_history_bytes_);
@@ -182,6 +182,8 @@ std::string Run::state() const {
 
 bool Run::over_locked() const { return state_ == "done" || state_ == "failed" || state_ == "cancelled"; }
 
+bool Run::pausable() const { return job_.setup.info->supports_gate; }
+
 bool Run::finished() const {
   std::lock_guard lock(mutex_);
   return over_locked();
@@ -199,6 +201,7 @@ nlohmann::json Run::status_json() const {
                       {"age_s", std::chrono::duration<double>(Clock::now() - created_).count()}};
   const pid_t pid = process_ ? process_->pid() : 0;
   j["planner_pid"] = pid > 0 ? nlohmann::json(pid) : nlohmann::json(nullptr);
+  if (!replica_.empty()) j["replica"] = replica_;
   std::lock_guard lock(mutex_);
   j["solved"] = result_.is_object();
   j["trajectory"] = result_.is_object() ? result_ : nlohmann::json(nullptr);
@@ -422,7 +425,7 @@ void RunRegistry::check_capacity() const {
   refuse_past(active(), config_.max_active_runs);
 }
 
-std::shared_ptr<Run> RunRegistry::create(PlanJob job) {
+std::shared_ptr<Run> RunRegistry::create(PlanJob job, const std::function<void(Run&)>& announce) {
   if (stopping_) throw ApiError(503, "shutting_down", "the server is shutting down", "", 5);
   std::shared_ptr<Run> run;
   {
@@ -437,6 +440,13 @@ std::shared_ptr<Run> RunRegistry::create(PlanJob job) {
     }
     runs_[run->id()] = run;
   }
+  try {
+    if (announce) announce(*run);  // outside the lock: it may wait on the network
+  } catch (...) {
+    std::lock_guard lock(mutex_);
+    runs_.erase(run->id());
+    throw;
+  }
   run->start();
   return run;
 }
@@ -447,6 +457,14 @@ std::shared_ptr<Run> RunRegistry::find(const std::string& id) {
   if (it == runs_.end()) return nullptr;
   it->second->touch();
   return it->second;
+}
+
+std::vector<std::shared_ptr<Run>> RunRegistry::all() const {
+  std::lock_guard lock(mutex_);
+  std::vector<std::shared_ptr<Run>> v;
+  v.reserve(runs_.size());
+  for (const auto& [id, r] : runs_) v.push_back(r);
+  return v;
 }
 
 RunRegistry::Retained RunRegistry::retained() const {

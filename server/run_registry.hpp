@@ -23,6 +23,7 @@
 #include "plan_request.hpp"
 #include "planner_process.hpp"
 #include "run_recorder.hpp"
+#include "run_view.hpp"
 #include "plan/run_gate.hpp"
 #include "server_config.hpp"
 
@@ -60,24 +61,26 @@ struct RunOutcome {
   nlohmann::json done;           // the stream's done event, published after the result is stored (not sent between processes)
 };
 
-class Run {
+class Run final : public RunView {
  public:
   Run(std::string id, PlanJob job, const ServerConfig& config);
-  ~Run();
+  ~Run() override;
 
-  const std::string& id() const { return id_; }
-  std::string state() const;
-  bool finished() const;
-  nlohmann::json status_json() const;  // GET /api/runs/{id}
-  nlohmann::json tree() const;         // every edge so far, per worker
+  const std::string& id() const override { return id_; }
+  std::string state() const override;
+  bool finished() const override;
+  nlohmann::json status_json() const override;
+  nlohmann::json tree() const override;
+  std::string planner() const override { return job_.planner(); }
+  bool pausable() const override;
   std::shared_ptr<EventLog> log() const { return log_; }
   const PlanJob& job() const { return job_; }
 
   void start();
-  void cancel();
-  void pause();
-  void resume();
-  void step();
+  void cancel() override;
+  void pause() override;
+  void resume() override;
+  void step() override;
   void join();
 
   void touch() { last_access_ = Clock::now(); }
@@ -101,6 +104,7 @@ class Run {
 
   std::string id_;
   PlanJob job_;
+  std::string replica_;  // the replica it runs on, when replicas share runs
   std::size_t max_history_bytes_;
   std::shared_ptr<EventLog> log_;
   std::unique_ptr<RunRecorder> recorder_;    // thread isolation
@@ -128,12 +132,14 @@ class RunRegistry {
   explicit RunRegistry(const ServerConfig& config);
   ~RunRegistry();
 
-  // Throws ApiError 429 (with Retry-After) when max_active_runs are active.
-  std::shared_ptr<Run> create(PlanJob job);
+  // Throws ApiError 429 (with Retry-After) when max_active_runs are active. `announce`, when
+  // given, is told of the run before it starts; if it throws, the run never starts.
+  std::shared_ptr<Run> create(PlanJob job, const std::function<void(Run&)>& announce = {});
   void check_capacity() const;  // the same test, before a request is parsed
   // nullptr when unknown (or expired); a hit counts as access.
   std::shared_ptr<Run> find(const std::string& id);
   std::size_t active() const;
+  std::vector<std::shared_ptr<Run>> all() const;  // every run kept, finished or not
   struct Retained {
     std::size_t runs = 0, bytes = 0;
   };

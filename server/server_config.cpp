@@ -6,6 +6,8 @@
 #include <map>
 #include <stdexcept>
 
+#include "redis_client.hpp"
+
 namespace bowc::server {
 
 namespace {
@@ -71,6 +73,15 @@ const std::map<std::string, Flag>& flags() {
       {"--isolation", {"where plans run: process (each plan and run in a process of its own, so that a planner crash fails only that plan) or thread (on the server's threads, for a debugger or ThreadSanitizer) (process)", [](ServerConfig& c, const std::string& v) {
          if (v != "process" && v != "thread") throw std::invalid_argument("--isolation must be process or thread (got '" + v + "')");
          c.isolate_planners = v == "process";
+       }}},
+      {"--redis", {"HOST:PORT of the Redis through which replicas behind a load balancer share their runs (none: this process alone; deploy/README.md)", [](ServerConfig& c, const std::string& v) {
+         parse_redis_address(v);
+         c.redis = v;
+       }}},
+      {"--replica-id", {"this replica's name among those sharing a --redis: letters, digits, '.', '_', '-' (HOSTNAME-PID)", [](ServerConfig& c, const std::string& v) {
+         const bool ok = !v.empty() && v.size() <= 64 && v.find_first_not_of("ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789._-") == std::string::npos;
+         if (!ok) throw std::invalid_argument("--replica-id must be 1 to 64 letters, digits, '.', '_' or '-' (got '" + v + "')");
+         c.replica_id = v;
        }}},
       {"--quiet", {"no request log", [](ServerConfig& c, const std::string& v) { c.quiet = v != "0" && v != "false"; }}},
   };

@@ -41,6 +41,10 @@ struct ServerConfig {
   // Each plan and run in a process of its own (planner_process.hpp), so that a planner crash
   // fails only that plan; false: on the server's threads (for a debugger or ThreadSanitizer).
   bool isolate_planners = true;
+  // Replicas behind a load balancer share runs through this Redis (run_cluster.hpp); empty:
+  // this process alone, as always.
+  std::string redis;
+  std::string replica_id;  // empty: HOSTNAME-PID, chosen at start
 };
 
 // Parses argv (without the program name) over the environment's BOWC_* values. Throws
