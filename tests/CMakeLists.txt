@@ -46,6 +46,17 @@ endif()
 find_program(BOWC_PYTHON python3 REQUIRED)
 add_test(NAME docs_links COMMAND ${BOWC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/ship/doc_links_test.py ${PROJECT_SOURCE_DIR})
 
+# The server scaled out (deploy/cluster): Redis, HAProxy and three replicas on loopback, the
+# cross-replica scenarios and the faults ten times over. Skipped (77) only when redis-server or
+# haproxy is missing; scripts/test installs them.
+add_test(NAME cluster_replicas
+  COMMAND ${BOWC_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/cluster/cluster_test.py $<TARGET_FILE:bowconnect-server>)
+set_tests_properties(cluster_replicas PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+# A benchmark sweep as a job array on a private single-node Slurm, against a local run.
+add_test(NAME cluster_slurm_sweep
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/cluster/slurm_sweep_test.sh $<TARGET_FILE:bowconnect> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cluster_slurm_sweep PROPERTIES TIMEOUT 600 SKIP_RETURN_CODE 77)
+
 # The studio in Debian's chromium through playwright-core (installed by scripts/build).
 find_program(BOWC_NODE node REQUIRED)
 # Each file starts its own server and browser (tests/web/support/harness.mjs).
