@@ -3,6 +3,7 @@
 #include <arpa/inet.h>
 #include <fcntl.h>
 #include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <poll.h>
 #include <sys/epoll.h>
 #include <sys/socket.h>
@@ -177,6 +178,10 @@ LobbyServer::Stats LobbyServer::stats() const {
 
 bool LobbyServer::process_and_close_socket(socket_t sock) {
   fcntl(sock, F_SETFL, fcntl(sock, F_GETFL) | O_NONBLOCK);
+  // httplib writes an answer's headers and body apart; with Nagle's algorithm the body then
+  // waits for the client's delayed ACK, 40 ms on every request after a connection's first.
+  const int one = 1;
+  setsockopt(sock, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
   std::lock_guard lock(mutex_);
   auto owned = std::make_unique<Connection>();
   Connection* c = owned.get();
