@@ -26,7 +26,7 @@ import time
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, os.path.join(ROOT, "tests", "cluster"))
-from ws_client import WsClient  # noqa: E402
+from ws_client import WsClient, events_of  # noqa: E402
 
 CLUSTER = os.path.join(ROOT, "deploy", "cluster")
 PLAN = {"map": "forest"}
@@ -161,12 +161,14 @@ def fan_out(server, watchers):
                                                                   "paused": True, "time_limit_s": 60})
         assert status == 201, (status, j)
         rid = j["id"]
-        histories, errors = [None] * watchers, []
+        frames, finished, errors = [None] * watchers, [0.0] * watchers, []
         clients = [WsClient("127.0.0.1", topo.state["ws"], f"/runs/{rid}", timeout=120) for _ in range(watchers)]
 
+        # Raw frames while timing (parsing 200 histories would time this script's JSON), checked after.
         def read(k):
             try:
-                histories[k] = clients[k].history()
+                frames[k] = clients[k].frames()
+                finished[k] = time.monotonic()
             except Exception as e:  # noqa: BLE001 - reported below
                 errors.append(repr(e))
 
@@ -177,11 +179,19 @@ def fan_out(server, watchers):
         Client(r1["http"]).call("POST", f"/api/runs/{rid}/resume")
         for t in threads:
             t.join()
-        took = time.monotonic() - t0
+        took = sorted(t - t0 for t in finished if t)
         owner = WsClient("127.0.0.1", r1["ws"], f"/runs/{rid}").history()
-        whole = sum(1 for h in histories if h == owner)
+        whole = 0
+        for f in frames:
+            try:
+                whole += f is not None and events_of(f) == owner
+            except AssertionError as e:
+                errors.append(str(e))
+        megabytes = sum(len(x) for f in frames if f for x in f) / 1e6
         return {"watchers": watchers, "events": len(owner), "whole_and_ordered": whole, "errors": errors[:5],
-                "seconds_to_last": round(took, 2), "ends_with": owner[-1]["type"]}
+                "seconds_to_median": round(took[len(took) // 2], 2) if took else None,
+                "seconds_to_last": round(took[-1], 2) if took else None, "megabytes": round(megabytes, 1),
+                "ends_with": owner[-1]["type"]}
     finally:
         topo.close()
 
@@ -231,8 +241,8 @@ def main(argv):
         print(f"| {'GET /api/runs/ID' if kind == 'get' else 'POST /api/runs/ID/pause (paused already)'} | " + " | ".join(cells) + " |")
     f = results["fan_out"]
     print(f"\nfan-out: {f['whole_and_ordered']}/{f['watchers']} clients through the balancer received the whole, "
-          f"ordered history ({f['events']} events, ending in {f['ends_with']}), the last {f['seconds_to_last']} s "
-          f"after the run was resumed; errors: {f['errors'] or 'none'}")
+          f"ordered history ({f['events']} events, {f['megabytes']} MB in all, ending in {f['ends_with']}), the median "
+          f"{f['seconds_to_median']} s and the last {f['seconds_to_last']} s after the run was resumed; errors: {f['errors'] or 'none'}")
     print(f"\nload average before {results['machine']['load_before'][0]:.2f}, after {results['machine']['load_after'][0]:.2f}")
     return 0 if f["whole_and_ordered"] == f["watchers"] else 1
 

@@ -31,11 +31,15 @@ class WsClient:
         self.close_code = None
 
     def _read(self, n):
-        while len(self.buffer) < n:
-            chunk = self.sock.recv(65536)
-            if not chunk:
-                raise StreamClosed("the connection ended without a close frame")
-            self.buffer += chunk
+        if len(self.buffer) < n:
+            parts, have = [self.buffer], len(self.buffer)
+            while have < n:
+                chunk = self.sock.recv(max(65536, n - have))
+                if not chunk:
+                    raise StreamClosed("the connection ended without a close frame")
+                parts.append(chunk)
+                have += len(chunk)
+            self.buffer = b"".join(parts)
         out, self.buffer = self.buffer[:n], self.buffer[n:]
         return out
 
@@ -79,12 +83,24 @@ class WsClient:
                 if b0 & 0x80:
                     return data.decode()
 
+    def frames(self):
+        """Every text message until the server closes the stream, unparsed."""
+        out = []
+        while (text := self.message()) is not None:
+            out.append(text)
+        return out
+
     def history(self):
         """Every event of the run, in order, checking the batches' `first` indices."""
-        events = []
-        while (text := self.message()) is not None:
-            batch = json.loads(text)
-            if batch.get("first") != len(events):
-                raise AssertionError(f"batch starts at {batch.get('first')}, expected {len(events)}")
-            events.extend(batch["messages"])
-        return events
+        return events_of(self.frames())
+
+
+def events_of(frames):
+    """The events of a stream's batches, checking that each starts where the last ended."""
+    events = []
+    for text in frames:
+        batch = json.loads(text)
+        if batch.get("first") != len(events):
+            raise AssertionError(f"batch starts at {batch.get('first')}, expected {len(events)}")
+        events.extend(batch["messages"])
+    return events
