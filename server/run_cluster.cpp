@@ -4,10 +4,10 @@
 
 #include <chrono>
 #include <iostream>
-#include <random>
 
 #include "api_error.hpp"
 #include "io/json_text.hpp"
+#include "random_id.hpp"
 #include "run_registry.hpp"
 
 namespace bowc::server {
@@ -25,15 +25,6 @@ ApiError unavailable(const RedisUnavailable& e) {
 }
 
 bool over(const std::string& state) { return state == "done" || state == "failed" || state == "cancelled"; }
-
-std::string random_token() {
-  static std::mutex m;
-  static std::mt19937_64 rng{std::random_device{}()};
-  std::lock_guard lock(m);
-  char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(rng()));
-  return b;
-}
 
 // One field of a stream entry ([id, [field, value, ...]]), or nullptr.
 const std::string* entry_field(const RedisReply& entry, const std::string& name) {
@@ -296,7 +287,7 @@ std::shared_ptr<RunView> RunCluster::find(const std::string& id) {
 }
 
 nlohmann::json RunCluster::command(const std::string& owner, const std::string& id, const std::string& action) {
-  const std::string reply = "bowc:reply:" + random_token();
+  const std::string reply = "bowc:reply:" + random_id();
   const int wait_s = action == "tree" ? 12 : 5;  // a planner process sends its tree within 10 s
   RedisReply answer;
   try {

@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <iostream>
 #include <optional>
-#include <random>
 #include <system_error>
 
 #include "api_error.hpp"
+#include "random_id.hpp"
 #include "io/json_text.hpp"
 #include "io/plan_json.hpp"
 #include "model/motion_model.hpp"
@@ -389,17 +389,6 @@ void Run::join() {
 
 // ---- RunRegistry -----------------------------------------------------------------------
 
-namespace {
-std::string new_id() {
-  static std::mutex m;
-  static std::mt19937_64 rng{std::random_device{}()};
-  std::lock_guard lock(m);
-  char b[17];
-  std::snprintf(b, sizeof b, "%016llx", static_cast<unsigned long long>(rng()));
-  return b;
-}
-}  // namespace
-
 RunRegistry::RunRegistry(const ServerConfig& config) : config_(config), janitor_([this] { janitor(); }) {}
 
 RunRegistry::~RunRegistry() { shutdown(); }
@@ -434,7 +423,7 @@ std::shared_ptr<Run> RunRegistry::create(PlanJob job, const std::function<void(R
     for (const auto& [id, r] : runs_) n += r->finished() ? 0 : 1;
     refuse_past(n, config_.max_active_runs);
     try {
-      run = std::make_shared<Run>(new_id(), std::move(job), config_);
+      run = std::make_shared<Run>(random_id(), std::move(job), config_);
     } catch (const std::system_error& e) {  // no socket for a planner process: capacity, not the request
       throw ApiError(503, "no_planner_process", std::string("the server could not prepare a planner process (") + e.what() + "); retry shortly", "", 2);
     }
