@@ -73,6 +73,9 @@ bowc_browser_test(studio_3d view3d_test.mjs)
 bowc_browser_test(studio_map_edit map_edit_test.mjs)
 bowc_browser_test(studio_teacher teacher_test.mjs)
 # Starts two processes that hog both cores: alone, so that they are the only other load.
+# Through HAProxy in front of three replicas sharing runs in Redis; skipped without them.
+bowc_browser_test(studio_cluster cluster_studio_test.mjs)
+set_tests_properties(studio_cluster PROPERTIES SKIP_RETURN_CODE 77)
 bowc_browser_test(studio_busy_machine busy_machine_test.mjs)
 set_tests_properties(studio_busy_machine PROPERTIES RUN_SERIAL TRUE TIMEOUT 1500)
 
