@@ -1,12 +1,13 @@
 # The server scaled out: HAProxy in front of N replicas that share their runs through Redis.
 #   docker compose -f deploy/compose.yaml up --build --scale replica=3
-# then open http://localhost:8080 (streams on 8081). deploy/cluster starts the same topology
-# without Docker; deploy/README.md says what each part does.
+# then open http://localhost:8080 (streams on 8081). Every image is Debian 12 with Debian's
+# packages, the versions the tests run. deploy/cluster starts the same topology without
+# Docker; deploy/README.md says what each part does.
 services:
   redis:
-    image: redis:7
-    # The run store holds what the replicas can publish again: no snapshots.
-    command: ["redis-server", "--save", "", "--appendonly", "no"]
+    build:
+      context: .
+      dockerfile: redis.Dockerfile
 
   replica:
     build:
@@ -21,9 +22,9 @@ services:
     depends_on: [redis]
 
   haproxy:
-    image: haproxy:2.6
-    volumes:
-      - ./haproxy.cfg:/usr/local/etc/haproxy/haproxy.cfg:ro
+    build:
+      context: .
+      dockerfile: haproxy.Dockerfile
     ports:
       - "8080:8080"
       - "8081:8081"

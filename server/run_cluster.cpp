@@ -245,9 +245,10 @@ void RunCluster::answer(const nlohmann::json& request, RedisConnection& redis) {
   const std::string id = request.value("id", "");
   const std::string action = request.value("action", "");
   const std::string reply = request.value("reply", "");
+  std::shared_ptr<Run> run = registry_.find(id);  // counts as touching it
+  if (action == "touch") return;  // asked of a paused run elsewhere: no answer wanted
   if (reply.rfind("bowc:reply:", 0) != 0) return;
   nlohmann::json answer;
-  std::shared_ptr<Run> run = registry_.find(id);
   if (!run) {
     answer = ApiError(404, "unknown_run", "there is no run '" + id + "' on replica " + replica_ + " (it may have expired)", "id").body();
   } else if (action == "tree") {
@@ -282,6 +283,7 @@ std::shared_ptr<RunView> RunCluster::find(const std::string& id) {
   if (r.elements.size() != 4 || r.elements[0].nil() || r.elements[3].nil()) return nullptr;
   nlohmann::json status = nlohmann::json::parse(r.elements[3].str, nullptr, false);
   if (!status.is_object()) return nullptr;
+  if (status.value("status", "") == "paused") touch(r.elements[0].str, id);
   return std::make_shared<RemoteRun>(*this, id, r.elements[0].str, r.elements[1].str, r.elements[2].str == "1",
                                      std::move(status));
 }
@@ -313,20 +315,45 @@ nlohmann::json RunCluster::command(const std::string& owner, const std::string& 
   return j;
 }
 
-std::shared_ptr<EventLog> RunCluster::follow(const std::string& id) {
-  std::lock_guard lock(follow_mutex_);
-  std::erase_if(followers_, [](Follower& f) {
-    if (!*f.done) return false;
-    f.thread.join();
-    return true;
-  });
-  if (auto it = followed_.find(id); it != followed_.end())
-    if (auto log = it->second.lock()) return log;
+// A paused run nobody touches for --run-ttl is cancelled by its owner; a look at it from
+// another replica counts, as it does on the owner.
+// At most once a second for each run: a class polling one paused run sends one.
+void RunCluster::touch(const std::string& owner, const std::string& id) {
+  const auto now = std::chrono::steady_clock::now();
+  {
+    std::lock_guard lock(touch_mutex_);
+    auto [it, fresh] = touched_.try_emplace(id, now);
+    if (!fresh && now - it->second < std::chrono::seconds(1)) return;
+    it->second = now;
+    if (touched_.size() > 4096) std::erase_if(touched_, [&](const auto& t) { return now - t.second > std::chrono::seconds(10); });
+  }
   try {
-    if (pool_.command({"EXISTS", run_key(id)}).integer == 0) return nullptr;
+    pool_.pipeline({{"RPUSH", command_key(owner), dump_json({{"id", id}, {"action", "touch"}})}, {"PEXPIRE", command_key(owner), "30000"}});
+  } catch (const RedisUnavailable&) {
+  }
+}
+
+std::shared_ptr<EventLog> RunCluster::follow(const std::string& id) {
+  {
+    std::lock_guard lock(follow_mutex_);
+    std::erase_if(followers_, [](Follower& f) {
+      if (!*f.done) return false;
+      f.thread.join();
+      return true;
+    });
+  }
+  std::string owner;
+  try {
+    const RedisReply r = pool_.command({"HGET", run_key(id), "owner"});
+    if (r.nil()) return nullptr;
+    owner = r.str;
   } catch (const RedisUnavailable&) {
     return nullptr;
   }
+  touch(owner, id);  // watching a paused run counts as touching it, as on its owner
+  std::lock_guard lock(follow_mutex_);
+  if (auto it = followed_.find(id); it != followed_.end())
+    if (auto log = it->second.lock()) return log;
   auto log = std::make_shared<EventLog>();
   followed_[id] = log;
   auto done = std::make_shared<std::atomic<bool>>(false);
@@ -338,8 +365,6 @@ std::shared_ptr<EventLog> RunCluster::follow(const std::string& id) {
   return log;
 }
 
-// Copies the run's Redis stream into `log` until its end marker, skipping by index what it
-// already has (an owner republishes everything after an outage).
 // Whether no reader on this replica holds `log` any more; if so, it is forgotten, so that
 // the next reader starts a new copy rather than one about to stop.
 bool RunCluster::unwatched(const std::string& id, const std::shared_ptr<EventLog>& log) {

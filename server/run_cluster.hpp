@@ -8,11 +8,13 @@
 //   bowc:active     set: the ids of unfinished runs
 //   bowc:lease:R    replica R is alive (it expires kLeaseMs after R last renewed it)
 //   bowc:cmd:R      list: pause, resume, step, cancel and tree requests for R's runs,
-//                   each answered on the list its `reply` names
+//                   each answered on the list its `reply` names; touch (a look at a paused
+//                   run from elsewhere, which keeps it from being cancelled as forgotten)
 // A replica that stops renewing its lease (killed, or cut off from Redis) has its unfinished
 // runs failed by whichever replica notices first. Finished runs' keys expire --run-ttl after
 // they finish. Without --redis none of this exists and the server is exactly one process.
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <map>
 #include <memory>
@@ -68,6 +70,7 @@ class RunCluster {
   void answer(const nlohmann::json& request, RedisConnection& redis);
   void reap_loop();
   void reap_once();
+  void touch(const std::string& owner, const std::string& id);
   void follow_loop(const std::string& id, std::shared_ptr<EventLog> log);
   bool unwatched(const std::string& id, const std::shared_ptr<EventLog>& log);
   bool sleep_for(int ms);  // false once stopping
@@ -80,6 +83,8 @@ class RunCluster {
   RedisPool blocking_pool_;  // waits on a reply list
   std::mutex publish_mutex_;  // a command's status and the publisher's are written in order
   std::map<std::string, Published> published_;  // under publish_mutex_
+  std::mutex touch_mutex_;
+  std::map<std::string, std::chrono::steady_clock::time_point> touched_;  // when each run was last touched from here
   std::mutex follow_mutex_;
   std::map<std::string, std::weak_ptr<EventLog>> followed_;
   struct Follower {

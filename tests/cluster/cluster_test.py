@@ -70,10 +70,10 @@ RUN = {"map": "forest", "paused": True, "time_limit_s": 30}
 
 
 class Cluster:
-    def __init__(self, server, folder):
+    def __init__(self, server, folder, replicas=3, run_ttl_s=120):
         self.folder = folder
-        subprocess.run([CLUSTER, "up", folder, "--replicas", "3", "--server", server, "--",
-                        "--quiet", "--max-run-watchers", "64", "--run-ttl", "120"], check=True)
+        subprocess.run([CLUSTER, "up", folder, "--replicas", str(replicas), "--server", server, "--",
+                        "--quiet", "--max-run-watchers", "64", "--run-ttl", str(run_ttl_s)], check=True)
         self.reload()
 
     def reload(self):
@@ -223,6 +223,37 @@ def redis_restarted(c):
     return back
 
 
+def watched_elsewhere(server):
+    """A paused run nobody touches for --run-ttl is cancelled by its owner; polled or
+    streamed through another replica, it is touched as on its own."""
+    folder = tempfile.mkdtemp(prefix="bowc-cluster-ttl-")
+    c = Cluster(server, folder, replicas=2, run_ttl_s=3)
+    try:
+        a, b = c.replicas
+        polled = ok(a["http"], "POST", "/api/runs", RUN, 201)["id"]
+        watched = ok(a["http"], "POST", "/api/runs", RUN, 201)["id"]
+        forgotten = ok(a["http"], "POST", "/api/runs", RUN, 201)["id"]
+        start = time.monotonic()
+        looked = -10.0
+        while time.monotonic() - start < 6:
+            assert ok(b["http"], "GET", f"/api/runs/{polled}")["status"] == "paused", "cancelled while polled"
+            # Opening a stream is a look, as on the owner: one every 2 s.
+            if time.monotonic() - looked > 2:
+                looked = time.monotonic()
+                WsClient("127.0.0.1", b["ws"], f"/runs/{watched}").message()
+            time.sleep(0.5)
+        # Read on the owner last (a read there is a look too).
+        assert ok(a["http"], "GET", f"/api/runs/{forgotten}")["status"] == "cancelled", "an untouched paused run stayed"
+        assert ok(a["http"], "GET", f"/api/runs/{polled}")["status"] == "paused", "the polled run was cancelled"
+        assert ok(a["http"], "GET", f"/api/runs/{watched}")["status"] == "paused", "the watched run was cancelled"
+        print("paused runs polled or watched through another replica stay paused past --run-ttl; an untouched one is cancelled")
+    finally:
+        c.down()
+        reports = sanitizer_reports(folder)
+        shutil.rmtree(folder, ignore_errors=True)
+        assert not reports, reports
+
+
 def main(argv):
     if len(argv) < 1:
         print(__doc__, file=sys.stderr)
@@ -237,6 +268,7 @@ def main(argv):
     c = Cluster(server, folder)
     try:
         cross_replica(c)
+        watched_elsewhere(server)
         kill_times, back_times = [], []
         for i in range(rounds):
             kill_times.append(replica_killed(c, i))
