@@ -75,6 +75,8 @@ RunCluster::RunCluster(RedisAddress redis, std::string replica, RunRegistry& reg
 RunCluster::~RunCluster() { stop(); }
 
 void RunCluster::start() {
+  // The lease first: another replica must never see a run of this one's without it.
+  publish_once(false);
   publisher_ = std::thread([this] { publish_loop(); });
   commands_ = std::thread([this] { command_loop(); });
   reaper_ = std::thread([this] { reap_loop(); });
@@ -458,7 +460,9 @@ void RunCluster::reap_once() {
     const std::string& owner = rec.elements[0].str;
     if (owner == replica_ || pool_.command({"EXISTS", lease_key(owner)}).integer == 1) continue;
     // One replica fails it, whichever claims it first.
-    if (pool_.command({"SET", "bowc:reaped:" + id, replica_, "NX", "PX", "60000"}).nil()) continue;
+    // The mark outlives the run's record, so that an owner back from a long silence learns of it.
+    const std::string mark_ms = std::to_string(static_cast<long>(run_ttl_s_ + 60) * 1000);
+    if (pool_.command({"SET", "bowc:reaped:" + id, replica_, "NX", "PX", mark_ms}).nil()) continue;
     nlohmann::json status = nlohmann::json::parse(rec.elements[1].str, nullptr, false);
     if (!status.is_object()) status = {{"id", id}};
     const std::string was = status.value("status", "running");
