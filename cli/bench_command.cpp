@@ -30,7 +30,9 @@
 #include "benchmark/results_summary.hpp"
 #include "commands.hpp"
 #include "io/json_text.hpp"
+#include "io/problem.hpp"
 #include "param_flags.hpp"
+#include "planners/planner_catalog.hpp"
 #include "run_pool.hpp"
 #include "util/input_error.hpp"
 
@@ -161,6 +163,15 @@ int bench_command(const std::vector<std::string>& argv) {
   const EnumeratedJobs all = enumerate_jobs(sweep);
   for (const auto& s : all.skipped) std::cerr << s << "\n";
   if (all.jobs.empty()) throw UsageError("nothing to run: no problem fits the given models");
+  // A --param a planner refuses would fail every one of its runs alike: refuse it here, once.
+  const ParamValues overrides = params_from_json(sweep.params);
+  std::set<std::string> planners;
+  for (const auto& j : all.jobs) planners.insert(j.planner);
+  for (const auto& name : planners) {
+    const PlannerInfo& info = planner_info(name);
+    check_param_names(info, overrides);
+    info.make(overrides, "params");
+  }
   if (args.has("--list")) {
     for (const auto& j : all.jobs) std::cout << to_json(j).dump() << "\n";
     return 0;

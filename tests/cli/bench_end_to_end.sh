@@ -82,6 +82,11 @@ expect2 "bad jobs" --problem "$tmp/wall.json" --planner rrt --jobs 0 --out "$tmp
 expect2 "malformed job" --run '{"id": 3'
 expect2 "incomplete job" --run '{"id": "x"}'
 expect2 "model that fits nothing" --problem "$tmp/wall.json" --planner rrt --model quadrotor --out "$tmp/x"
+# A value a planner refuses fails before any run, not once per run (nor in --list's job lines).
+expect2 "refused parameter value" --problem "$tmp/wall.json" --planner bowconnect --param deterministic=1 --out "$tmp/badparam"
+grep -q "params.deterministic must be true or false" "$tmp/e" || bad "refused parameter value: stderr '$(cat "$tmp/e")'"
+[ ! -e "$tmp/badparam/runs.jsonl" ] || bad "refused parameter value: runs were recorded"
+expect2 "refused parameter in --list" --problem "$tmp/wall.json" --planner bowconnect --param windw_s=1 --list
 
 if [ $fails -ne 0 ]; then echo "$fails bench check(s) failed" >&2; exit 1; fi
 echo "bench end-to-end: all checks passed"
