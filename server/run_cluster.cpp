@@ -46,7 +46,14 @@ class RemoteRun final : public RunView {
   bool finished() const override { return over(state()); }
   nlohmann::json status_json() const override { return status_; }
   nlohmann::json tree() const override {
-    return cluster_.command(owner_, id_, "tree").at("workers");
+    try {
+      return cluster_.command(owner_, id_, "tree").at("workers");
+    } catch (const ApiError& e) {
+      // A finished run's tree lived on its replica only; its status and history are still here.
+      if (e.code != "replica_lost" || !finished()) throw;
+      throw ApiError(409, "tree_gone", "run " + id_ + " has " + state() + " and its tree went with replica " + owner_ +
+                                           ", which has stopped; its status and its stream are still here");
+    }
   }
   std::string planner() const override { return planner_; }
   bool pausable() const override { return pausable_; }

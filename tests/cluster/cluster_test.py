@@ -184,6 +184,8 @@ def replica_killed(c, round_):
     assert events[-2]["type"] == "error", events[-2:]
     status, j, _ = request(others[1]["http"], "POST", f"/api/runs/{rid}/resume")
     assert status == 409, (status, j)
+    status, j, _ = request(others[0]["http"], "GET", f"/api/runs/{rid}/tree")
+    assert status == 409 and j["error"]["code"] == "tree_gone", (status, j)
     # The others go on: plans and new runs through the balancer, which has dropped the victim.
     for _ in range(4):
         assert ok(c.lb, "POST", "/api/plan", {"map": "forest"})["solved"]
