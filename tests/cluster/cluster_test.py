@@ -229,7 +229,7 @@ def watched_elsewhere(server):
     """A paused run nobody touches for --run-ttl is cancelled by its owner; polled or
     streamed through another replica, it is touched as on its own."""
     folder = tempfile.mkdtemp(prefix="bowc-cluster-ttl-")
-    c = Cluster(server, folder, replicas=2, run_ttl_s=3)
+    c = Cluster(server, folder, replicas=2, run_ttl_s=4)
     try:
         a, b = c.replicas
         polled = ok(a["http"], "POST", "/api/runs", RUN, 201)["id"]
@@ -244,8 +244,10 @@ def watched_elsewhere(server):
                 looked = time.monotonic()
                 WsClient("127.0.0.1", b["ws"], f"/runs/{watched}").message()
             time.sleep(0.5)
-        # Read on the owner last (a read there is a look too).
-        assert ok(a["http"], "GET", f"/api/runs/{forgotten}")["status"] == "cancelled", "an untouched paused run stayed"
+        # Read on the owner last (a read there is a look too). Cancelled after 4 s, the run is
+        # dropped 4 s after that; on a slow machine it may be gone already, never still paused.
+        status, j, _ = request(a["http"], "GET", f"/api/runs/{forgotten}")
+        assert status == 404 or j["status"] == "cancelled", ("an untouched paused run stayed", status, j)
         assert ok(a["http"], "GET", f"/api/runs/{polled}")["status"] == "paused", "the polled run was cancelled"
         assert ok(a["http"], "GET", f"/api/runs/{watched}")["status"] == "paused", "the watched run was cancelled"
         print("paused runs polled or watched through another replica stay paused past --run-ttl; an untouched one is cancelled")

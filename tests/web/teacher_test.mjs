@@ -50,9 +50,10 @@ await check('1: undo stays within its map', async (page) => {
   await page.keyboard.press('Control+z');
   assert.equal(await custom(page), null, "bugtrap's walls came back over nonconvex");
   assert.equal(await page.locator('#map').inputValue(), 'nonconvex');
-  // Edits on the new map undo as before, down to the built-in map.
+  // Edits on the new map undo as before, down to the built-in map (the button is enabled
+  // once the page has taken the edit, which on a busy machine is after the drag returns).
   await drag(page, [1, 1], [2, 2]);
-  assert.equal(await page.getByTestId('undo').isDisabled(), false);
+  await page.waitForFunction(() => !document.querySelector('[data-testid="undo"]').disabled);
   await page.getByTestId('undo').click();
   assert.equal(await custom(page), null, "the first edit undoes back to the built-in map");
   assert.equal(await page.getByTestId('undo').isDisabled(), true);
