@@ -125,11 +125,16 @@ bool RunCluster::reachable() {
 
 // ---- the owner's side -------------------------------------------------------------------
 
+// The HSET of a run's whole record: what any replica needs to answer for it.
+std::vector<std::string> RunCluster::record(const Run& run, const nlohmann::json& status, std::size_t events) const {
+  return {"HSET",   run_key(run.id()), "owner", replica_, "planner", run.planner(), "pausable", run.pausable() ? "1" : "0",
+          "status", dump_json(status),       "events", std::to_string(events)};
+}
+
 void RunCluster::announce(const Run& run) {
   nlohmann::json status = run.status_json();
   try {
-    const auto replies = pool_.pipeline({{"HSET", run_key(run.id()), "owner", replica_, "planner", run.planner(), "pausable",
-                                          run.pausable() ? "1" : "0", "status", dump_json(status), "events", "0"},
+    const auto replies = pool_.pipeline({record(run, status, 0),
                                          {"EXPIRE", run_key(run.id()), std::to_string(static_cast<long>(run_ttl_s_) + 60)},
                                          {"SADD", kActive, run.id()}});
     for (const auto& r : replies)
@@ -184,8 +189,7 @@ bool RunCluster::publish_once(bool republish) {
     const bool complete = run->log()->read(p.cursor, 20000, 4 << 20, events);
     nlohmann::json status = run->status_json();
     const std::size_t cursor = p.cursor + events.size();
-    cmds.push_back({"HSET", run_key(id), "owner", replica_, "planner", run->planner(), "pausable", run->pausable() ? "1" : "0",
-                    "status", dump_json(status), "events", std::to_string(cursor)});
+    cmds.push_back(record(*run, status, cursor));
     if (!events.empty()) {
       std::string joined;
       for (const auto& e : events) {
@@ -325,8 +329,8 @@ nlohmann::json RunCluster::command(const std::string& owner, const std::string& 
 }
 
 // A paused run nobody touches for --run-ttl is cancelled by its owner; a look at it from
-// another replica counts, as it does on the owner.
-// At most once a second for each run: a class polling one paused run sends one.
+// another replica counts, as it does on the owner. At most once a second for each run, so
+// that a class polling one paused run sends one.
 void RunCluster::touch(const std::string& owner, const std::string& id) {
   const auto now = std::chrono::steady_clock::now();
   {

@@ -64,6 +64,7 @@ class RunCluster {
     std::size_t cursor = 0;  // history messages in Redis
     bool complete = false;   // everything, the end marker included, is there
   };
+  std::vector<std::string> record(const Run& run, const nlohmann::json& status, std::size_t events) const;
   void publish_loop();
   bool publish_once(bool republish);  // false when Redis could not be reached
   void command_loop();
