@@ -19,7 +19,7 @@ commands:
   check PROBLEM.json        validate a problem or a problem set; print a JSON summary
                             [--model M] plan with model M instead of the problem's
   render PROBLEM.json|MAP --out FILE.png
-                            draw the map, start, goal and robot size (3-D: top view)
+                            draw the map, start, goal and robot (its disc, or a car's rectangles; 3-D: top view)
                             [--trajectory T.json] overlay a trajectory, coloured by speed
                             [--model M] [--size PIXELS]
 

@@ -18,6 +18,11 @@
 namespace bowc::cli {
 
 namespace {
+// The footprint's rectangles at state s.
+void add_boxes(RenderScene& scene, const Footprint& f, const State& s, SceneBox::Role role) {
+  for (std::size_t i = 0; i < f.parts().size(); ++i) scene.boxes.push_back({role, f.box(i, s).corners()});
+}
+
 // A file is a problem when it names a map and a start; otherwise it is a map.
 bool looks_like_problem(const std::filesystem::path& path) {
   if (path.extension() == ".yaml" || path.extension() == ".yml") return is_dynobench_problem(path);  // else a ROS map
@@ -51,6 +56,10 @@ int render_command(const std::vector<std::string>& argv) {
     scene.goal = p.goal;
     scene.goal_radius = p.goal_radius;
     scene.robot_radius = p.robot_radius;
+    if (p.footprint) {
+      add_boxes(scene, *p.footprint, p.start_state(), SceneBox::Role::Start);
+      if (p.goal_state) add_boxes(scene, *p.footprint, p.goal_state->state, SceneBox::Role::Goal);
+    }
     if (auto tpath = args.value("--trajectory")) {
       const Trajectory t = trajectory_from_json(read_json_file(*tpath, "--trajectory"), *p.model);
       const auto vel = p.model->velocity_indices();
@@ -72,6 +81,10 @@ int render_command(const std::vector<std::string>& argv) {
           v2 = s[vel[0]] * s[vel[0]];
         }
         scene.speeds.push_back(std::sqrt(v2));
+        // The footprint some eight times along the way, and where it ends.
+        const std::size_t every = std::max<std::size_t>(1, t.states.size() / 8);
+        if (p.footprint && k > 0 && (k % every == 0 || k + 1 == t.states.size()))
+          add_boxes(scene, *p.footprint, s, SceneBox::Role::Path);
       }
       scene.max_speed = std::max(1e-9, *std::max_element(scene.speeds.begin(), scene.speeds.end()));
     }

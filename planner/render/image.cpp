@@ -34,6 +34,33 @@ void Image::disc(double cx, double cy, double r, Rgb c, double alpha) {
       if ((x + 0.5 - cx) * (x + 0.5 - cx) + (y + 0.5 - cy) * (y + 0.5 - cy) <= r * r) blend(x, y, c, alpha);
 }
 
+void Image::convex_polygon(const std::vector<std::pair<double, double>>& pts, Rgb c, double alpha) {
+  if (pts.size() < 3) return;
+  double x0 = pts[0].first, x1 = x0, y0 = pts[0].second, y1 = y0;
+  for (const auto& [x, y] : pts) {
+    x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+  }
+  // A pixel centre is inside when it lies on the same side of every edge.
+  auto inside = [&](double px, double py) {
+    int sign = 0;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const auto& [ax, ay] = pts[i];
+      const auto& [bx, by] = pts[(i + 1) % pts.size()];
+      const double cross = (bx - ax) * (py - ay) - (by - ay) * (px - ax);
+      const int s = cross > 0 ? 1 : (cross < 0 ? -1 : 0);
+      if (s == 0) continue;
+      if (sign == 0) sign = s;
+      if (s != sign) return false;
+    }
+    return true;
+  };
+  const int ya = std::max(0, static_cast<int>(std::floor(y0))), yb = std::min(h_ - 1, static_cast<int>(std::ceil(y1)));
+  const int xa = std::max(0, static_cast<int>(std::floor(x0))), xb = std::min(w_ - 1, static_cast<int>(std::ceil(x1)));
+  for (int y = ya; y <= yb; ++y)
+    for (int x = xa; x <= xb; ++x)
+      if (inside(x + 0.5, y + 0.5)) blend(x, y, c, alpha);
+}
+
 void Image::circle(double cx, double cy, double r, Rgb c, double width) {
   const int n = std::max(16, static_cast<int>(r * 6.3));
   for (int i = 0; i < n; ++i) {

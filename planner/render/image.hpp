@@ -3,6 +3,7 @@
 // with libpng (Debian's, the reference PNG codec; no image stack beyond it is warranted).
 #include <cstdint>
 #include <filesystem>
+#include <utility>
 #include <vector>
 
 namespace bowc {
@@ -23,6 +24,8 @@ class Image {
   void line(double x0, double y0, double x1, double y1, Rgb c, double width = 1.0);
   void disc(double cx, double cy, double r, Rgb c, double alpha = 1.0);
   void circle(double cx, double cy, double r, Rgb c, double width = 1.0);
+  // A convex polygon (pixel coordinates, either winding), filled; outline it with line().
+  void convex_polygon(const std::vector<std::pair<double, double>>& pts, Rgb c, double alpha = 1.0);
   void write_png(const std::filesystem::path& path) const;  // throws std::runtime_error
   std::vector<std::uint8_t> encode_png() const;
 
