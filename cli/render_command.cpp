@@ -63,6 +63,8 @@ int render_command(const std::vector<std::string>& argv) {
     if (auto tpath = args.value("--trajectory")) {
       const Trajectory t = trajectory_from_json(read_json_file(*tpath, "--trajectory"), *p.model);
       const auto vel = p.model->velocity_indices();
+      // The footprint some eight times along the way, and where it ends.
+      const std::size_t every = std::max<std::size_t>(1, t.states.size() / 8);
       for (std::size_t k = 0; k < t.states.size(); ++k) {
         const State& s = t.states[k];
         scene.path.push_back(p.model->position(s));
@@ -81,8 +83,6 @@ int render_command(const std::vector<std::string>& argv) {
           v2 = s[vel[0]] * s[vel[0]];
         }
         scene.speeds.push_back(std::sqrt(v2));
-        // The footprint some eight times along the way, and where it ends.
-        const std::size_t every = std::max<std::size_t>(1, t.states.size() / 8);
         if (p.footprint && k > 0 && (k % every == 0 || k + 1 == t.states.size()))
           add_boxes(scene, *p.footprint, s, SceneBox::Role::Path);
       }

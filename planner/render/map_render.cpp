@@ -73,38 +73,38 @@ Image render_world(const World& world, const RenderScene& scene, const RenderOpt
     }
   }
   const double rr = std::max(2.0, scene.robot_radius * v.scale);
-  auto has_boxes = [&](SceneBox::Role role) {
-    return std::any_of(scene.boxes.begin(), scene.boxes.end(), [&](const SceneBox& b) { return b.role == role; });
-  };
-  auto draw_box = [&](const SceneBox& b, Rgb fill, Rgb edge, double alpha, double width) {
-    std::vector<std::pair<double, double>> pts;
-    for (const auto& c : b.corners) pts.emplace_back(v.px(c[0]), v.py(c[1]));
-    if (alpha > 0.0) img.convex_polygon(pts, fill, alpha);
-    for (std::size_t i = 0; i < pts.size(); ++i) {
-      const auto& [ax, ay] = pts[i];
-      const auto& [bx, by] = pts[(i + 1) % pts.size()];
-      img.line(ax, ay, bx, by, edge, width);
+  // Draws the footprint rectangles of one role; false when there are none.
+  auto draw_boxes = [&](SceneBox::Role role, Rgb fill, Rgb edge, double alpha, double width) {
+    bool any = false;
+    for (const SceneBox& b : scene.boxes) {
+      if (b.role != role) continue;
+      any = true;
+      std::vector<std::pair<double, double>> pts;
+      for (const auto& c : b.corners) pts.emplace_back(v.px(c[0]), v.py(c[1]));
+      if (alpha > 0.0) img.convex_polygon(pts, fill, alpha);
+      for (std::size_t i = 0; i < pts.size(); ++i) {
+        const auto& [ax, ay] = pts[i];
+        const auto& [bx, by] = pts[(i + 1) % pts.size()];
+        img.line(ax, ay, bx, by, edge, width);
+      }
     }
+    return any;
   };
-  for (const SceneBox& b : scene.boxes)
-    if (b.role == SceneBox::Role::Path) draw_box(b, {}, {70, 70, 90}, 0.0, 1.0);
+  draw_boxes(SceneBox::Role::Path, {}, {70, 70, 90}, 0.0, 1.0);
   if (scene.goal) {
     img.disc(v.px((*scene.goal)[0]), v.py((*scene.goal)[1]), std::max(3.0, scene.goal_radius * v.scale),
              {220, 40, 40}, 0.35);
     img.circle(v.px((*scene.goal)[0]), v.py((*scene.goal)[1]), std::max(3.0, scene.goal_radius * v.scale),
                {200, 30, 30}, 2);
-    if (!has_boxes(SceneBox::Role::Goal)) img.circle(v.px((*scene.goal)[0]), v.py((*scene.goal)[1]), rr, {120, 20, 20}, 1);
   }
-  for (const SceneBox& b : scene.boxes)
-    if (b.role == SceneBox::Role::Goal) draw_box(b, {220, 40, 40}, {120, 20, 20}, 0.4, 2.0);
+  if (!draw_boxes(SceneBox::Role::Goal, {220, 40, 40}, {120, 20, 20}, 0.4, 2.0) && scene.goal)
+    img.circle(v.px((*scene.goal)[0]), v.py((*scene.goal)[1]), rr, {120, 20, 20}, 1);
   if (scene.start) {
     const double sx = v.px((*scene.start)[0]), sy = v.py((*scene.start)[1]);
-    if (!has_boxes(SceneBox::Role::Start)) {
+    if (!draw_boxes(SceneBox::Role::Start, {30, 160, 60}, {20, 110, 40}, 0.6, 2.0)) {
       img.disc(sx, sy, rr, {30, 160, 60}, 0.6);
       img.circle(sx, sy, rr, {20, 110, 40}, 2);
     }
-    for (const SceneBox& b : scene.boxes)
-      if (b.role == SceneBox::Role::Start) draw_box(b, {30, 160, 60}, {20, 110, 40}, 0.6, 2.0);
     const double len = std::max(3 * rr, 12.0);
     img.line(sx, sy, sx + len * std::cos(scene.start_heading), sy - len * std::sin(scene.start_heading),
              {20, 110, 40}, 2);

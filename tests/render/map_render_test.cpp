@@ -32,19 +32,18 @@ TEST(MapRender, DrawsAFootprintRectangleTurnedByItsHeading) {
   o.scale_bar = false;
   const Image img = render_world(*p.world, scene, o);
   ASSERT_EQ(img.width(), 1000);
-  auto at = [&](double x, double y) { return img.get(static_cast<int>(x * 100), static_cast<int>((10 - y) * 100)); };
+  // The pixel at (x, y) m.
+  auto at = [](const Image& im, const Vec3& q) { return im.get(static_cast<int>(q[0] * 100), static_cast<int>((10 - q[1]) * 100)); };
   // Along the box's length (north-east), 1.5 m out: inside the rectangle.
-  EXPECT_TRUE(greenish(at(5 + 1.5 * std::cos(box.heading), 5 + 1.5 * std::sin(box.heading))));
+  EXPECT_TRUE(greenish(at(img, Vec3(5 + 1.5 * std::cos(box.heading), 5 + 1.5 * std::sin(box.heading), 0))));
   // 0.6 m to the side of its axis: outside the rectangle but inside the robot's 1 m disc,
   // which a footprint replaces.
-  EXPECT_FALSE(greenish(at(5 + 0.6 * std::cos(box.heading + std::numbers::pi / 2),
-                           5 + 0.6 * std::sin(box.heading + std::numbers::pi / 2))));
+  const double side = box.heading + std::numbers::pi / 2;
+  const Vec3 beside(5 + 0.6 * std::cos(side), 5 + 0.6 * std::sin(side), 0);
+  EXPECT_FALSE(greenish(at(img, beside)));
   // Without the rectangle the disc is drawn there.
   scene.boxes.clear();
-  const Image disc = render_world(*p.world, scene, o);
-  auto at_disc = [&](double x, double y) { return disc.get(static_cast<int>(x * 100), static_cast<int>((10 - y) * 100)); };
-  EXPECT_TRUE(greenish(at_disc(5 + 0.6 * std::cos(box.heading + std::numbers::pi / 2),
-                               5 + 0.6 * std::sin(box.heading + std::numbers::pi / 2))));
+  EXPECT_TRUE(greenish(at(render_world(*p.world, scene, o), beside)));
 }
 
 }  // namespace
