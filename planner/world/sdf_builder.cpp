@@ -33,9 +33,11 @@ bool band_cells(const SdfLayout& L, const Aabb& box, double band, int lo[3], int
   for (int a = 0; a < L.dimension; ++a) {
     const double l = (box.min[a] - band - L.origin[a]) / L.resolution - 0.5;
     const double h = (box.max[a] + band - L.origin[a]) / L.resolution - 0.5;
-    lo[a] = static_cast<int>(std::max(0.0, std::ceil(l)));
-    hi[a] = static_cast<int>(std::min(double(L.n[a] - 1), std::floor(h)));
-    if (lo[a] > hi[a]) return false;
+    // Compared before the casts: a box far off the grid has bounds no int holds.
+    const double lo_cell = std::max(0.0, std::ceil(l)), hi_cell = std::min(double(L.n[a] - 1), std::floor(h));
+    if (!(lo_cell <= hi_cell)) return false;
+    lo[a] = static_cast<int>(lo_cell);
+    hi[a] = static_cast<int>(hi_cell);
   }
   return true;
 }

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <random>
 
+#include <nlohmann/json.hpp>
+
 #include "util/input_error.hpp"
 #include "io/map_loader.hpp"
 #include "world/synthetic_maps.hpp"
@@ -36,6 +38,18 @@ TEST(VectorMap, TwoDimensionalMapMatchesItsAnalyticTwin) {
   EXPECT_LT(w.clearance_exact(Vec3(1.2, 6.75, 0)), 0.0);
   EXPECT_GT(w.clearance_exact(Vec3(1.9, 6.2, 0)), 0.0);
   EXPECT_NEAR(w.clearance_exact(Vec3(-1, 4, 0)), -1.0, 1e-12);  // outside the bounds
+}
+
+// An obstacle far off the map (the fuzzer's find: its grid cells overflowed an int, undefined
+// behaviour) is simply outside it: the map loads, and the obstacle's clearance is still exact.
+TEST(VectorMap, AnObstacleFarOffTheMapLoads) {
+  const nlohmann::json j = {{"dimension", 2},
+                            {"bounds", {{"min", {0, 0}}, {"max", {21, 21}}}},
+                            {"obstacles", {{{"type", "rect"}, {"min", {6.0e9, 1}}, {"max", {6.1e9, 2}}},
+                                           {{"type", "rect"}, {"min", {-6.1e9, -5.0e9}}, {"max", {-6.0e9, -4.9e9}}}}}};
+  const World w = load_vector_map(j, ".", "map", "far", 1e8);
+  EXPECT_GT(w.clearance(Vec3(10, 10, 0)), 0.0);
+  EXPECT_NEAR(w.clearance_exact(Vec3(10, 10, 0)), 10.0, 1e-9);  // the bounds' walls are nearest
 }
 
 TEST(VectorMap, ResolutionOverrideAndAutomaticCap) {
