@@ -1,5 +1,8 @@
 #include "model/bicycle.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace bowc {
@@ -79,6 +82,14 @@ Control Bicycle::window_control(const State& s, const Control& z, bool backward)
   const double sign = backward ? -1.0 : 1.0;  // backwards in time, approaching the target means the opposite rate
   return Eigen::Vector2d(clamp(sign * (v_t - s[3]) / 0.5, -a_max_, a_max_),
                          clamp(sign * (d_t - s[4]) / 0.3, -delta_rate_max_, delta_rate_max_));
+}
+
+std::optional<Control> Bicycle::aim_unit(const State& s, const Vec3& target, bool backward) const {
+  // Top forward speed on the arc through the target, the steering clamped to its lock.
+  const auto k = curvature_through(s[0], s[1], s[2], target, backward);
+  if (!k || v_max_ <= 0.0) return std::nullopt;
+  const double delta = std::clamp(std::atan(wheelbase_ * *k), -delta_max_, delta_max_);
+  return Eigen::Vector2d(1.0, std::clamp(0.5 * (delta / delta_max_ + 1.0), 0.0, 1.0));
 }
 
 Control Bicycle::hold_control(const State&) const { return Eigen::Vector2d(0.0, 0.0); }

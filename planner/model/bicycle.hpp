@@ -47,6 +47,7 @@ class Bicycle final : public MotionModel {
   // constants of 0.5 s and 0.3 s: a constant (a, delta_rate) held for a 3 s window only
   // ramps into the speed and steering limits.
   Control window_control(const State& s, const Control& z, bool backward) const override;
+  std::optional<Control> aim_unit(const State& s, const Vec3& target, bool backward) const override;
   Control control_lower() const override;
   Control control_upper() const override;
   std::pair<State, State> velocity_box() const override;

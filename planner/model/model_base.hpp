@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <stdexcept>
 
 #include "model/motion_model.hpp"
@@ -23,6 +24,21 @@ inline FixedState<N> rk4(const FixedState<N>& s, double h, F&& f) {
   const FixedState<N> k3 = f(s + 0.5 * h * k2);
   const FixedState<N> k4 = f(s + h * k3);
   return s + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
+}
+
+// The signed curvature (1/m, positive turning left) of the arc from a pose through a point
+// (2 sin(bearing) / distance; behind the pose, the half circle toward the point's side, as the
+// chord's arc would lead away), for a model that moves along its heading and aims at the point
+// (MotionModel::aim_unit). Backwards in time the pose is retraced with its heading reversed:
+// the curvature returned is then the one to apply forward. nullopt at the point itself.
+inline std::optional<double> curvature_through(double x, double y, double heading, const Vec3& target, bool backward) {
+  const double dx = target[0] - x, dy = target[1] - y;
+  const double dist = std::hypot(dx, dy);
+  if (dist < 1e-9) return std::nullopt;
+  const double facing = heading + (backward ? std::numbers::pi : 0.0);
+  const double bearing = std::remainder(std::atan2(dy, dx) - facing, 2.0 * std::numbers::pi);
+  const double sine = std::abs(bearing) > 0.5 * std::numbers::pi ? std::copysign(1.0, bearing) : std::sin(bearing);
+  return (backward ? -2.0 : 2.0) * sine / dist;
 }
 
 // One explicit Euler step of size h for s' = f(s) (the integrator of Dynobench's systems).

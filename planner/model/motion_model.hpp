@@ -134,6 +134,17 @@ class MotionModel {
     return control_from_unit(z);
   }
 
+  // The candidate z in [0,1]^m that heads straight for `target` as fast as the model goes
+  // (`backward`: the window runs back in time, so its earlier states approach the target),
+  // or nullopt when the model offers none. A guided BOW window tries it first: in open space
+  // it is the answer, found by one rollout instead of a Bayesian optimisation.
+  virtual std::optional<Control> aim_unit(const State& s, const Vec3& target, bool backward) const {
+    (void)s;
+    (void)target;
+    (void)backward;
+    return std::nullopt;
+  }
+
   // The slowest time constant (s) by which the velocities follow their commands through a
   // first-order lag; 0 for models whose controls are rates (the bicycle). Bridge solving
   // sizes its horizons by it (bridge_solver.cpp).

@@ -1,5 +1,6 @@
 #include "model/quadrotor.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -168,6 +169,21 @@ Control Quadrotor::sample_unit(Rng& rng) const {
   u << r * std::cos(phi), r * std::sin(phi), vz_max_ * (2.0 * rng.uniform() - 1.0),
       yaw_rate_max_ * (2.0 * rng.uniform() - 1.0);
   // The clamp only removes rounding at the square's edges.
+  return unit_from_control(u).cwiseMax(0.0).cwiseMin(1.0);
+}
+
+std::optional<Control> Quadrotor::aim_unit(const State& s, const Vec3& target, bool backward) const {
+  // Along the straight line to the target, as fast as both speed limits allow, holding the
+  // yaw; backwards in time the velocity points away from it, a little below the speed limit
+  // (reverse_step finds no earlier state for a command on the limit).
+  Vec3 d = target - position(s);
+  if (backward) d = -d;
+  const double dxy = std::hypot(d[0], d[1]), dz = std::abs(d[2]);
+  if (dxy < 1e-9 && dz < 1e-9) return std::nullopt;
+  const double k = (backward ? 0.98 : 1.0) * std::min(dxy > 1e-9 ? vxy_max_ / dxy : 1e300, dz > 1e-9 ? vz_max_ / dz : 1e300);
+  const double c = std::cos(s[3]), sn = std::sin(s[3]);
+  Control u(4);
+  u << k * (c * d[0] + sn * d[1]), k * (-sn * d[0] + c * d[1]), k * d[2], 0.0;
   return unit_from_control(u).cwiseMax(0.0).cwiseMin(1.0);
 }
 

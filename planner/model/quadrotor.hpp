@@ -48,6 +48,7 @@ class Quadrotor final : public MotionModel {
   // floor needs a near-vertical command, 2% of a uniform draw and 20% of this one
   // (docs/MEASUREMENTS.md, "Slow candidates for the quadrotor").
   Control sample_unit(Rng& rng) const override;
+  std::optional<Control> aim_unit(const State& s, const Vec3& target, bool backward) const override;
   std::pair<State, State> velocity_box() const override;
   std::string state_limit_violation(const State& s, double tol) const override;
 

@@ -1,5 +1,9 @@
 #include "model/unicycle.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 namespace bowc {
 
 const std::array<LimitSpec, 4>& Unicycle::specs() {
@@ -87,6 +91,15 @@ Control Unicycle::hold_control(const State& s) const {
 
 Control Unicycle::control_lower() const { return Eigen::Vector2d(0.0, -omega_max_); }
 Control Unicycle::control_upper() const { return Eigen::Vector2d(v_max_, omega_max_); }
+
+std::optional<Control> Unicycle::aim_unit(const State& s, const Vec3& target, bool backward) const {
+  // The constant command on the arc through the target, at top speed unless the turn needs a
+  // slower one.
+  const auto k = curvature_through(s[0], s[1], s[2], target, backward);
+  if (!k) return std::nullopt;
+  const double v = std::abs(*k) * v_max_ > omega_max_ ? omega_max_ / std::abs(*k) : v_max_;
+  return unit_from_control(Eigen::Vector2d(v, std::clamp(v * *k, -omega_max_, omega_max_))).cwiseMax(0.0).cwiseMin(1.0);
+}
 
 std::pair<State, State> Unicycle::velocity_box() const {
   State lo = State::Zero(kStateDim), hi = State::Zero(kStateDim);

@@ -37,6 +37,7 @@ class Unicycle final : public MotionModel {
   double velocity_lag_s() const override { return kTau; }
   Control control_lower() const override;
   Control control_upper() const override;
+  std::optional<Control> aim_unit(const State& s, const Vec3& target, bool backward) const override;
   std::pair<State, State> velocity_box() const override;
   std::string state_limit_violation(const State& s, double tol) const override;
 

@@ -9,6 +9,11 @@ namespace {
 // Extensions stop at the state closest to the target, but never before this many steps.
 constexpr int kMinCommitSteps = 5;
 SeArdKernel kernel_for(int m, double length_scale) { return SeArdKernel::isotropic(m, length_scale, 1.0); }
+// The room a window's start needs to aim: aim_room turning radii at top speed, for a robot
+// that moves along its heading (a holonomic one needs none).
+double aim_room(const BowParams& p, const ModelCapabilities& c) {
+  return c.holonomic || c.max_turn_rate <= 0.0 ? 0.0 : p.aim_room * c.max_speed / c.max_turn_rate;
+}
 }  // namespace
 
 BowWindow::BowWindow(const Problem& problem, const BowParams& params, Direction direction, double radius)
@@ -21,6 +26,7 @@ BowWindow::BowWindow(const Problem& problem, const BowParams& params, Direction 
       required_steps_(std::min(window_steps_, commit_steps_ + static_cast<int>(std::lround(params.lookahead_s / problem.model->dt())))),
       m_(problem.model->control_dim()),
       reach_speed_(problem.model->capabilities().max_speed),
+      aim_room_(aim_room(params, problem.model->capabilities())),
       reward_gp_(kernel_for(problem.model->control_dim(), params.length_scale), 1e-6),
       constraint_gp_(kernel_for(problem.model->control_dim(), params.length_scale), 1e-6),
       rollouts_(static_cast<std::size_t>(params.initial_samples + params.bo_samples), Rollout(window_steps_)),
@@ -71,9 +77,16 @@ WindowResult BowWindow::run(const State& from, const Vec3& target, Rng& rng, Win
   const int total = params_.initial_samples + params_.bo_samples;
   const bool watch = observer && observer->wants_windows() && observer->take_window(worker);
   WindowEvent ev;
+  // A guided window tries the model's aimed control first (aim_first).
+  const bool backward = direction_ == Direction::Backward;
+  std::optional<Control> aimed;
+  if (params_.aim_first && field && problem_.world->clearance(origin) - radius_ >= aim_room_)
+    aimed = model.aim_unit(from, target, backward);
   for (int i = 0; i < total; ++i) {
     Control& z = zs_[static_cast<std::size_t>(i)];
-    if (i < params_.initial_samples || reward_gp_.size() == 0) {
+    if (i == 0 && aimed) {
+      z = *aimed;
+    } else if (i < params_.initial_samples || reward_gp_.size() == 0) {
       z = model.sample_unit(rng);
     } else {
       z = maximise_acquisition(rng, acq, stats);
@@ -94,13 +107,18 @@ WindowResult BowWindow::run(const State& from, const Vec3& target, Rng& rng, Win
     if (watch) {
       WindowCandidateEvent ce;
       ce.z = z;
-      ce.control = r.steps > 0 ? r.controls[0] : model.window_control(from, z, direction_ == Direction::Backward);
+      ce.control = r.steps > 0 ? r.controls[0] : model.window_control(from, z, backward);
       ce.reward = reward;
       ce.margin = r.min_margin;
       ce.feasible = feasible;
       ce.from_acquisition = i >= params_.initial_samples;
       for (int k = 0; k <= r.steps; ++k) ce.rollout.push_back(model.position(r.states[static_cast<std::size_t>(k)]));
       ev.candidates.push_back(std::move(ce));
+    }
+    // Free and gaining enough: the optimisation would only refine what is already good.
+    if (i == 0 && aimed && feasible && reward >= params_.aim_accept) {
+      ++stats.aimed_commits;
+      break;
     }
   }
   if (res.chosen >= 0) {

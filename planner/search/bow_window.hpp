@@ -3,7 +3,9 @@
 // for one window.
 //
 //   1. initial_samples random controls, drawn by the model (MotionModel::sample_unit), are
-//      rolled out (rollout.hpp);
+//      rolled out (rollout.hpp); in a guided window (aim_first) the first is instead the
+//      model's control aimed at the target (MotionModel::aim_unit), and when that one is free
+//      and gains aim_accept of the window's reach it is committed at once, skipping 2-3;
 //   2. a reward GP learns progress toward the local target at the rollout's closest point
 //      (normalised by the window's reach), and a constraint GP learns the window's minimum
 //      clearance margin (a signed distance, capped), which says far more than a 0/1 label;
@@ -17,6 +19,7 @@
 // at the window), so what is committed always has a free continuation; requiring the whole
 // 3 s of a constant control to be free (the reference implementation) starves narrow
 // passages, where few constant controls survive that long.
+#include <optional>
 #include <vector>
 
 #include "gp/acquisition.hpp"
@@ -31,6 +34,7 @@ namespace bowc {
 struct WindowStats {
   long windows = 0;
   long gp_evaluations = 0;  // GP predictions (acquisition maximisation and grids)
+  long aimed_commits = 0;   // windows that committed their aimed first candidate (aim_first)
   RolloutCounters rollout;
 };
 
@@ -68,6 +72,8 @@ class BowWindow {
   int window_steps_, commit_steps_, required_steps_;
   int m_;
   double reach_speed_;  // the model's top speed: rewards are progress over speed x window
+  // The clearance beyond the robot's radius a window's start needs before it aims (aim_room).
+  double aim_room_;
   GaussianProcess reward_gp_, constraint_gp_;
   std::vector<Rollout> rollouts_;  // one per candidate, allocated once
   std::vector<Control> zs_;

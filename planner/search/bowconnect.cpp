@@ -814,6 +814,7 @@ nlohmann::json worker_stats(const Worker& w) {
           {"rollouts", w.stats.rollout.rollouts},
           {"rollout_steps", w.stats.rollout.steps},
           {"gp_evaluations", w.stats.gp_evaluations},
+          {"aimed_commits", w.stats.aimed_commits},
           {"collision_checks", w.stats.rollout.collision_checks},
           {"connection_attempts", w.connection_attempts},
           {"gate_rejections", w.gate_rejections},

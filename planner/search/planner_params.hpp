@@ -45,6 +45,15 @@ struct BowParams {
   double guided_share = 0.7;      // the share of windows that start best-first on the field
   double guide_ahead_m = 0.0;     // how far along the field a guided window steers; 0: half a window's reach
   bool guided_reward = true;      // guided windows' reward is progress on the field, not toward a point
+  // A guided window first rolls out the model's aimed candidate (MotionModel::aim_unit), and
+  // commits it without the GPs' samples when it is free and gains at least this share of the
+  // window's reach (top speed x window_s) on the field.
+  bool aim_first = true;
+  double aim_accept = 0.5;
+  // ... and only from where the clearance beyond its radius is this many turning radii at top
+  // speed, for a robot that moves along its heading: in a narrow passage an arc aimed along
+  // the field at top speed ends where it cannot turn (docs/MEASUREMENTS.md, "Aimed windows").
+  double aim_room = 0.25;
   // For models that cannot turn in place (the bicycle; ModelCapabilities::turns_in_place):
   double car_heading_weight = 1.0;  // nearest node by distance + weight * R_min * bearing error
   int car_cell_cap = 8;             // window starts per robot-radius cell (0: all nodes)

@@ -1,5 +1,7 @@
 // The three models against the executable spec, their limits, and time reversal.
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -253,6 +255,66 @@ TEST(MotionModel, ReverseStepIsAnExactForwardStepBackwards) {
     std::printf("[ drift ] %s reverse_step: %d steps, worst one-step error %.2e, 5 s replay drift %.2e\n",
                 name.c_str(), steps, worst_step, worst_drift);
   }
+}
+
+// A model's aimed candidate (MotionModel::aim_unit), held as BOW holds it, passes near its
+// target: from rest and at speed, forwards and (states running back in time) backwards, for a
+// target ahead of the robot within 60 degrees of its heading (behind, a robot that moves
+// along its heading has to come round first).
+TEST(MotionModel, AimedCandidatePassesNearItsTarget) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int models_aiming = 0;
+  for (const auto& name : model_names()) {
+    auto m = make_model(name);
+    const bool holonomic = m->capabilities().holonomic;
+    bool aims = false;
+    for (const bool backward : {false, true}) {
+      std::vector<double> approach;  // closest approach over the distance, per trial
+      for (int trial = 0; trial < 40; ++trial) {
+        std::vector<double> pose(static_cast<std::size_t>(m->pose_dim()), 0.0);
+        pose.back() = 6.0 * unit(rng) - 3.0;
+        State s = m->rest_state(pose);
+        const auto vel = m->velocity_indices();
+        // Moving along its heading on every other trial, and always backwards for a model whose
+        // lag never reaches rest (its backward roots cruise: a state at rest has no past).
+        if ((trial % 2 == 1 || (backward && !m->capabilities().rests_exactly)) && !vel.empty() && m->position_dim() == 2)
+          s[vel[0]] = 0.5 * m->capabilities().max_speed;
+        const double facing = pose.back() + (backward ? std::numbers::pi : 0.0);
+        const double bearing = facing + (holonomic ? 2.0 * std::numbers::pi * unit(rng) : (unit(rng) - 0.5) * 2.0 * std::numbers::pi / 3.0);
+        const double dist = 1.0 + 1.5 * unit(rng);
+        Vec3 target = m->position(s) + dist * Vec3(std::cos(bearing), std::sin(bearing), 0.0);
+        if (m->position_dim() == 3) target[2] += 0.5 * (unit(rng) - 0.5);
+        const auto z = m->aim_unit(s, target, backward);
+        if (!z) break;
+        aims = true;
+        ASSERT_TRUE(((z->array() >= 0.0) && (z->array() <= 1.0)).all()) << name;
+        double closest = (m->position(s) - target).norm();
+        for (int k = 0; k < 80; ++k) {
+          const Control u = m->window_control(s, *z, backward);
+          if (backward) {
+            auto r = m->reverse_step(s, u);
+            if (!r) break;
+            s = r->state;
+          } else {
+            s = m->step(s, u);
+          }
+          closest = std::min(closest, (m->position(s) - target).norm());
+        }
+        approach.push_back(closest / dist);
+      }
+      if (!aims) break;
+      std::sort(approach.begin(), approach.end());
+      const double median = approach[approach.size() / 2], worst = approach.back();
+      std::printf("[ aim ] %s %s: closest approach, median %.2f and worst %.2f of the distance\n", name.c_str(),
+                  backward ? "backward" : "forward", median, worst);
+      // The arc assumes the speed and steering it commands; from rest they lag behind it.
+      EXPECT_LT(median, 0.1) << name << (backward ? " backward" : " forward");
+      EXPECT_LT(worst, 0.7) << name << (backward ? " backward" : " forward");
+    }
+    models_aiming += aims ? 1 : 0;
+  }
+  EXPECT_GE(models_aiming, 3);  // the unicycle, the bicycle and the quadrotor aim
 }
 
 }  // namespace

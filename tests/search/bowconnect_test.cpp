@@ -229,11 +229,17 @@ TEST(BowConnect, FindsOutDuringTheRunWhetherItsBackwardTreePays) {
   ASSERT_TRUE(uni.solved) << uni.message;
   EXPECT_EQ(uni.stats.at("bridges_joined"), 0);
   EXPECT_EQ(turned(uni), 1) << uni.stats.dump();
-  const PlanResult car = run(load("narrow-passage-2", "bicycle"), "bowconnect", 1, params);
-  ASSERT_TRUE(car.solved) << car.message;
-  EXPECT_GT(car.stats.at("bridges_joined").get<long>(), 0);
-  EXPECT_EQ(turned(car), 0);
-  EXPECT_EQ(car.stats.at("solution"), "bridge");
+  // The car's bridges close, its backward worker stays backward, and some answers go
+  // through a bridge (others the forward tree finds first).
+  int bridged = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    const PlanResult car = run(load("narrow-passage-2", "bicycle"), "bowconnect", seed, params);
+    ASSERT_TRUE(car.solved) << car.message;
+    EXPECT_GT(car.stats.at("bridges_joined").get<long>(), 0) << seed;
+    EXPECT_EQ(turned(car), 0) << seed;
+    bridged += car.stats.at("solution") == "bridge";
+  }
+  EXPECT_GT(bridged, 0);
   // The turned worker races from the forward tree's best node (split_from_frontier): its tree
   // starts with that node's controls as a prefix, and an answer through it replays from the
   // start. Off, it starts at the start.

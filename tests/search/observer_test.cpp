@@ -55,8 +55,13 @@ TEST(PlanObserver, ReceivesEveryKindOfEvent) {
   EXPECT_GT(rec.windows, 0);
   EXPECT_EQ(rec.grids, rec.windows);
   EXPECT_EQ(rec.bad_grids, 0);
-  const BowParams defaults;  // initial plus acquisition samples, every window
-  EXPECT_EQ(rec.candidates, rec.windows * (defaults.initial_samples + defaults.bo_samples));
+  // Initial plus acquisition samples, every window, but one where an aimed candidate was
+  // committed at once (aim_first).
+  const BowParams defaults;
+  long aimed = 0;
+  for (const auto& w : res.stats.at("workers")) aimed += w.at("aimed_commits").get<long>();
+  EXPECT_GT(aimed, 0);
+  EXPECT_EQ(rec.candidates, (rec.windows - aimed) * (defaults.initial_samples + defaults.bo_samples) + aimed);
   EXPECT_GT(rec.chosen_feasible, 0);
   EXPECT_EQ(rec.solutions, 1);
   EXPECT_EQ(rec.edges, rec.forward_edges + rec.backward_edges);

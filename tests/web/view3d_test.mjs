@@ -64,7 +64,9 @@ await check('mesh obstacles (STL, OBJ) come from the server; a 2-D map hides the
 });
 
 await check('a quadrotor plan draws its trees and trajectory in 3-D; dragging orbits', async (page) => {
-  await page.goto(`${base}/?map=quad-2&seed=1&deterministic=true`);
+  // Both trees from the first window (stagger_windows 0): a plan this short is otherwise over
+  // before the second worker starts.
+  await page.goto(`${base}/?map=quad-2&seed=1&deterministic=true&p.stagger_windows=0`);
   await waitStatus(page, /^ready$/);
   const before = describe(await shot(page));
   await page.click('#plan');
