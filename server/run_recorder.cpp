@@ -342,7 +342,8 @@ nlohmann::json RunRecorder::window_json(const WindowEvent& e, long skipped) cons
     for (int i = 0; i < c.control.size(); ++i) u.push_back(r3(c.control[i]));
     for (const auto& p : c.rollout) roll.push_back(point(p));
     cands.push_back({{"z", z}, {"control", u}, {"reward", r3(c.reward)}, {"margin", r3(c.margin)},
-                     {"feasible", c.feasible}, {"acquired", c.from_acquisition}, {"rollout", roll}});
+                     {"feasible", c.feasible}, {"acquired", c.from_acquisition}, {"aimed", c.aimed},
+                     {"rollout", roll}});
   }
   nlohmann::json m = {{"type", "window"},      {"worker", e.worker},  {"direction", to_string(e.direction)},
                       {"from", point(e.from)}, {"target", point(e.target)}, {"chosen", e.chosen},

@@ -26,6 +26,7 @@ struct WindowCandidateEvent {
   double margin;                  // the window's minimum clearance margin (m)
   bool feasible;
   bool from_acquisition;          // chosen by the acquisition (false: initial random sample)
+  bool aimed = false;             // the model's control aimed along the field (aim_first), not random
   std::vector<Vec3> rollout;      // positions of the rollout, as a polyline
 };
 

@@ -112,6 +112,7 @@ WindowResult BowWindow::run(const State& from, const Vec3& target, Rng& rng, Win
       ce.margin = r.min_margin;
       ce.feasible = feasible;
       ce.from_acquisition = i >= params_.initial_samples;
+      ce.aimed = i == 0 && aimed.has_value();
       for (int k = 0; k <= r.steps; ++k) ce.rollout.push_back(model.position(r.states[static_cast<std::size_t>(k)]));
       ev.candidates.push_back(std::move(ce));
     }

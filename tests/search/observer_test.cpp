@@ -14,7 +14,7 @@ namespace {
 struct Recorder : PlanObserver {
   std::mutex mu;
   int edges = 0, forward_edges = 0, backward_edges = 0, windows = 0, grids = 0, connections = 0, solutions = 0;
-  int candidates = 0, chosen_feasible = 0, bad_grids = 0;
+  int candidates = 0, chosen_feasible = 0, bad_grids = 0, aimed_alone = 0, aimed_misplaced = 0;
   bool wants_windows() const override { return true; }
   bool wants_window_grid() const override { return true; }
   int window_grid_size() const override { return 8; }
@@ -27,6 +27,8 @@ struct Recorder : PlanObserver {
     std::lock_guard l(mu);
     ++windows;
     candidates += static_cast<int>(w.candidates.size());
+    for (std::size_t i = 0; i < w.candidates.size(); ++i) aimed_misplaced += w.candidates[i].aimed && i > 0;
+    aimed_alone += w.candidates.size() == 1 && w.candidates[0].aimed;
     if (w.chosen >= 0 && w.candidates[static_cast<std::size_t>(w.chosen)].feasible) ++chosen_feasible;
     if (w.grid.size == 8) {
       ++grids;
@@ -61,6 +63,8 @@ TEST(PlanObserver, ReceivesEveryKindOfEvent) {
   long aimed = 0;
   for (const auto& w : res.stats.at("workers")) aimed += w.at("aimed_commits").get<long>();
   EXPECT_GT(aimed, 0);
+  EXPECT_EQ(rec.aimed_alone, aimed);  // each committed at once, the window's only candidate
+  EXPECT_EQ(rec.aimed_misplaced, 0);  // an aimed candidate is always the first
   EXPECT_EQ(rec.candidates, (rec.windows - aimed) * (defaults.initial_samples + defaults.bo_samples) + aimed);
   EXPECT_GT(rec.chosen_feasible, 0);
   EXPECT_EQ(rec.solutions, 1);

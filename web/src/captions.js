@@ -13,9 +13,14 @@ export function caption(m) {
     case 'window': {
       const feasible = m.candidates.filter((c) => c.feasible).length;
       const acquired = m.candidates.filter((c) => c.acquired).length;
+      const aimed = m.candidates.some((c) => c.aimed);
       const unseen = m.skipped ? ` (${m.skipped} windows since the last one shown are not drawn)` : '';
+      if (aimed && m.candidates.length === 1 && m.chosen === 0) {
+        return `${who(m.worker, m.direction)} plans a window${unseen}: the control aimed straight along the cost-to-go ` +
+          'field stays clear and gains enough, so it is committed at once, without the GPs.';
+      }
       return `${who(m.worker, m.direction)} plans a window${unseen}: ${m.candidates.length} controls rolled out ` +
-        `(${acquired} chosen by the acquisition, the rest at random), ${feasible} stay clear of obstacles; ` +
+        `(${aimed ? 'the first aimed along the field, ' : ''}${acquired} chosen by the acquisition, the rest at random), ${feasible} stay clear of obstacles; ` +
         (m.chosen < 0 ? 'none is feasible, so nothing is added.' :
           `#${m.chosen} makes the most progress among them. The constraint GP's P(feasible) steers the next samples away from walls.`);
     }

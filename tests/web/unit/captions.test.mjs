@@ -26,6 +26,15 @@ test('window counts candidates, acquired and feasible ones, and names the chosen
     "The constraint GP's P(feasible) steers the next samples away from walls.");
 });
 
+test('window whose aimed control was committed at once, and one where it was only the first sample', () => {
+  assert.equal(caption({ type: 'window', worker: 0, direction: 'forward', candidates: [{ feasible: true, acquired: false, aimed: true }], chosen: 0 }),
+    'worker 0 (forward, from the start) plans a window: the control aimed straight along the cost-to-go field stays ' +
+    'clear and gains enough, so it is committed at once, without the GPs.');
+  const candidates = [{ feasible: false, acquired: false, aimed: true }, { feasible: true, acquired: false }, { feasible: true, acquired: true }];
+  assert.match(caption({ type: 'window', worker: 0, direction: 'forward', candidates, chosen: 2 }),
+    /3 controls rolled out \(the first aimed along the field, 1 chosen by the acquisition, the rest at random\), 2 stay clear/);
+});
+
 test('window with nothing feasible', () => {
   assert.match(caption({ type: 'window', worker: 1, direction: 'backward', candidates: [{ feasible: false, acquired: false }], chosen: -1 }),
     /1 controls rolled out \(0 chosen by the acquisition, the rest at random\), 0 stay clear of obstacles; none is feasible, so nothing is added\.$/);
