@@ -225,10 +225,19 @@ TEST(BowConnect, FindsOutDuringTheRunWhetherItsBackwardTreePays) {
     return n;
   };
   const nlohmann::json params = {{"deterministic", true}, {"workers", 2}, {"stagger_windows", 0}};
-  const PlanResult uni = run(load("narrow-passage-2", "unicycle"), "bowconnect", 1, params);
-  ASSERT_TRUE(uni.solved) << uni.message;
-  EXPECT_EQ(uni.stats.at("bridges_joined"), 0);
-  EXPECT_EQ(turned(uni), 1) << uni.stats.dump();
+  // The unicycle's bridges never close, and on most seeds its backward worker turns forward
+  // (on others its plan ends first, or pairs that pass the gate but not the sight check keep
+  // it backward; which seeds depends on the build's floating point: seeds 1-5 turn 4 times in
+  // Release, 3 times with the sanitizers).
+  int uni_turned = 0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    const PlanResult uni = run(load("narrow-passage-2", "unicycle"), "bowconnect", seed, params);
+    ASSERT_TRUE(uni.solved) << uni.message;
+    EXPECT_EQ(uni.stats.at("bridges_joined"), 0) << seed;
+    EXPECT_LE(turned(uni), 1) << uni.stats.dump();
+    uni_turned += turned(uni);
+  }
+  EXPECT_GE(uni_turned, 2);
   // The car's bridges close, its backward worker stays backward, and some answers go
   // through a bridge (others the forward tree finds first).
   int bridged = 0;
