@@ -26,6 +26,15 @@ inline FixedState<N> rk4(const FixedState<N>& s, double h, F&& f) {
   return s + (h / 6.0) * (k1 + 2.0 * k2 + 2.0 * k3 + k4);
 }
 
+// One explicit Euler step of size h for s' = f(s) (the integrator of Dynobench's systems).
+template <int N, class F>
+inline FixedState<N> euler(const FixedState<N>& s, double h, F&& f) {
+  return s + h * f(s);
+}
+
+// An angle in [-pi, pi), as Dynobench's systems keep theirs.
+inline double wrap_angle(double a) { return a - 2.0 * std::numbers::pi * std::floor((a + std::numbers::pi) / (2.0 * std::numbers::pi)); }
+
 // The signed curvature (1/m, positive turning left) of the arc from a pose through a point
 // (2 sin(bearing) / distance; behind the pose, the half circle toward the point's side, as the
 // chord's arc would lead away), for a model that moves along its heading and aims at the point
@@ -36,19 +45,10 @@ inline std::optional<double> curvature_through(double x, double y, double headin
   const double dist = std::hypot(dx, dy);
   if (dist < 1e-9) return std::nullopt;
   const double facing = heading + (backward ? std::numbers::pi : 0.0);
-  const double bearing = std::remainder(std::atan2(dy, dx) - facing, 2.0 * std::numbers::pi);
+  const double bearing = wrap_angle(std::atan2(dy, dx) - facing);
   const double sine = std::abs(bearing) > 0.5 * std::numbers::pi ? std::copysign(1.0, bearing) : std::sin(bearing);
   return (backward ? -2.0 : 2.0) * sine / dist;
 }
-
-// One explicit Euler step of size h for s' = f(s) (the integrator of Dynobench's systems).
-template <int N, class F>
-inline FixedState<N> euler(const FixedState<N>& s, double h, F&& f) {
-  return s + h * f(s);
-}
-
-// An angle in [-pi, pi), as Dynobench's systems keep theirs.
-inline double wrap_angle(double a) { return a - 2.0 * std::numbers::pi * std::floor((a + std::numbers::pi) / (2.0 * std::numbers::pi)); }
 
 // How a robot that turns in place drives straight from pose (x, y, heading) to the point
 // (tx, ty): facing it, or, when it may reverse and that turns less, facing away with a
