@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <future>
 #include <mutex>
 #include <numbers>
@@ -831,6 +832,23 @@ nlohmann::json worker_stats(const Worker& w) {
           {"time_s", {{"sample", w.times.sample_s}, {"window", w.times.window_s}, {"connect", w.times.connect_s}, {"grow", w.times.grow_s}}}};
 }
 
+// The stats of a worker that was never made, shaped as `made` (a made worker's): every
+// count zero.
+nlohmann::json unstarted_worker_stats(const nlohmann::json& made, int id, Direction d) {
+  nlohmann::json j = made;
+  std::function<void(nlohmann::json&)> zero = [&zero](nlohmann::json& v) {
+    if (v.is_object())
+      for (auto& [k, x] : v.items()) zero(x);
+    else if (v.is_number())
+      v = 0;
+  };
+  zero(j);
+  j["worker"] = id;
+  j["direction"] = to_string(d);
+  j["turned_forward_at_window"] = -1;
+  return j;
+}
+
 }  // namespace
 
 std::vector<PlannerInfo> bow_planner_infos() {
@@ -884,7 +902,9 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   }
   const double guidance_s = seconds_since(guidance_t0);
   const auto workers_t0 = Clock::now();
-  for (int i = 0; i < n; ++i) {
+  // Worker i with its tree's root (the start, or a state sampled in the goal region), or
+  // nullptr when no free root was found near the goal (the worker sits out).
+  auto make_worker = [&](int i) -> std::unique_ptr<Worker> {
     const Direction d = i < n_forward ? Direction::Forward : Direction::Backward;
     auto w = std::make_unique<Worker>(i, d, s.cell, p.world->dimension(), coarse, Rng::for_worker(req.seed, i));
     if (s.policy.heading_aware && params.car_cell_cap > 0)
@@ -897,12 +917,22 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
       }
     } else {
       auto g = sample_goal_state(p, s.policy, root_rng, s.radius);
-      if (!g) continue;  // no free rest state found near the goal: this worker sits out
+      if (!g) return nullptr;
       w->tree.add_root(*g, p.model->position(*g));
     }
-    if (i == 0) w->start_growing(p, params, s.policy, s.radius, d, s.to_goal.get());
-    s.workers.push_back(std::move(w));
-  }
+    return w;
+  };
+  s.workers.push_back(make_worker(0));  // forward: n_forward >= 1
+  s.workers[0]->start_growing(p, params, s.policy, s.radius, Direction::Forward, s.to_goal.get());
+  // The others are made when they join, by worker 0's thread before any other runs, so that a
+  // plan ended within stagger_windows (most short ones) costs what BOW's does. Their roots
+  // come from root_rng in the same order whenever they are made.
+  bool others_made = n == 1;
+  auto make_others = [&] {
+    for (int i = 1; i < n; ++i)
+      if (auto w = make_worker(i)) s.workers.push_back(std::move(w));
+    others_made = true;
+  };
   // What a worker needs to grow that the others never read, made when it joins (on its own
   // thread): its window, and a backward worker's guide. A worker that never joins (the plan
   // ended within stagger_windows) then costs only its tree's root.
@@ -922,26 +952,24 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   const double setup_s = seconds_since(s.t0);
   const double workers_s = seconds_since(workers_t0);
   // Worker 0 grows alone until it has run stagger_windows iterations; then the others join.
-  auto may_join = [&s, &params] { return s.workers[0]->iterations >= params.stagger_windows; };
-  if (params.deterministic || s.workers.size() == 1) {
-    std::vector<char> joined(s.workers.size(), 0);
+  auto may_join = [&s, &params, &others_made] { return !others_made && s.workers[0]->iterations >= params.stagger_windows; };
+  if (params.deterministic || n == 1) {
+    std::size_t prepared = 0;
     while (!s.should_stop())
       for (std::size_t i = 0; i < s.workers.size(); ++i) {
         if (s.should_stop()) break;
-        if (!joined[i]) {
-          if (i > 0 && !may_join()) continue;
-          prepare(*s.workers[i]);
-          joined[i] = 1;
-        }
+        if (i == prepared) prepare(*s.workers[prepared++]);
         iterate(s, *s.workers[i]);
+        if (i == 0 && may_join()) make_others();
       }
   } else {
     // Worker 0 on this thread, the others on their own, each kept on its own core when there
     // are enough: a new thread otherwise often starts on its parent's core, and for the few
     // milliseconds a plan lasts both run at half speed (docs/MEASUREMENTS.md, "Cores").
-    CoreAffinity cores(static_cast<int>(s.workers.size()));
+    CoreAffinity cores(n);
     std::vector<std::unique_ptr<WorkerThread>> threads;
     auto start_others = [&] {
+      make_others();
       cores.pin(0);
       for (std::size_t i = 1; i < s.workers.size(); ++i) {
         cpu_set_t core;
@@ -957,7 +985,7 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
     Worker& first = *s.workers[0];
     prepare(first);
     while (!s.should_stop()) {
-      if (threads.empty() && may_join()) start_others();
+      if (may_join()) start_others();
       iterate(s, first);
     }
     const auto join_t0 = Clock::now();
@@ -968,6 +996,10 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   PlanResult out;
   out.stats["workers"] = nlohmann::json::array();
   for (const auto& w : s.workers) out.stats["workers"].push_back(worker_stats(*w));
+  // Workers never made (the plan ended before they could join) are listed as they would
+  // have started: no windows, no tree.
+  for (int i = static_cast<int>(s.workers.size()); !others_made && i < n; ++i)
+    out.stats["workers"].push_back(unstarted_worker_stats(out.stats["workers"][0], i, i < n_forward ? Direction::Forward : Direction::Backward));
   out.stats["deterministic"] = params.deterministic;
   out.stats["guidance_s"] = guidance_s;
   out.stats["setup_s"] = setup_s;

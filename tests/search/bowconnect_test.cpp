@@ -309,7 +309,8 @@ TEST(BowConnect, ItsForwardTreeGrowsAsBowsOneTree) {
 }
 
 // stagger_windows: the other workers start once worker 0 has run that many windows, in
-// deterministic mode as in threads; a problem solved sooner never starts them.
+// deterministic mode as in threads; a problem solved sooner never makes them (no tree, no
+// root: the plan costs what BOW's does), and its stats still list them.
 TEST(BowConnect, OtherWorkersStartAfterTheStagger) {
   struct FirstWindows : PlanObserver {
     std::mutex m;
@@ -332,7 +333,10 @@ TEST(BowConnect, OtherWorkersStartAfterTheStagger) {
   }
   const PlanResult threads = run(p, "bowconnect", 4, {{"stagger_windows", 100000}}, 30.0);
   ASSERT_TRUE(threads.solved) << threads.message;
+  ASSERT_EQ(threads.stats["workers"].size(), 2u);
   EXPECT_EQ(threads.stats["workers"][1]["windows"], 0);
+  EXPECT_EQ(threads.stats["workers"][1]["tree_size"], 0);
+  EXPECT_EQ(threads.stats["workers"][1]["direction"], "backward");
   EXPECT_TRUE(check_feasibility(p, threads.trajectory).ok);
 }
 
