@@ -39,6 +39,10 @@ struct BowParams {
   // our problems in fewer, sooner than a second could start and help (docs/MEASUREMENTS.md,
   // "Where BOWConnect's milliseconds went").
   int stagger_windows = 40;
+  // And, for a goal region, until worker 0 has also gone this many windows without getting
+  // nearer the goal on the field (0: not): a tree that keeps progressing rarely gains from a
+  // second one, which would only slow it (docs/MEASUREMENTS.md, "Joining when the first stalls").
+  int stagger_stall = 10;
   double connect_radius = 0.0;    // 0: max(1 m, three robot radii)
   // Guidance by a cost-to-go field (world/cost_to_go.hpp, search/guided_frontier.hpp).
   bool guidance = true;

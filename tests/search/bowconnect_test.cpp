@@ -324,8 +324,8 @@ TEST(BowConnect, OtherWorkersStartAfterTheStagger) {
   const Problem p = load("bugtrap", "unicycle");
   for (const int stagger : {0, 12}) {
     FirstWindows seen;
-    const PlanResult r = test::plan_with(p, "bowconnect", 4, 30.0, {{"deterministic", true}, {"stagger_windows", stagger}},
-                                           test::Watch{&seen});
+    const PlanResult r = test::plan_with(p, "bowconnect", 4, 30.0,
+                                         {{"deterministic", true}, {"stagger_windows", stagger}, {"stagger_stall", 0}}, test::Watch{&seen});
     ASSERT_TRUE(r.solved) << r.message;
     const auto first_other = std::find_if(seen.order.begin(), seen.order.end(), [](int w) { return w != 0; });
     ASSERT_NE(first_other, seen.order.end());
@@ -338,6 +338,26 @@ TEST(BowConnect, OtherWorkersStartAfterTheStagger) {
   EXPECT_EQ(threads.stats["workers"][1]["tree_size"], 0);
   EXPECT_EQ(threads.stats["workers"][1]["direction"], "backward");
   EXPECT_TRUE(check_feasibility(p, threads.trajectory).ok);
+}
+
+// stagger_stall: past the stagger the others join only once worker 0 stops progressing on the
+// field. Through the forest it does not stop, so they are never made; before office's doors it
+// does (seeds 1-4; asked of most seeds, not each, since the sanitizers' build rounds otherwise).
+TEST(BowConnect, OtherWorkersWaitForTheFirstToStall) {
+  auto joined = [](const std::string& map, int stall) {
+    const Problem p = load(map, "unicycle");
+    int n = 0;
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      const PlanResult r = run(p, "bowconnect", seed, {{"deterministic", true}, {"stagger_windows", 1}, {"stagger_stall", stall}}, 30.0);
+      EXPECT_TRUE(r.solved) << r.message;
+      EXPECT_TRUE(check_feasibility(p, r.trajectory).ok);
+      n += r.stats["workers"][1]["windows"].get<long>() > 0 ? 1 : 0;
+    }
+    return n;
+  };
+  EXPECT_EQ(joined("forest", 0), 4);
+  EXPECT_LE(joined("forest", 10), 1);
+  EXPECT_GE(joined("office", 10), 3);
 }
 
 TEST(BowConnect, UnknownPlannerAndBadParamsAreInputErrors) {
