@@ -6,6 +6,7 @@ namespace bowc {
 
 // The parameters of the car-like search (a model that cannot turn in place).
 const CapabilityCondition kCarsOnly = {{"turns_in_place", false}};
+const CapabilityCondition kAlongHeading = {{"holonomic", false}};
 
 const ParamTable<BowParams>& bow_param_table() {
   using P = BowParams;
@@ -39,7 +40,7 @@ const ParamTable<BowParams>& bow_param_table() {
       {"guided_reward", &P::guided_reward, 0, 1, "with guidance: a guided window's reward is its progress on the field (the length of path left), not toward a point ahead on it"},
       {"aim_first", &P::aim_first, 0, 1, "with guidance: a guided window's first candidate is the model's control aimed straight at the field's way ahead (where the model offers one: the unicycle's arc through it, the quadrotor's straight line), and when that is free and gains aim_accept of the window's reach on the field it is committed at once, without the GPs' samples (in open space one rollout instead of a Bayesian optimisation)"},
       {"aim_accept", &P::aim_accept, 0.0, 1.0, "with aim_first: the share of the window's reach (top speed x window_s) the aimed candidate must gain on the field to be committed without the GPs"},
-      {"aim_room", &P::aim_room, 0.0, 10.0, "with aim_first, a robot that moves along its heading: a window aims only from a node whose clearance beyond the robot's radius is this many turning radii at top speed (top speed / top turn rate); in a narrow passage an arc aimed along the field at top speed ends where the robot cannot turn"},
+      {"aim_room", &P::aim_room, 0.0, 10.0, "with aim_first, a robot that moves along its heading: a window aims only from a node whose clearance beyond the robot's radius is this many turning radii at top speed (top speed / top turn rate); in a narrow passage an arc aimed along the field at top speed ends where the robot cannot turn", &kAlongHeading},
       {"car_heading_weight", &P::car_heading_weight, 0.0, 10.0, "models that cannot turn in place (the bicycle): windows start from the node minimising distance + weight * turning radius * bearing error to the target; 0 = nearest by distance", &kCarsOnly},
       {"car_cell_cap", &P::car_cell_cap, 0, 1000, "models that cannot turn in place: at most this many nodes per robot-radius cell are window starts (0 = all)", &kCarsOnly},
       {"car_cell_cap_per_heading", &P::car_cell_cap_per_heading, 0, 100, "models that cannot turn in place: beyond car_cell_cap, this many more window starts per cell for each 45-degree facet of the heading (0 = none)", &kCarsOnly},

@@ -120,7 +120,12 @@ TEST_F(Api, InformationEndpoints) {
         ++conditional;
         for (const auto& model : models) EXPECT_TRUE(model["capabilities"].contains(capability)) << spec["name"] << ": " << capability;
       }
-  EXPECT_GE(conditional, 5);
+  EXPECT_GE(conditional, 6);
+  // aim_room is for robots that move along their heading: shown for the unicycle, not the quadrotor.
+  for (const auto& spec : planners[0]["params"])
+    if (spec["name"] == "aim_room") {
+      EXPECT_EQ(spec["applies_to"], nlohmann::json({{"holonomic", false}}));
+    }
   EXPECT_EQ(models[0]["name"], "unicycle");
   EXPECT_TRUE(models[0]["capabilities"]["turns_in_place"].get<bool>());
   EXPECT_FALSE(models[1]["capabilities"]["turns_in_place"].get<bool>());
