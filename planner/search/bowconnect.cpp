@@ -953,11 +953,12 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   const double workers_s = seconds_since(workers_t0);
   // Worker 0 grows alone until it has run stagger_windows iterations; then the others join.
   // With stagger_stall (and a goal region: a goal state needs the tree rooted there) it also
-  // waits for worker 0 to stall on the field.
+  // waits for worker 0 to stall on the field; stagger_windows 0 still starts all at once.
   auto may_join = [&s, &p, &params, &others_made] {
     const Worker& w0 = *s.workers[0];
     if (others_made || w0.iterations < params.stagger_windows) return false;
-    return params.stagger_stall == 0 || p.goal_state || !s.to_goal || w0.stats.windows - w0.progress_window >= params.stagger_stall;
+    return params.stagger_windows == 0 || params.stagger_stall == 0 || p.goal_state || !s.to_goal ||
+           w0.stats.windows - w0.progress_window >= params.stagger_stall;
   };
   if (params.deterministic || n == 1) {
     std::size_t prepared = 0;

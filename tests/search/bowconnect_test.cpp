@@ -325,7 +325,9 @@ TEST(BowConnect, OtherWorkersStartAfterTheStagger) {
   for (const int stagger : {0, 12}) {
     FirstWindows seen;
     const PlanResult r = test::plan_with(p, "bowconnect", 4, 30.0,
-                                         {{"deterministic", true}, {"stagger_windows", stagger}, {"stagger_stall", 0}}, test::Watch{&seen});
+                                         // stagger 0 starts every worker at once, whatever stagger_stall says
+                                         {{"deterministic", true}, {"stagger_windows", stagger}, {"stagger_stall", stagger == 0 ? 10 : 0}},
+                                         test::Watch{&seen});
     ASSERT_TRUE(r.solved) << r.message;
     const auto first_other = std::find_if(seen.order.begin(), seen.order.end(), [](int w) { return w != 0; });
     ASSERT_NE(first_other, seen.order.end());
