@@ -14,6 +14,7 @@
 #include <cmath>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <variant>
 #include <vector>
 
@@ -88,7 +89,7 @@ class ParamTable {
     for (const auto& f : fields_)
       std::visit(
           [&](auto member) {
-            using T = std::remove_reference_t<decltype(d.*member)>;
+            using T = std::remove_cvref_t<decltype(d.*member)>;
             const char* type = std::is_same_v<T, bool> ? "boolean" : std::is_same_v<T, int> ? "integer" : "number";
             const bool flag = std::is_same_v<T, bool>;
             out.push_back({f.name, type, static_cast<double>(d.*member), flag ? 0.0 : f.min, flag ? 1.0 : f.max, f.description,

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <future>
+#include <map>
 #include <set>
 #include <thread>
 
@@ -121,6 +122,14 @@ TEST_F(Api, InformationEndpoints) {
         for (const auto& model : models) EXPECT_TRUE(model["capabilities"].contains(capability)) << spec["name"] << ": " << capability;
       }
   EXPECT_GE(conditional, 6);
+  // Each parameter's type is its member's: a checkbox for a boolean, whole numbers for an integer.
+  std::map<std::string, nlohmann::json> spec_of;
+  for (const auto& spec : planners[0]["params"]) spec_of[spec["name"]] = spec;
+  EXPECT_EQ(spec_of["guidance"]["type"], "boolean");
+  EXPECT_EQ(spec_of["guidance"]["default"], true);
+  EXPECT_EQ(spec_of["workers"]["type"], "integer");
+  EXPECT_TRUE(spec_of["workers"]["default"].is_number_integer());
+  EXPECT_EQ(spec_of["window_s"]["type"], "number");
   // aim_room is for robots that move along their heading: shown for the unicycle, not the quadrotor.
   for (const auto& spec : planners[0]["params"])
     if (spec["name"] == "aim_room") {

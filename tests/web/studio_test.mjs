@@ -113,6 +113,13 @@ await check('the parameters panel follows the planner, and its values reach the 
   await windowInput.fill('2');
   await windowInput.dispatchEvent('change');
   assert.equal(new URL(await href(page)).searchParams.get('p.window_s'), '2');
+  // A boolean is a checkbox, and what it sets the server takes (it refuses 0 and 1).
+  const aim = page.locator('#params input[data-param="aim_first"]');
+  assert.equal(await aim.getAttribute('type'), 'checkbox');
+  assert.equal(await aim.isChecked(), true);
+  await aim.uncheck();
+  assert.equal(new URL(await href(page)).searchParams.get('p.aim_first'), 'false');
+  assert.equal(await page.locator('#params input[data-param="workers"]').getAttribute('step'), '1');
   await page.click('#plan');
   await waitStatus(page, /solved$/);
   // The OMPL planners have their own table.
