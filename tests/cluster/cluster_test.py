@@ -140,10 +140,12 @@ def cross_replica(c):
     assert status == 404, (status, j)
     assert ok(d["http"], "POST", f"/api/runs/{rid}/resume")["status"] in ("running", "done"), "resume"
     j = ok(b["http"], "POST", f"/api/runs/{rid}/pause")
-    # a run as fast as this one may have finished before the pause reached it
+    # a run as fast as this one may have finished before the pause reached it, or (paused in
+    # the middle of its last window, which it completes) before the cancel does
     assert j["status"] in ("paused", "done"), j
     if j["status"] == "paused":
-        assert ok(d["http"], "POST", f"/api/runs/{rid}/cancel")["status"] in ("cancelled", "paused", "running"), "cancel"
+        j = ok(d["http"], "POST", f"/api/runs/{rid}/cancel")
+        assert j["status"] in ("cancelled", "paused", "running", "done"), ("cancel", j)
     final = wait_until("run finished", lambda: (lambda j: j if j["status"] in ("done", "cancelled") else None)(
         ok(b["http"], "GET", f"/api/runs/{rid}")), 30)
     status, j, _ = request(d["http"], "POST", f"/api/runs/{rid}/step")
