@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <functional>
 #include <future>
 #include <mutex>
 #include <numbers>
@@ -832,17 +831,19 @@ nlohmann::json worker_stats(const Worker& w) {
           {"time_s", {{"sample", w.times.sample_s}, {"window", w.times.window_s}, {"connect", w.times.connect_s}, {"grow", w.times.grow_s}}}};
 }
 
+// Every number in v, at any depth, set to 0.
+void zero_numbers(nlohmann::json& v) {
+  if (v.is_object())
+    for (auto& x : v) zero_numbers(x);
+  else if (v.is_number())
+    v = 0;
+}
+
 // The stats of a worker that was never made, shaped as `made` (a made worker's): every
 // count zero.
 nlohmann::json unstarted_worker_stats(const nlohmann::json& made, int id, Direction d) {
   nlohmann::json j = made;
-  std::function<void(nlohmann::json&)> zero = [&zero](nlohmann::json& v) {
-    if (v.is_object())
-      for (auto& [k, x] : v.items()) zero(x);
-    else if (v.is_number())
-      v = 0;
-  };
-  zero(j);
+  zero_numbers(j);
   j["worker"] = id;
   j["direction"] = to_string(d);
   j["turned_forward_at_window"] = -1;

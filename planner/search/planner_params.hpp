@@ -41,7 +41,8 @@ struct BowParams {
   int stagger_windows = 40;
   // And, for a goal region, until worker 0 has also gone this many windows without getting
   // nearer the goal on the field (0: not): a tree that keeps progressing rarely gains from a
-  // second one, which would only slow it (docs/MEASUREMENTS.md, "Joining when the first stalls").
+  // second one, which would only slow it (docs/MEASUREMENTS.md, "The second worker made and
+  // joined only when it can help").
   int stagger_stall = 10;
   double connect_radius = 0.0;    // 0: max(1 m, three robot radii)
   // Guidance by a cost-to-go field (world/cost_to_go.hpp, search/guided_frontier.hpp).

@@ -131,10 +131,7 @@ TEST_F(Api, InformationEndpoints) {
   EXPECT_TRUE(spec_of["workers"]["default"].is_number_integer());
   EXPECT_EQ(spec_of["window_s"]["type"], "number");
   // aim_room is for robots that move along their heading: shown for the unicycle, not the quadrotor.
-  for (const auto& spec : planners[0]["params"])
-    if (spec["name"] == "aim_room") {
-      EXPECT_EQ(spec["applies_to"], nlohmann::json({{"holonomic", false}}));
-    }
+  EXPECT_EQ(spec_of["aim_room"]["applies_to"], nlohmann::json({{"holonomic", false}}));
   EXPECT_EQ(models[0]["name"], "unicycle");
   EXPECT_TRUE(models[0]["capabilities"]["turns_in_place"].get<bool>());
   EXPECT_FALSE(models[1]["capabilities"]["turns_in_place"].get<bool>());
