@@ -101,6 +101,8 @@ struct Worker {
   EdgeEvent edges;                    // add_chain's scratch for the observer, likewise
   std::optional<GuidedFrontier> guide;  // best-first window starts by the cost-to-go (guidance)
   long guided_windows = 0;
+  bool guided_progressed = false;  // the last guided window advanced the tree's front (guided_streak)
+  double guided_front = CostToGo::kUnreachable;  // the least cost on the guide of any node so far
   // A forward car tree's growth once every window start has retired (iterate()).
   std::optional<LatticeFrontier> lattice;
 
@@ -661,6 +663,8 @@ void turn_forward(Search& s, Worker& w) {
   if (s.to_goal) {
     w.guide.emplace(*s.to_goal, m, s.guide_ahead, false);
     w.guide->add(0, root, m.position(root));
+    w.guided_front = CostToGo::kUnreachable;
+    w.guided_progressed = false;
   }
   w.turned_forward_at = w.stats.windows;
   ++w.generation;
@@ -703,7 +707,8 @@ void iterate(Search& s, Worker& w) {
   // A guided window: the best node by the cost-to-go, steering at the field's way ahead.
   double guided_from = CostToGo::kUnreachable;
   const CostToGo* field = nullptr;  // guided windows judged by the field's progress
-  if (w.guide && w.rng.uniform() < s.params.guided_share && (near = w.guide->best(w.tree)) >= 0) {
+  if (w.guide && (w.rng.uniform() < s.params.guided_share || w.guided_progressed) &&
+      (near = w.guide->best(w.tree)) >= 0) {
     ++w.guided_windows;
     const Vec3& from = w.tree.position(near);
     guided_from = w.guide->cost(w.tree.node(near).state, from);
@@ -754,7 +759,10 @@ void iterate(Search& s, Worker& w) {
       w.window->run(w.tree.node(near).state, target, w.rng, w.stats, s.request.observer, w.id, arrival, field);
   w.times.window_s += seconds_since(t);
   if (!res.ok || res.commit < 1) {
-    if (guided_from < CostToGo::kUnreachable) w.guide->record_failure(w.tree.position(near));
+    if (guided_from < CostToGo::kUnreachable) {
+      w.guide->record_failure(w.tree.position(near));
+      w.guided_progressed = false;
+    }
     ++w.failed_windows;
     w.tree.record_failure(near);
     connect_new_nodes(s, w, 0, -1);  // the forward trees' new nodes still get looked up
@@ -774,6 +782,12 @@ void iterate(Search& s, Worker& w) {
     double best = CostToGo::kUnreachable;
     for (int k = first_new; k < w.tree.size(); ++k) best = std::min(best, w.guide->cost(w.tree.node(k).state, w.tree.position(k)));
     const bool progressed = best <= guided_from - 0.1 * m.dt() * res.commit * s.policy.max_speed;
+    // The streak goes on while the tree's front advances: gaining on the window's own node is
+    // not enough (a window may loop back to where it began, beside nodes that failed).
+    if (guided_from < CostToGo::kUnreachable)
+      w.guided_progressed = s.params.guided_streak > 0.0 && !s.problem.goal_state &&
+                            best <= w.guided_front - s.params.guided_streak * m.dt() * res.commit * s.policy.max_speed;
+    w.guided_front = std::min(w.guided_front, best);
     if (guided_from < CostToGo::kUnreachable && !progressed) {
       w.tree.record_failure(near);
       w.guide->record_failure(w.tree.position(near));

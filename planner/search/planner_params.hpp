@@ -48,6 +48,10 @@ struct BowParams {
   // Guidance by a cost-to-go field (world/cost_to_go.hpp, search/guided_frontier.hpp).
   bool guidance = true;
   double guided_share = 0.7;      // the share of windows that start best-first on the field
+  // And a guided window that moved the tree's front this share of its committed reach nearer
+  // the goal region is followed by another, whatever guided_share says (docs/MEASUREMENTS.md,
+  // "Following the field while it leads").
+  double guided_streak = 0.1;
   double guide_ahead_m = 0.0;     // how far along the field a guided window steers; 0: half a window's reach
   bool guided_reward = true;      // guided windows' reward is progress on the field, not toward a point
   // A guided window first rolls out the model's aimed candidate (MotionModel::aim_unit), and

@@ -345,12 +345,14 @@ TEST(BowConnect, OtherWorkersStartAfterTheStagger) {
 // stagger_stall: past the stagger the others join only once worker 0 stops progressing on the
 // field. Through the forest it does not stop, so they are never made; before office's doors it
 // does (seeds 1-4; asked of most seeds, not each, since the sanitizers' build rounds otherwise).
+// Without guided_streak, which makes the first tree stall less (so the others join less).
 TEST(BowConnect, OtherWorkersWaitForTheFirstToStall) {
   auto joined = [](const std::string& map, int stall) {
     const Problem p = load(map, "unicycle");
     int n = 0;
     for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-      const PlanResult r = run(p, "bowconnect", seed, {{"deterministic", true}, {"stagger_windows", 1}, {"stagger_stall", stall}}, 30.0);
+      const PlanResult r = run(p, "bowconnect", seed,
+                               {{"deterministic", true}, {"stagger_windows", 1}, {"stagger_stall", stall}, {"guided_streak", 0.0}}, 30.0);
       EXPECT_TRUE(r.solved) << r.message;
       EXPECT_TRUE(check_feasibility(p, r.trajectory).ok);
       n += r.stats["workers"][1]["windows"].get<long>() > 0 ? 1 : 0;
@@ -360,6 +362,33 @@ TEST(BowConnect, OtherWorkersWaitForTheFirstToStall) {
   EXPECT_EQ(joined("forest", 0), 4);
   EXPECT_LE(joined("forest", 10), 1);
   EXPECT_GE(joined("office", 10), 3);
+}
+
+// guided_streak: a guided window that advanced the tree's front is followed by another, so
+// where the field's way is open (the forest) fewer windows explore; and the streak ends where
+// the front stops, even when each window gains on its own node: on office (seed 8) the
+// windows from one node looped back beside it, each gaining on it, and a streak judged that
+// way never ended (9,000 windows in a second, no solution).
+TEST(BowConnect, GuidedStreakFollowsTheFieldUntilTheFrontStops) {
+  const Problem forest = load("forest", "unicycle");
+  auto exploring = [&](double streak) {
+    long n = 0;
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      const PlanResult r = run(forest, "bow", seed, {{"deterministic", true}, {"guided_streak", streak}}, 30.0);
+      EXPECT_TRUE(r.solved) << r.message;
+      EXPECT_TRUE(check_feasibility(forest, r.trajectory).ok);
+      const auto& w = r.stats["workers"][0];
+      n += w["windows"].get<long>() - w["guided_windows"].get<long>();
+    }
+    return n;
+  };
+  EXPECT_LT(2 * exploring(0.5), exploring(0.0));
+
+  const Problem office = load("office", "unicycle");
+  const PlanResult r = run(office, "bowconnect", 8, {{"deterministic", true}, {"guided_streak", 0.5}}, 30.0);
+  ASSERT_TRUE(r.solved) << r.message;
+  EXPECT_TRUE(check_feasibility(office, r.trajectory).ok);
+  EXPECT_LT(r.stats["workers"][0]["windows"].get<long>(), 2000);
 }
 
 TEST(BowConnect, UnknownPlannerAndBadParamsAreInputErrors) {
