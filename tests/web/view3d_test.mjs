@@ -65,8 +65,9 @@ await check('mesh obstacles (STL, OBJ) come from the server; a 2-D map hides the
 
 await check('a quadrotor plan draws its trees and trajectory in 3-D; dragging orbits', async (page) => {
   // Both trees from the first window (stagger_windows 0): a plan this short is otherwise over
-  // before the second worker starts.
-  await page.goto(`${base}/?map=quad-2&seed=1&deterministic=true&p.stagger_windows=0`);
+  // before the second worker starts. Without guided_streak: with it the forward tree of so
+  // open a world is little more than the trajectory, which is drawn over it.
+  await page.goto(`${base}/?map=quad-2&seed=1&deterministic=true&p.stagger_windows=0&p.guided_streak=0`);
   await waitStatus(page, /^ready$/);
   const before = describe(await shot(page));
   await page.click('#plan');
