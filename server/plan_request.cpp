@@ -9,6 +9,7 @@
 #include "io/json_fields.hpp"
 #include "io/json_text.hpp"
 #include "io/plan_json.hpp"
+#include "planners/planner_catalog.hpp"
 #include "util/input_error.hpp"
 #include "util/utf8.hpp"
 #include "world/map_limits.hpp"
@@ -113,15 +114,24 @@ void rethrow_input_error(const std::exception& e) {
   throw ApiError(422, "invalid_value", e.what());
 }
 
-nlohmann::json plan_warnings(const Problem& problem) {
+nlohmann::json plan_warnings(const PlanJob& job) {
   nlohmann::json w = nlohmann::json::array();
-  if (const auto hint = unreachable_goal_hint(problem)) w.push_back({{"code", "goal_unreachable"}, {"message", *hint}});
+  if (const auto hint = unreachable_goal_hint(*job.problem)) w.push_back({{"code", "goal_unreachable"}, {"message", *hint}});
+  for (const std::string& name : job.ignored_params) {
+    const std::vector<std::string> takers = planners_taking(name);
+    std::string whose;
+    for (std::size_t i = 0; i < takers.size(); ++i) whose += (i ? (i + 1 == takers.size() ? " and " : ", ") : "") + takers[i];
+    w.push_back({{"code", "param_ignored"},
+                 {"field", "params." + name},
+                 {"message", "params." + name + " is not a parameter of " + job.planner() + " (" + whose +
+                                 (takers.size() == 1 ? " takes" : " take") + " it), so it changes nothing"}});
+  }
   return w;
 }
 
 nlohmann::json plan_answer_json(const PlanResult& result, const PlanJob& job) {
   nlohmann::json out = plan_result_json(result, *job.problem, job.setup.seed);
-  out["warnings"] = plan_warnings(*job.problem);
+  out["warnings"] = plan_warnings(job);
   return out;
 }
 
@@ -159,6 +169,10 @@ PlanJob parse_plan_request(const std::string& body, const ServerConfig& cfg, Map
       j.erase("stream");
     }
   }
+  // The request's own parameter names, before the map's defaults join them.
+  std::vector<std::string> asked;
+  if (j.contains("params") && j["params"].is_object())
+    for (const auto& [k, v] : j["params"].items()) asked.push_back(k);
   fill_from_default_problem(j, maps, cfg);
   job.problem_json = j;
 
@@ -180,6 +194,10 @@ PlanJob parse_plan_request(const std::string& body, const ServerConfig& cfg, Map
     PlanOverrides o;
     o.max_workers = cfg.max_workers;
     job.setup = prepare_plan(*job.problem, o);
+    for (const std::string& name : asked)
+      if (std::none_of(job.setup.info->params.begin(), job.setup.info->params.end(),
+                       [&](const ParamSpec& spec) { return spec.name == name; }))
+        job.ignored_params.push_back(name);
     const auto det = job.setup.params.find("deterministic");
     job.stream.by_count = det != job.setup.params.end() && det->second.number != 0.0;
   } catch (const ApiError&) {

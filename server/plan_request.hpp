@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -36,6 +37,9 @@ struct PlanJob {
   std::shared_ptr<Problem> problem;
   PlanSetup setup;              // the planner (made from its parameters), seed and time limit
   nlohmann::json problem_json;  // the request's problem, as the run's first event shows it
+  // The request's own params that this planner does not take (another planner's: accepted, so
+  // that a client may keep one set across planners, but said, since they change nothing).
+  std::vector<std::string> ignored_params;
   bool start_paused = false;    // runs only
   StreamOptions stream;         // runs only
 
@@ -45,10 +49,11 @@ struct PlanJob {
 // `run`: the body is for POST /api/runs (which also takes "paused" and "stream").
 PlanJob parse_plan_request(const std::string& body, const ServerConfig& config, MapLibrary& maps, bool run);
 
-// What to say before planning, as {"code", "message"} objects: a goal no path reaches. It builds
-// the cost-to-go field the guided planners then reuse, so it runs where the planner does (in
-// the planner process: the field cache's lock must never be taken by the server, which forks).
-nlohmann::json plan_warnings(const Problem& problem);
+// What to say before planning, as {"code", "message"} objects: a goal no path reaches, and
+// each of the request's params this planner ignores. It builds the cost-to-go field the guided
+// planners then reuse, so it runs where the planner does (in the planner process: the field
+// cache's lock must never be taken by the server, which forks).
+nlohmann::json plan_warnings(const PlanJob& job);
 
 // A synchronous plan's answer: the trajectory JSON with its metrics and stats, and the warnings.
 nlohmann::json plan_answer_json(const PlanResult& result, const PlanJob& job);

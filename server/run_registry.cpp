@@ -98,7 +98,7 @@ RunOutcome perform_run(const std::string& id, const PlanJob& job, RunRecorder& r
   nlohmann::json done = {{"type", "done"}};
   try {
     // Said before planning; the field it builds is the one a guided planner uses next.
-    for (const auto& w : plan_warnings(p)) recorder.emit({{"type", "notice"}, {"code", w["code"]}, {"message", w["message"]}});
+    for (const auto& w : plan_warnings(job)) recorder.emit({{"type", "notice"}, {"code", w["code"]}, {"message", w["message"]}});
     PlanRequest req = job.setup.request(p);
     req.cancel = &cancel;
     if (job.setup.info->observable) req.observer = &recorder;

@@ -52,6 +52,14 @@ void check_param_names(const PlannerInfo& planner, const ParamValues& params, co
   }
 }
 
+std::vector<std::string> planners_taking(const std::string& param) {
+  std::vector<std::string> takers;
+  for (const auto& i : planner_catalog())
+    if (std::any_of(i.params.begin(), i.params.end(), [&](const ParamSpec& spec) { return spec.name == param; }))
+      takers.push_back(i.name);
+  return takers;
+}
+
 PlanResult plan(const PlannerInfo& info, Planner& planner, const PlanRequest& request) {
   const auto t0 = std::chrono::steady_clock::now();
   PlanResult r = planner.solve(request);

@@ -20,6 +20,9 @@ const PlannerInfo& planner_info(const std::string& name, const std::string& fiel
 // parameters for several planners.
 void check_param_names(const PlannerInfo& planner, const ParamValues& params, const std::string& field = "params");
 
+// The planners that take a parameter of this name, in the catalog's order (whose it is).
+std::vector<std::string> planners_taking(const std::string& param);
+
 // Runs a planner and enforces the project's invariant on its answer: a solved result is the
 // replay of its controls from the start and passes check_feasibility, or it is turned into
 // a failure. Adds the planning time and the planner's name.

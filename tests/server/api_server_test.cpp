@@ -569,6 +569,32 @@ TEST_F(Api, AGoalNoPathReachesIsSaid) {
   EXPECT_TRUE(r.json()["warnings"].empty()) << r.body;
 }
 
+// Another planner's parameter is accepted (a client may keep one set across planners) and
+// said, with the answer and on a run's stream, since it changes nothing; the map's own
+// defaults and a parameter two planners share are not.
+TEST_F(Api, AnotherPlannersParameterIsSaidToChangeNothing) {
+  auto r = http(port(), "POST", "/api/plan",
+                R"({"map": "forest", "planner": "rrt", "time_limit_s": 2, "params": {"aim_first": false, "goal_bias": 0.1}})");
+  ASSERT_EQ(r.status, 200) << r.body;
+  ASSERT_EQ(r.json()["warnings"].size(), 1u) << r.body;
+  EXPECT_EQ(r.json()["warnings"][0]["code"], "param_ignored");
+  EXPECT_EQ(r.json()["warnings"][0]["field"], "params.aim_first");
+  EXPECT_NE(r.json()["warnings"][0]["message"].get<std::string>().find("not a parameter of rrt (bowconnect and bow take it)"),
+            std::string::npos)
+      << r.body;
+  r = http(port(), "POST", "/api/plan", R"({"map": "forest", "params": {"aim_first": false}})");
+  ASSERT_EQ(r.status, 200) << r.body;
+  EXPECT_TRUE(r.json()["warnings"].empty()) << r.body;
+  r = http(port(), "POST", "/api/runs", R"({"map": "forest", "time_limit_s": 2, "params": {"heading_weight": 2}})");
+  ASSERT_EQ(r.status, 201) << r.body;
+  const auto s = read_stream(server_->ws_port(), "/runs/" + r.json()["id"].get<std::string>());
+  ASSERT_GE(s.messages.size(), 2u);
+  EXPECT_EQ(s.messages[1]["type"], "notice");
+  EXPECT_EQ(s.messages[1]["code"], "param_ignored");
+  EXPECT_NE(s.messages[1]["message"].get<std::string>().find("params.heading_weight is not a parameter of bowconnect"),
+            std::string::npos);
+}
+
 // A map whose own time limit is above the server's cap gets the cap, not a refusal.
 TEST(ApiDefaults, AMapsOwnTimeLimitAboveTheCapIsTheCap) {
   ServerProcess s({"--max-time-limit", "0.5"});
