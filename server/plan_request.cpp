@@ -11,6 +11,7 @@
 #include "io/plan_json.hpp"
 #include "planners/planner_catalog.hpp"
 #include "util/input_error.hpp"
+#include "util/name_list.hpp"
 #include "util/utf8.hpp"
 #include "world/map_limits.hpp"
 
@@ -119,11 +120,9 @@ nlohmann::json plan_warnings(const PlanJob& job) {
   if (const auto hint = unreachable_goal_hint(*job.problem)) w.push_back({{"code", "goal_unreachable"}, {"message", *hint}});
   for (const std::string& name : job.ignored_params) {
     const std::vector<std::string> takers = planners_taking(name);
-    std::string whose;
-    for (std::size_t i = 0; i < takers.size(); ++i) whose += (i ? (i + 1 == takers.size() ? " and " : ", ") : "") + takers[i];
     w.push_back({{"code", "param_ignored"},
                  {"field", "params." + name},
-                 {"message", "params." + name + " is not a parameter of " + job.planner() + " (" + whose +
+                 {"message", "params." + name + " is not a parameter of " + job.planner() + " (" + name_list(takers, " and ") +
                                  (takers.size() == 1 ? " takes" : " take") + " it), so it changes nothing"}});
   }
   return w;
@@ -195,9 +194,7 @@ PlanJob parse_plan_request(const std::string& body, const ServerConfig& cfg, Map
     o.max_workers = cfg.max_workers;
     job.setup = prepare_plan(*job.problem, o);
     for (const std::string& name : asked)
-      if (std::none_of(job.setup.info->params.begin(), job.setup.info->params.end(),
-                       [&](const ParamSpec& spec) { return spec.name == name; }))
-        job.ignored_params.push_back(name);
+      if (!takes(*job.setup.info, name)) job.ignored_params.push_back(name);
     const auto det = job.setup.params.find("deterministic");
     job.stream.by_count = det != job.setup.params.end() && det->second.number != 0.0;
   } catch (const ApiError&) {

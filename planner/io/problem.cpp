@@ -8,18 +8,12 @@
 #include "io/json_text.hpp"
 #include "model/model_registry.hpp"
 #include "util/input_error.hpp"
+#include "util/name_list.hpp"
 #include "io/map_loader.hpp"
 
 namespace bowc {
 
 namespace {
-
-// "a, b or c"
-std::string listing(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) out += (i ? (i + 1 == names.size() ? " or " : ", ") : "") + names[i];
-  return out;
-}
 
 // The default models that move in `dim` dimensions.
 std::vector<std::string> models_of_dimension(int dim) {
@@ -145,7 +139,7 @@ Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base
   } else if (j.contains("model")) {
     model_name = require_string(j["model"], model_field);
   } else {
-    throw InputError(model_field, model_field + " is missing: name one of " + listing(model_names()) +
+    throw InputError(model_field, model_field + " is missing: name one of " + name_list(model_names(), " or ") +
                                       (options.model_flag.empty() ? "" : " (or pass " + options.model_flag + ")"));
   }
   std::map<std::string, double> limits;
@@ -158,7 +152,7 @@ Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base
       (void)v;
       if (std::find(names.begin(), names.end(), key) == names.end())
         throw InputError(limits_field + "." + key, "unknown model '" + key + "' in " + limits_field +
-                                                       ": expected " + listing(names));
+                                                       ": expected " + name_list(names, " or "));
     }
     if (j["limits"].contains(model_name)) {
       const std::string own = limits_field + "." + model_name;
@@ -172,7 +166,7 @@ Problem parse_problem(const nlohmann::json& j, const std::filesystem::path& base
   if (p.model->position_dim() != dim)
     throw InputError(model_field, "model '" + model_name + "' moves in " + std::to_string(p.model->position_dim()) +
                                       "-D but the map is " + std::to_string(dim) + "-D: use " +
-                                      listing(models_of_dimension(dim)));
+                                      name_list(models_of_dimension(dim), " or "));
 
   const std::string rr = join(prefix, "robot_radius");
   if (!j.contains("robot_radius")) throw InputError(rr, rr + " is missing: the robot's disc/sphere radius in metres");

@@ -14,6 +14,7 @@
 #include "model/unicycle1.hpp"
 #include "model/unicycle2.hpp"
 #include "util/input_error.hpp"
+#include "util/name_list.hpp"
 
 namespace bowc {
 
@@ -55,15 +56,6 @@ std::vector<ModelEntry> entries() {
   return registry();
 }
 
-std::string join_names(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i) out += (i + 1 == names.size()) ? " or " : ", ";
-    out += names[i];
-  }
-  return out;
-}
-
 }  // namespace
 
 std::vector<std::string> model_names() {
@@ -92,7 +84,7 @@ std::unique_ptr<MotionModel> make_model(std::string_view name, const LimitOverri
         if (s.name == key) spec = &s;
       }
       if (!spec)
-        throw InputError(f, "unknown limit '" + key + "' for " + e.name + ": expected " + join_names(names));
+        throw InputError(f, "unknown limit '" + key + "' for " + e.name + ": expected " + name_list(names, " or "));
       if (!std::isfinite(value)) throw InputError(f, f + " must be a finite number");
       if (value <= 0.0 && !spec->signed_value) throw InputError(f, f + " must be positive");
     }
@@ -103,7 +95,7 @@ std::unique_ptr<MotionModel> make_model(std::string_view name, const LimitOverri
     }
   }
   throw InputError(field, "unknown model '" + std::string(name) + "': expected " +
-                              join_names(model_names()));
+                              name_list(model_names(), " or "));
 }
 
 ModelRegistration::ModelRegistration(ModelEntry entry) : name_(entry.name) {

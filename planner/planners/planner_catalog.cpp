@@ -7,16 +7,9 @@
 #include "metrics/feasibility.hpp"
 #include "search/bowconnect.hpp"
 #include "util/input_error.hpp"
+#include "util/name_list.hpp"
 
 namespace bowc {
-
-namespace {
-std::string join(const std::vector<std::string>& names, const char* last) {
-  std::string all;
-  for (std::size_t i = 0; i < names.size(); ++i) all += (i ? (i + 1 == names.size() ? last : ", ") : "") + names[i];
-  return all;
-}
-}  // namespace
 
 const std::vector<PlannerInfo>& planner_catalog() {
   static const std::vector<PlannerInfo> all = [] {
@@ -36,27 +29,27 @@ std::vector<std::string> planner_names() {
 const PlannerInfo& planner_info(const std::string& name, const std::string& field) {
   for (const auto& i : planner_catalog())
     if (i.name == name) return i;
-  throw InputError(field, "unknown planner '" + name + "': expected " + join(planner_names(), " or "));
+  throw InputError(field, "unknown planner '" + name + "': expected " + name_list(planner_names(), " or "));
 }
 
 void check_param_names(const PlannerInfo& planner, const ParamValues& params, const std::string& field) {
   for (const auto& [name, value] : params) {
-    bool known = false;
-    for (const auto& i : planner_catalog())
-      for (const auto& spec : i.params) known = known || spec.name == name;
-    if (known) continue;
+    if (!planners_taking(name).empty()) continue;
     std::vector<std::string> own;
     for (const auto& spec : planner.params) own.push_back(spec.name);
     throw InputError(field + "." + name, field + "." + name + " is not a parameter of " + planner.name + " (nor of any other planner); " +
-                                             planner.name + " takes " + join(own, " and "));
+                                             planner.name + " takes " + name_list(own, " and "));
   }
+}
+
+bool takes(const PlannerInfo& planner, const std::string& param) {
+  return std::any_of(planner.params.begin(), planner.params.end(), [&](const ParamSpec& spec) { return spec.name == param; });
 }
 
 std::vector<std::string> planners_taking(const std::string& param) {
   std::vector<std::string> takers;
   for (const auto& i : planner_catalog())
-    if (std::any_of(i.params.begin(), i.params.end(), [&](const ParamSpec& spec) { return spec.name == param; }))
-      takers.push_back(i.name);
+    if (takes(i, param)) takers.push_back(i.name);
   return takers;
 }
 

@@ -20,7 +20,9 @@ const PlannerInfo& planner_info(const std::string& name, const std::string& fiel
 // parameters for several planners.
 void check_param_names(const PlannerInfo& planner, const ParamValues& params, const std::string& field = "params");
 
-// The planners that take a parameter of this name, in the catalog's order (whose it is).
+// Whether the planner has a parameter of this name; and the planners that do, in the
+// catalog's order (whose it is).
+bool takes(const PlannerInfo& planner, const std::string& param);
 std::vector<std::string> planners_taking(const std::string& param);
 
 // Runs a planner and enforces the project's invariant on its answer: a solved result is the

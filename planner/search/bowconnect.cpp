@@ -781,18 +781,20 @@ void iterate(Search& s, Worker& w) {
   if (w.guide) {
     double best = CostToGo::kUnreachable;
     for (int k = first_new; k < w.tree.size(); ++k) best = std::min(best, w.guide->cost(w.tree.node(k).state, w.tree.position(k)));
+    const bool guided = guided_from < CostToGo::kUnreachable;
     const bool progressed = best <= guided_from - 0.1 * m.dt() * res.commit * s.policy.max_speed;
-    // The streak goes on while the tree's front advances: gaining on the window's own node is
-    // not enough (a window may loop back to where it began, beside nodes that failed).
-    if (guided_from < CostToGo::kUnreachable)
+    if (guided) {
+      // The streak goes on while the tree's front advances: gaining on the window's own node
+      // is not enough (a window may loop back to where it began, beside nodes that failed).
       w.guided_progressed = s.params.guided_streak > 0.0 && !s.problem.goal_state &&
                             best <= w.guided_front - s.params.guided_streak * m.dt() * res.commit * s.policy.max_speed;
-    w.guided_front = std::min(w.guided_front, best);
-    if (guided_from < CostToGo::kUnreachable && !progressed) {
-      w.tree.record_failure(near);
-      w.guide->record_failure(w.tree.position(near));
+      if (!progressed) {
+        w.tree.record_failure(near);
+        w.guide->record_failure(w.tree.position(near));
+      }
     }
-    if (progressed || !(guided_from < CostToGo::kUnreachable))
+    w.guided_front = std::min(w.guided_front, best);
+    if (progressed || !guided)
       for (int k = first_new; k < w.tree.size(); ++k) w.guide->add(k, w.tree.node(k).state, w.tree.position(k));
   }
   w.times.grow_s += seconds_since(t);
