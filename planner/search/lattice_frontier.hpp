@@ -97,15 +97,21 @@ bool LatticeFrontier::expand(const MotionTree& tree, RolloutCounters& counters, 
   ++expansions_;
   const State origin = tree.node(from).state;
   const Vec3 here = problem_.model->position(origin);
+  const int longest = child_steps_.back();
   for (const Control& z : setpoints_) {
-    roll_out(problem_, direction_, origin, z, required_steps_, required_steps_, radius_, here, rollout_, counters);
-    if (rollout_.collided || rollout_.steps < required_steps_) continue;
+    // Its pieces first, then (only if one reaches a new bin) the lookahead it needs to be free:
+    // most pieces out of a pocket reach no new bin, and the lookahead is a third or more of
+    // the steps.
+    roll_out(problem_, direction_, origin, z, longest, required_steps_, radius_, here, rollout_, counters);
+    if (rollout_.collided || rollout_.steps < longest) continue;
     int last = 0;
     for (std::size_t j = 0; j < child_steps_.size(); ++j) {
       child_keys_[j] = key(rollout_.states[static_cast<std::size_t>(child_steps_[j])]);
       if (!seen_.count(child_keys_[j])) last = child_steps_[j];
     }
     if (last == 0) continue;
+    extend_roll_out(problem_, direction_, z, required_steps_, required_steps_, radius_, here, rollout_, counters);
+    if (rollout_.collided || rollout_.steps < required_steps_) continue;
     const int first = add(from, rollout_, last);
     if (first < 0) return true;
     for (std::size_t j = 0; j < child_steps_.size() && child_steps_[j] <= last; ++j)

@@ -5,24 +5,18 @@
 
 namespace bowc {
 
-void roll_out(const Problem& problem, Direction dir, const State& from, const Control& z, int steps,
-              int required, double radius, const Vec3& target, Rollout& out, RolloutCounters& counters,
-              const CostToGo* field) {
+namespace {
+
+// Steps out.states[k0] on to at most `steps` (roll_out's loop). The previous state's margin is
+// its clearance, whether it was just computed or is recomputed here on resuming.
+void advance(const Problem& problem, Direction dir, const Control& z, int k0, int steps, int required, double radius,
+             const Vec3& target, Rollout& out, RolloutCounters& counters, const CostToGo* field) {
   const MotionModel& m = *problem.model;
   const World& w = *problem.world;
-  ++counters.rollouts;
   steps = std::min(steps, static_cast<int>(out.controls.size()));
-  out.steps = 0;
-  out.collided = false;
-  out.states[0] = from;
-  Vec3 prev = m.position(from);
+  Vec3 prev = m.position(out.states[static_cast<std::size_t>(k0)]);
   double prev_margin = w.clearance(prev) - radius;
-  out.min_margin = prev_margin;
-  // The cut is the closest state *after* the origin: a window whose every state recedes
-  // still has a best state (the one that turns back soonest), rather than none.
-  out.cut = 0;
-  out.cut_distance = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < steps; ++k) {
+  for (int k = k0; k < steps; ++k) {
     if (dir == Direction::Forward) {
       out.controls[k] = m.window_control(out.states[k], z, false);
       out.states[k + 1] = m.step(out.states[k], out.controls[k]);
@@ -60,6 +54,29 @@ void roll_out(const Problem& problem, Direction dir, const State& from, const Co
     prev = p;
     prev_margin = margin;
   }
+}
+
+}  // namespace
+
+void roll_out(const Problem& problem, Direction dir, const State& from, const Control& z, int steps,
+              int required, double radius, const Vec3& target, Rollout& out, RolloutCounters& counters,
+              const CostToGo* field) {
+  ++counters.rollouts;
+  out.steps = 0;
+  out.collided = false;
+  out.states[0] = from;
+  out.min_margin = problem.world->clearance(problem.model->position(from)) - radius;
+  // The cut is the closest state *after* the origin: a window whose every state recedes
+  // still has a best state (the one that turns back soonest), rather than none.
+  out.cut = 0;
+  out.cut_distance = std::numeric_limits<double>::infinity();
+  advance(problem, dir, z, 0, steps, required, radius, target, out, counters, field);
+}
+
+void extend_roll_out(const Problem& problem, Direction dir, const Control& z, int steps, int required, double radius,
+                     const Vec3& target, Rollout& out, RolloutCounters& counters, const CostToGo* field) {
+  if (out.collided) return;
+  advance(problem, dir, z, out.steps, steps, required, radius, target, out, counters, field);
 }
 
 }  // namespace bowc

@@ -43,4 +43,10 @@ void roll_out(const Problem& problem, Direction dir, const State& from, const Co
               int required, double radius, const Vec3& target, Rollout& out, RolloutCounters& counters,
               const CostToGo* field = nullptr);
 
+// Carries on a rollout that roll_out() ended at a shorter `steps` (without a collision) up to
+// `steps`, exactly as one call with the longer horizon would have; `required` must be the same
+// in both calls. The lattice looks at a piece's bins before paying for its lookahead.
+void extend_roll_out(const Problem& problem, Direction dir, const Control& z, int steps, int required, double radius,
+                     const Vec3& target, Rollout& out, RolloutCounters& counters, const CostToGo* field = nullptr);
+
 }  // namespace bowc
