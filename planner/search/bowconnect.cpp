@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <future>
+#include <limits>
 #include <mutex>
 #include <numbers>
 #include <optional>
@@ -78,10 +79,12 @@ struct Worker {
   long lattice_nodes = 0;       // nodes added by the lattice (lattice_frontier.hpp)
   long lattice_phases = 0;      // times a stalled forward car tree turned to its lattice
   long phase_expansions = 0;    // of the lattice phase under way (0: none is)
+  long first_lattice_window = -1;  // the window count when its first lattice phase began
   // A forward tree's progress on the field: the least cost-to-go of its nodes, recorded in
   // steps of kProgressStep, and the window count when it last took one (car_lattice_stall).
   double best_field = CostToGo::kUnreachable;
   long progress_window = 0;
+  bool left_root = false;  // progressed at least once beyond its first window's nodes
   long iterations = 0;          // calls of iterate()
   // A forward tree rooted mid-way (turn_forward with split_from_frontier): the controls from
   // the start to its root. Written under the tree's lock (others read it for bridges).
@@ -121,6 +124,7 @@ struct Worker {
       lattice.emplace(p, d, radius, window->commit_steps(), window->required_steps(), field);
     best_field = CostToGo::kUnreachable;
     progress_window = stats.windows;
+    left_root = false;
   }
 };
 
@@ -580,6 +584,7 @@ void note_progress(const Search& s, Worker& w, int first) {
   for (int k = first; k < w.tree.size(); ++k) {
     const double c = s.to_goal->at(w.tree.position(k));
     if (c < CostToGo::kUnreachable && (w.best_field == CostToGo::kUnreachable || c <= w.best_field - kProgressStep)) {
+      w.left_root = w.left_root || w.best_field < CostToGo::kUnreachable;
       w.best_field = c;
       w.progress_window = w.stats.windows;
     }
@@ -587,14 +592,23 @@ void note_progress(const Search& s, Worker& w, int first) {
 }
 
 // Whether forward car worker w's windows have stalled: car_lattice_stall windows without
-// progress on the field. It then grows by its lattice until it progresses again, or for at
-// most kLatticePhase expansions: its lattice grows from the root, and may not overtake
-// windows that got far before they stalled (car1_v0's kink with one worker: 28k expansions
-// without progress). The next phase carries on with the same frontier.
+// progress on the field, or car_lattice_root_stall while the tree has never got past its
+// first window's reach (its start faces into a pocket: intel's with the bicycle). It then
+// grows by its lattice until it progresses again, or for at most kLatticePhase expansions:
+// its lattice grows from the root, and may not overtake windows that got far before they
+// stalled (car1_v0's kink with one worker: 28k expansions without progress). The next phase
+// carries on with the same frontier.
 constexpr long kLatticePhase = 1000;
+// A phase for a tree that never left its root is shorter, and comes back after
+// car_lattice_root_stall more windows: where the windows were about to turn round by
+// themselves (our bugtrap with the bicycle) a long phase only delays them.
+constexpr long kRootLatticePhase = 250;
 bool stalled(const Search& s, const Worker& w) {
-  return w.lattice && s.params.car_lattice_stall > 0 && s.to_goal &&
-         w.stats.windows - w.progress_window >= s.params.car_lattice_stall;
+  if (!w.lattice || !s.to_goal) return false;
+  const BowParams& bp = s.params;
+  long after = bp.car_lattice_stall > 0 ? bp.car_lattice_stall : std::numeric_limits<long>::max();
+  if (!w.left_root && bp.car_lattice_root_stall > 0) after = std::min<long>(after, bp.car_lattice_root_stall);
+  return after < std::numeric_limits<long>::max() && w.stats.windows - w.progress_window >= after;
 }
 
 // Grows a forward car tree by one lattice expansion (lattice_frontier.hpp) and looks for
@@ -690,8 +704,11 @@ void iterate(Search& s, Worker& w) {
     if (s.should_stop()) return;
   }
   if (stalled(s, w)) {
-    if (w.phase_expansions++ == 0) ++w.lattice_phases;
-    if (w.phase_expansions <= kLatticePhase && grow_lattice(s, w)) return;
+    if (w.phase_expansions++ == 0) {
+      ++w.lattice_phases;
+      if (w.first_lattice_window < 0) w.first_lattice_window = w.stats.windows;
+    }
+    if (w.phase_expansions <= (w.left_root ? kLatticePhase : kRootLatticePhase) && grow_lattice(s, w)) return;
     w.progress_window = w.stats.windows;  // the phase is over: the windows' turn again
   }
   w.phase_expansions = 0;
@@ -841,6 +858,7 @@ nlohmann::json worker_stats(const Worker& w) {
           {"lattice_expansions", w.lattice ? w.lattice->expansions() : 0},
           {"lattice_nodes", w.lattice_nodes},
           {"lattice_phases", w.lattice_phases},
+          {"first_lattice_window", w.first_lattice_window},
           {"guided_windows", w.guided_windows},
           {"turned_forward_at_window", w.turned_forward_at},
           {"prefix_steps", w.prefix.size()},
@@ -863,6 +881,7 @@ nlohmann::json unstarted_worker_stats(const nlohmann::json& made, int id, Direct
   j["worker"] = id;
   j["direction"] = to_string(d);
   j["turned_forward_at_window"] = -1;
+  j["first_lattice_window"] = -1;
   return j;
 }
 

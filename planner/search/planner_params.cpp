@@ -48,6 +48,7 @@ const ParamTable<BowParams>& bow_param_table() {
       {"car_retire_no_progress", &P::car_retire_no_progress, 0, 1, "models that cannot turn in place: a window that commits motion but gets no nearer its target counts as a failure of its node", &kCarsOnly},
       {"car_lattice", &P::car_lattice, 0, 1, "models that cannot turn in place: once every window start of the forward tree has retired, it grows breadth first by the setpoints {0, 0.5, 1}^m (for the bicycle stop/half/full speed x right lock/straight/left lock) instead of from its root alone; with guidance best-first on the field, not breadth first", &kCarsOnly},
       {"car_lattice_stall", &P::car_lattice_stall, 0, 100000, "models that cannot turn in place, with car_lattice and guidance: after this many windows that bring the forward tree no 0.25 m nearer the goal on the field, it grows by its lattice until a node does (0 = only once every window start has retired)", &kCarsOnly},
+      {"car_lattice_root_stall", &P::car_lattice_root_stall, 0, 100000, "models that cannot turn in place, with car_lattice and guidance: as car_lattice_stall, but after this many windows while the forward tree has never got 0.25 m nearer the goal on the field than its first window's nodes (its start faces into a pocket), for phases of at most 250 expansions between such waits (0 = car_lattice_stall alone)", &kCarsOnly},
   });
   return table;
 }

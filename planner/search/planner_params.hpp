@@ -72,6 +72,9 @@ struct BowParams {
   // ... also once this many windows have not brought it 0.25 m nearer on the field (0: only
   // when every window start has retired), until one does.
   int car_lattice_stall = 200;
+  // ... or this many while the tree has never got 0.25 m past its first window's nodes (its
+  // start faces into a pocket; 0: car_lattice_stall alone).
+  int car_lattice_root_stall = 50;
 };
 
 const ParamTable<BowParams>& bow_param_table();

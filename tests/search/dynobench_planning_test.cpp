@@ -64,6 +64,30 @@ TEST(DynobenchPlanning, AStalledForwardTreeTurnsToItsLatticeAndLeavesThePocket) 
   EXPECT_GT(lattice_nodes, 0);
 }
 
+// The same pocket: its forward tree never gets past its first window's reach, so it turns to
+// its lattice after car_lattice_root_stall windows, not after the car_lattice_stall (200) a
+// tree waits once it has progressed; with the root stall off it waits the 200.
+TEST(DynobenchPlanning, ATreeThatNeverLeftItsRootTurnsToItsLatticeSooner) {
+  const auto root = test::dynobench_dir();
+  if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
+  const DynobenchProblem d = read_dynobench_problem(*root / "envs" / "unicycle1_v1" / "kink_0.yaml");
+  for (const int root_stall : {50, 0}) {
+    const PlanResult r = test::plan_with(d.problem, "bowconnect", 1, 20.0,
+                                         {{"deterministic", true}, {"car_lattice_root_stall", root_stall}});
+    ASSERT_TRUE(r.solved) << root_stall;
+    EXPECT_TRUE(check_feasibility(d.problem, r.trajectory).ok) << root_stall;
+    const auto& forward = r.stats["workers"][0];
+    ASSERT_EQ(forward["direction"], "forward");
+    const long first = forward["first_lattice_window"].get<long>();
+    if (root_stall > 0) {
+      EXPECT_GE(first, root_stall);
+      EXPECT_LT(first, 200);
+    } else {
+      EXPECT_GE(first, 200);
+    }
+  }
+}
+
 // The car parks by its backward tree; the forward tree's jumps to the goal state, forwards
 // into the slot, sweep the neighbours, and their Dubins previews say so before Newton runs.
 TEST(DynobenchPlanning, BridgePreviewsTurnDownPairsThatSweepAWall) {
