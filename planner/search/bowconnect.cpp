@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <future>
-#include <limits>
 #include <mutex>
 #include <numbers>
 #include <optional>
@@ -606,9 +605,10 @@ constexpr long kRootLatticePhase = 250;
 bool stalled(const Search& s, const Worker& w) {
   if (!w.lattice || !s.to_goal) return false;
   const BowParams& bp = s.params;
-  long after = bp.car_lattice_stall > 0 ? bp.car_lattice_stall : std::numeric_limits<long>::max();
-  if (!w.left_root && bp.car_lattice_root_stall > 0) after = std::min<long>(after, bp.car_lattice_root_stall);
-  return after < std::numeric_limits<long>::max() && w.stats.windows - w.progress_window >= after;
+  int after = bp.car_lattice_stall;  // 0: no stall
+  if (!w.left_root && bp.car_lattice_root_stall > 0 && (after == 0 || bp.car_lattice_root_stall < after))
+    after = bp.car_lattice_root_stall;
+  return after > 0 && w.stats.windows - w.progress_window >= after;
 }
 
 // Grows a forward car tree by one lattice expansion (lattice_frontier.hpp) and looks for

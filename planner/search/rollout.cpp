@@ -7,15 +7,14 @@ namespace bowc {
 
 namespace {
 
-// Steps out.states[k0] on to at most `steps` (roll_out's loop). The previous state's margin is
-// its clearance, whether it was just computed or is recomputed here on resuming.
+// Steps out.states[k0] on to at most `steps` (roll_out's loop); prev_margin is that state's
+// clearance beyond the radius.
 void advance(const Problem& problem, Direction dir, const Control& z, int k0, int steps, int required, double radius,
-             const Vec3& target, Rollout& out, RolloutCounters& counters, const CostToGo* field) {
+             const Vec3& target, Rollout& out, RolloutCounters& counters, const CostToGo* field, double prev_margin) {
   const MotionModel& m = *problem.model;
   const World& w = *problem.world;
   steps = std::min(steps, static_cast<int>(out.controls.size()));
   Vec3 prev = m.position(out.states[static_cast<std::size_t>(k0)]);
-  double prev_margin = w.clearance(prev) - radius;
   for (int k = k0; k < steps; ++k) {
     if (dir == Direction::Forward) {
       out.controls[k] = m.window_control(out.states[k], z, false);
@@ -70,13 +69,14 @@ void roll_out(const Problem& problem, Direction dir, const State& from, const Co
   // still has a best state (the one that turns back soonest), rather than none.
   out.cut = 0;
   out.cut_distance = std::numeric_limits<double>::infinity();
-  advance(problem, dir, z, 0, steps, required, radius, target, out, counters, field);
+  advance(problem, dir, z, 0, steps, required, radius, target, out, counters, field, out.min_margin);
 }
 
 void extend_roll_out(const Problem& problem, Direction dir, const Control& z, int steps, int required, double radius,
                      const Vec3& target, Rollout& out, RolloutCounters& counters, const CostToGo* field) {
   if (out.collided) return;
-  advance(problem, dir, z, out.steps, steps, required, radius, target, out, counters, field);
+  const double margin = problem.world->clearance(problem.model->position(out.states[static_cast<std::size_t>(out.steps)])) - radius;
+  advance(problem, dir, z, out.steps, steps, required, radius, target, out, counters, field, margin);
 }
 
 }  // namespace bowc
