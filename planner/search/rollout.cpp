@@ -15,6 +15,9 @@ void advance(const Problem& problem, Direction dir, const Control& z, int k0, in
   const World& w = *problem.world;
   steps = std::min(steps, static_cast<int>(out.controls.size()));
   Vec3 prev = m.position(out.states[static_cast<std::size_t>(k0)]);
+  // A footprint's first test (the disc holding it swept along the step) is answered by the
+  // clearance already read at the step's start where that exceeds the disc and the step.
+  const double bounding = problem.footprint ? problem.footprint->bounding_radius() : 0.0;
   for (int k = k0; k < steps; ++k) {
     if (dir == Direction::Forward) {
       out.controls[k] = m.window_control(out.states[k], z, false);
@@ -33,8 +36,10 @@ void advance(const Problem& problem, Direction dir, const Control& z, int k0, in
     // length (1-Lipschitz); only otherwise is the swept check needed.
     // A footprint of rectangles (Dynobench's robots) is checked as such; the disc's margin
     // (around the position, of the inscribed radius) still feeds the constraint GP.
-    const bool free = problem.footprint ? problem.footprint->motion_free(w, out.states[k], out.states[k + 1])
-                                        : margin >= 0.0 && (prev_margin >= (p - prev).norm() || w.motion_free(prev, p, radius));
+    const bool free = problem.footprint
+                          ? prev_margin + radius - bounding >= (p - prev).norm() + World::kContactMargin ||
+                                problem.footprint->motion_free(w, out.states[k], out.states[k + 1])
+                          : margin >= 0.0 && (prev_margin >= (p - prev).norm() || w.motion_free(prev, p, radius));
     const bool within = k < required;
     if (within) out.min_margin = std::min(out.min_margin, margin);
     if (!free) {

@@ -28,6 +28,14 @@ Footprint::Footprint(std::vector<Part> parts) : parts_(std::move(parts)) {
     const double half_slice = p.length / (2.0 * n);
     for (int k = 0; k < n; ++k)
       cover_.push_back({i, p.offset - 0.5 * p.length + (2 * k + 1) * half_slice, std::hypot(half_slice, w2)});
+    // About square slices: discs that overshoot the sides by a fifth of the width, but in a
+    // corridor with that much room far fewer queries (2 against 7 for Dynobench's 0.5 x
+    // 0.25 m car), and the fine cover and the exact check after them are the slow part.
+    const int m = std::max(1, static_cast<int>(std::lround(p.length / p.width)));
+    if (m >= n) continue;
+    const double half_coarse = p.length / (2.0 * m);
+    for (int k = 0; k < m; ++k)
+      coarse_.push_back({i, p.offset - 0.5 * p.length + (2 * k + 1) * half_coarse, std::hypot(half_coarse, w2)});
   }
   bounding_ = bounding_radius();
 }
@@ -77,10 +85,22 @@ bool Footprint::state_free(const World& w, const State& s) const {
   if (w.point_free(centre, bounding_)) return true;  // the disc holding every part is free
   double cs[2 * kMaxParts];
   part_angles(s, cs);
-  bool covered = true;
-  for (const Disc& d : cover_) covered = covered && w.point_free(disc_centre(d, s, cs), d.radius);
-  if (covered) return true;
+  for (const auto* cover : {&coarse_, &cover_}) {
+    if (cover->empty()) continue;
+    bool covered = true;
+    for (const Disc& d : *cover) covered = covered && w.point_free(disc_centre(d, s, cs), d.radius);
+    if (covered) return true;
+  }
   return clearance_exact(w, s) >= World::kContactMargin;  // NaN (the world cannot say) is not free
+}
+
+bool Footprint::cover_free(const World& w, const std::vector<Disc>& cover, const State& a, const State& b,
+                           const double* ca, const double* cb, const double* dth) const {
+  for (const Disc& d : cover) {
+    const double t = dth[d.part];
+    if (!w.motion_free(disc_centre(d, a, ca), disc_centre(d, b, cb), d.radius + std::abs(d.along) * t * t / 8.0)) return false;
+  }
+  return true;
 }
 
 bool Footprint::motion_free(const World& w, const State& a, const State& b) const {
@@ -94,13 +114,7 @@ bool Footprint::motion_free(const World& w, const State& a, const State& b) cons
   part_angles(a, ca);
   part_angles(b, cb);
   for (std::size_t i = 0; i < parts_.size(); ++i) dth[i] = angle_diff(a[parts_[i].angle_index], b[parts_[i].angle_index]);
-  bool covered = true;
-  for (const Disc& d : cover_) {
-    if (!covered) break;
-    const double t = dth[d.part];
-    covered = w.motion_free(disc_centre(d, a, ca), disc_centre(d, b, cb), d.radius + std::abs(d.along) * t * t / 8.0);
-  }
-  if (covered) return true;
+  if ((!coarse_.empty() && cover_free(w, coarse_, a, b, ca, cb, dth)) || cover_free(w, cover_, a, b, ca, cb, dth)) return true;
   // Exact, by conservative advancement: no point of the footprint moves faster (per unit of
   // the interpolation) than the reference point plus the farthest corner's turn.
   double speed = std::hypot(b[0] - a[0], b[1] - a[1]);

@@ -4,10 +4,11 @@
 // (Dynobench's systems). The disc robots of our own problems need none of this (a radius).
 //
 // Checks are conservative, as World's are: the one disc that holds the whole footprint first
-// (one query where there is room), then a cover of discs through the distance grid (fast,
-// but it overshoots the rectangle's ends), then, where the world can say
-// (World::box_clearance_exact: boxes and walls), the exact distance of each rectangle; where
-// it cannot, the cover's answer stands. Each accepts only what is free.
+// (one query where there is room), then covers of discs through the distance grid (fast, but
+// they overshoot the rectangle's sides and ends), a coarse one and then a fine one, then,
+// where the world can say (World::box_clearance_exact: boxes and walls), the exact distance
+// of each rectangle; where it cannot, the fine cover's answer stands. Each accepts only what
+// is free.
 #include <vector>
 
 #include "util/types.hpp"
@@ -50,8 +51,12 @@ class Footprint {
   // cos_sin: each part's angle's cosine and sine at s (part_angles), computed once per state.
   Vec3 disc_centre(const Disc& d, const State& s, const double* cos_sin) const;
   void part_angles(const State& s, double* cos_sin) const;
+  // Whether every disc of `cover` swept from a to b is free (the arc's bulge added).
+  bool cover_free(const World& w, const std::vector<Disc>& cover, const State& a, const State& b, const double* ca,
+                  const double* cb, const double* dth) const;
   std::vector<Part> parts_;
-  std::vector<Disc> cover_;
+  std::vector<Disc> coarse_;  // about length / width discs a part, each as wide as its diagonal slice
+  std::vector<Disc> cover_;   // enough discs a part to overshoot its sides by 5 mm at most
   double bounding_ = 0.0;  // bounding_radius()
 };
 

@@ -20,6 +20,16 @@ struct OrientedBox {
   std::array<Eigen::Vector2d, 4> corners() const;
 };
 
-double signed_distance(const OrientedBox& a, const OrientedBox& b);
+// A box with its axes and corners worked out once: a footprint's exact check measures one box
+// against every obstacle, and the sines and cosines were most of what that cost.
+struct PosedBox {
+  explicit PosedBox(const OrientedBox& b);
+  OrientedBox box;
+  Eigen::Vector2d ax, ay;                  // unit vectors along the length and the width
+  std::array<Eigen::Vector2d, 4> corners;  // as OrientedBox::corners()
+};
+
+double signed_distance(const PosedBox& a, const PosedBox& b);
+inline double signed_distance(const OrientedBox& a, const OrientedBox& b) { return signed_distance(PosedBox(a), PosedBox(b)); }
 
 }  // namespace bowc

@@ -21,10 +21,10 @@ double BoundsWalls::signed_distance(const Vec3& p) const {
 
 Aabb BoundsWalls::bounds() const { return {Vec3::Constant(-kInf), Vec3::Constant(kInf)}; }
 
-double BoundsWalls::box_signed_distance(const OrientedBox& b) const {
+double BoundsWalls::box_signed_distance(const PosedBox& b) const {
   if (dim_ != 2) return std::numeric_limits<double>::quiet_NaN();
   double inside = kInf, outside = 0.0;
-  for (const auto& c : b.corners())
+  for (const auto& c : b.corners)
     for (int a = 0; a < 2; ++a) {
       inside = std::min({inside, c[a] - lo_[a], hi_[a] - c[a]});
       outside = std::max({outside, lo_[a] - c[a], c[a] - hi_[a]});
@@ -32,9 +32,9 @@ double BoundsWalls::box_signed_distance(const OrientedBox& b) const {
   return outside > 0.0 ? -outside : inside;
 }
 
-double BoxObstacle::box_signed_distance(const OrientedBox& b) const {
+double BoxObstacle::box_signed_distance(const PosedBox& b) const {
   if (dim_ != 2) return std::numeric_limits<double>::quiet_NaN();
-  return bowc::signed_distance(OrientedBox::axis_aligned(lo_.head<2>(), hi_.head<2>()), b);
+  return bowc::signed_distance(rect_, b);
 }
 
 double BoxObstacle::signed_distance(const Vec3& p) const {

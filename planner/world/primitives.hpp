@@ -15,7 +15,7 @@ class BoundsWalls : public ExactGeometry {
   double signed_distance(const Vec3& p) const override;
   Aabb bounds() const override;  // unbounded
   // 2-D: positive while every corner is inside (the nearest point to a wall is a corner).
-  double box_signed_distance(const OrientedBox& b) const override;
+  double box_signed_distance(const PosedBox& b) const override;
 
  private:
   int dim_;
@@ -25,14 +25,16 @@ class BoundsWalls : public ExactGeometry {
 // "rect" (2-D) and "box" (3-D): a closed axis-aligned box.
 class BoxObstacle : public ExactGeometry {
  public:
-  BoxObstacle(int dimension, const Vec3& lo, const Vec3& hi) : dim_(dimension), lo_(lo), hi_(hi) {}
+  BoxObstacle(int dimension, const Vec3& lo, const Vec3& hi)
+      : dim_(dimension), lo_(lo), hi_(hi), rect_(OrientedBox::axis_aligned(lo.head<2>(), hi.head<2>())) {}
   double signed_distance(const Vec3& p) const override;
   Aabb bounds() const override { return {lo_, hi_}; }
-  double box_signed_distance(const OrientedBox& b) const override;  // 2-D only
+  double box_signed_distance(const PosedBox& b) const override;  // 2-D only
 
  private:
   int dim_;
   Vec3 lo_, hi_;
+  PosedBox rect_;  // its 2-D footprint, for box_signed_distance
 };
 
 // "circle" (2-D) and "sphere" (3-D).

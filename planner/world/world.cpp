@@ -86,10 +86,11 @@ double World::box_clearance_exact(const OrientedBox& box) const {
   // box is farther than that plus the best so far cannot be nearer (as in clearance_exact).
   const double reach = std::hypot(box.half_length, box.half_width);
   const Vec3 centre(box.centre[0], box.centre[1], 0.0);
+  const PosedBox posed(box);
   for (std::size_t s = 0; s < sources_.size(); ++s) {
     const double gap = std::sqrt(squared_gap(source_boxes_[s], centre, 2)) - reach;
     if (gap > 0.0 && gap >= best) continue;
-    const double d = sources_[s]->box_signed_distance(box);
+    const double d = sources_[s]->box_signed_distance(posed);
     if (std::isnan(d)) return d;
     best = std::min(best, d);
   }

@@ -40,7 +40,7 @@ class ExactGeometry {
   virtual double evaluation_cost() const { return 1.0; }
   // Exact signed distance from a rectangle (2-D) to this source's obstacle set, or NaN for a
   // source that cannot say (its callers then keep to a conservative cover of discs).
-  virtual double box_signed_distance(const OrientedBox&) const { return std::numeric_limits<double>::quiet_NaN(); }
+  virtual double box_signed_distance(const PosedBox&) const { return std::numeric_limits<double>::quiet_NaN(); }
 };
 
 class World {

@@ -109,7 +109,7 @@ TEST(Footprint, BoxClearanceIsTheLeastOverEverySource) {
     const OrientedBox b{Eigen::Vector2d(rng.uniform(-1, 21), rng.uniform(-1, 21)), rng.uniform(-4, 4), rng.uniform(0.05, 1.0),
                         rng.uniform(0.05, 0.5)};
     double least = std::numeric_limits<double>::infinity();
-    for (const auto& source : w.sources()) least = std::min(least, source->box_signed_distance(b));
+    for (const auto& source : w.sources()) least = std::min(least, source->box_signed_distance(PosedBox(b)));
     ASSERT_EQ(w.box_clearance_exact(b), least) << t;
     hits += least <= 0.0;
   }
