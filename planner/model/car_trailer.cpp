@@ -55,13 +55,17 @@ std::span<const std::string> CarTrailer::control_units() const {
   return u;
 }
 
-State CarTrailer::step(const State& s, const Control& u) const {
+State CarTrailer::step(const State& s, const Control& u) const { return steps(s, u, 1); }
+
+State CarTrailer::steps(const State& s, const Control& u, int n) const {
   const double v = u[0], k = std::tan(u[1]) / wheelbase_;
-  FixedState<4> x = euler<4>(s.head<4>(), kDt, [&](const FixedState<4>& q) {
+  const auto f = [&](const FixedState<4>& q) {
     FixedState<4> d;
     d << v * std::cos(q[2]), v * std::sin(q[2]), v * k, v / hitch_ * std::sin(q[2] - q[3]);
     return d;
-  });
+  };
+  FixedState<4> x = s.head<4>();
+  for (int i = 0; i < n; ++i) x = euler<4>(x, kDt, f);
   return x;
 }
 

@@ -45,6 +45,7 @@ class CarTrailer final : public MotionModel {
   const SteeringFunction* steering() const override { return steering_ ? &*steering_ : nullptr; }
 
   State step(const State& s, const Control& u) const override;
+  State steps(const State& s, const Control& u, int n) const override;
   // Exact but for the trailer's angle, which solves t + c sin(theta0 - t) = theta1 by Newton
   // (|c| = dt |v| / d is small, so it converges in a few iterations).
   std::optional<ReverseStep> reverse_step(const State& s1, const Control& command) const override;

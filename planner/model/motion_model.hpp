@@ -103,6 +103,14 @@ class MotionModel {
   virtual double dt() const { return kDt; }
 
   virtual State step(const State& s, const Control& u) const = 0;
+  // n steps under one control, exactly what step() gives n times over. A model may override it
+  // to do the control's own work once (the car's tan of its steering angle): shooting bridges
+  // roll many steps a segment.
+  virtual State steps(const State& s, const Control& u, int n) const {
+    State x = s;
+    for (int k = 0; k < n; ++k) x = step(x, u);
+    return x;
+  }
 
   // Inverts step() by Newton's method from the guess s1 - dt f(s1, u). Returns nullopt when
   // it does not converge to tol (e.g. where a saturation switches inside the step).

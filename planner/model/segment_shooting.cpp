@@ -16,7 +16,7 @@ State roll(const MotionModel& m, const State& start, const std::vector<ControlSe
   State s = start;
   for (std::size_t i = first; i < seg.size(); ++i) {
     if (starts) (*starts)[i] = s;
-    for (int k = 0; k < seg[i].steps; ++k) s = m.step(s, seg[i].u);
+    s = m.steps(s, seg[i].u, seg[i].steps);
   }
   return s;
 }

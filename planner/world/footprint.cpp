@@ -40,10 +40,13 @@ Footprint::Footprint(std::vector<Part> parts) : parts_(std::move(parts)) {
   bounding_ = bounding_radius();
 }
 
-OrientedBox Footprint::box(std::size_t part, const State& s) const {
+OrientedBox Footprint::box(std::size_t part, const State& s) const { return posed_box(part, s).box; }
+
+PosedBox Footprint::posed_box(std::size_t part, const State& s) const {
   const Part& p = parts_[part];
   const double a = s[p.angle_index];
-  return {Eigen::Vector2d(s[0] + p.offset * std::cos(a), s[1] + p.offset * std::sin(a)), a, 0.5 * p.length, 0.5 * p.width};
+  const Eigen::Vector2d axis(std::cos(a), std::sin(a));
+  return {{Eigen::Vector2d(s[0] + p.offset * axis[0], s[1] + p.offset * axis[1]), a, 0.5 * p.length, 0.5 * p.width}, axis};
 }
 
 double Footprint::inscribed_radius() const {
@@ -72,7 +75,7 @@ void Footprint::part_angles(const State& s, double* cos_sin) const {
 double Footprint::clearance_exact(const World& w, const State& s) const {
   double best = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < parts_.size(); ++i) {
-    const double d = w.box_clearance_exact(box(i, s));
+    const double d = w.box_clearance_exact(posed_box(i, s));
     if (std::isnan(d)) return d;  // (std::min would drop it)
     best = std::min(best, d);
   }

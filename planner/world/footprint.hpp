@@ -48,6 +48,7 @@ class Footprint {
     double along;  // from (x, y) along the part's angle
     double radius;
   };
+  PosedBox posed_box(std::size_t part, const State& s) const;  // box() with its axes and corners
   // cos_sin: each part's angle's cosine and sine at s (part_angles), computed once per state.
   Vec3 disc_centre(const Disc& d, const State& s, const double* cos_sin) const;
   void part_angles(const State& s, double* cos_sin) const;

@@ -12,7 +12,9 @@ OrientedBox OrientedBox::axis_aligned(const Eigen::Vector2d& lo, const Eigen::Ve
 
 std::array<Eigen::Vector2d, 4> OrientedBox::corners() const { return PosedBox(*this).corners; }
 
-PosedBox::PosedBox(const OrientedBox& b) : box(b), ax(std::cos(b.heading), std::sin(b.heading)), ay(-ax[1], ax[0]) {
+PosedBox::PosedBox(const OrientedBox& b) : PosedBox(b, Eigen::Vector2d(std::cos(b.heading), std::sin(b.heading))) {}
+
+PosedBox::PosedBox(const OrientedBox& b, const Eigen::Vector2d& axis) : box(b), ax(axis), ay(-ax[1], ax[0]) {
   const Eigen::Vector2d l = b.half_length * ax, w = b.half_width * ay;
   corners = {b.centre + l + w, b.centre - l + w, b.centre - l - w, b.centre + l - w};
 }

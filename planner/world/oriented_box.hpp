@@ -24,6 +24,8 @@ struct OrientedBox {
 // against every obstacle, and the sines and cosines were most of what that cost.
 struct PosedBox {
   explicit PosedBox(const OrientedBox& b);
+  // With b's unit length axis (cos, sin of its heading) already at hand.
+  PosedBox(const OrientedBox& b, const Eigen::Vector2d& axis);
   OrientedBox box;
   Eigen::Vector2d ax, ay;                  // unit vectors along the length and the width
   std::array<Eigen::Vector2d, 4> corners;  // as OrientedBox::corners()

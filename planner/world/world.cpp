@@ -79,14 +79,14 @@ double World::free_margin(const Vec3& p, double r) const {
   return clearance_exact(p) - r;
 }
 
-double World::box_clearance_exact(const OrientedBox& box) const {
+double World::box_clearance_exact(const PosedBox& posed) const {
+  const OrientedBox& box = posed.box;
   double best = std::numeric_limits<double>::infinity();
   if (dimension_ != 2) return std::numeric_limits<double>::quiet_NaN();
   // Every point of the rectangle is within its half-diagonal of its centre, so a source whose
   // box is farther than that plus the best so far cannot be nearer (as in clearance_exact).
   const double reach = std::hypot(box.half_length, box.half_width);
   const Vec3 centre(box.centre[0], box.centre[1], 0.0);
-  const PosedBox posed(box);
   for (std::size_t s = 0; s < sources_.size(); ++s) {
     const double gap = std::sqrt(squared_gap(source_boxes_[s], centre, 2)) - reach;
     if (gap > 0.0 && gap >= best) continue;

@@ -75,7 +75,8 @@ class World {
   double clearance_exact(const Vec3& p) const;
   // Exact signed distance from a rectangle to the obstacles of a 2-D world (walls included),
   // or NaN when a source cannot say (meshes, images, polygons, discs).
-  double box_clearance_exact(const OrientedBox& box) const;
+  double box_clearance_exact(const OrientedBox& box) const { return box_clearance_exact(PosedBox(box)); }
+  double box_clearance_exact(const PosedBox& box) const;
   // Whether a disc / sphere of radius r at p is free: the fast bound, else the exact value.
   bool point_free(const Vec3& p, double r) const;
   // Whether a disc (2-D) / sphere (3-D) of radius r swept along the straight segment a-b

@@ -40,6 +40,26 @@ TEST(DynobenchModels, OneEulerStepByHand) {
                {0.04900332889206208, 0.009933466539753062, 0.26186724992192467, 0.10998334166468282}, "car1_v0");
 }
 
+// steps(s, u, n) is a shortcut a model may take for n calls of step(): it must give the very
+// same bits, since bridges rolled one way are replayed the other.
+TEST(MotionModels, SeveralStepsUnderOneControlAreThatManySteps) {
+  Rng rng(25);
+  for (const std::string& name : model_names()) {
+    const auto m = make_model(name);
+    for (int trial = 0; trial < 20; ++trial) {
+      State s(m->state_dim());
+      for (int i = 0; i < s.size(); ++i) s[i] = rng.uniform(-1.0, 1.0);
+      const Control u = m->control_from_unit(m->sample_unit(rng));
+      const int n = 1 + trial % 7;
+      State one = s;
+      for (int k = 0; k < n; ++k) one = m->step(one, u);
+      const State many = m->steps(s, u, n);
+      ASSERT_EQ(many.size(), one.size()) << name;
+      for (int i = 0; i < one.size(); ++i) EXPECT_EQ(many[i], one[i]) << name << " component " << i << " after " << n;
+    }
+  }
+}
+
 TEST(DynobenchModels, BoundsAsTheirModelFilesSayAndReversing) {
   struct Want {
     const char* name;
