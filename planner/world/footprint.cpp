@@ -31,12 +31,14 @@ Footprint::Footprint(std::vector<Part> parts) : parts_(std::move(parts)) {
     // About square slices: discs that overshoot the sides by a fifth of the width, but in a
     // corridor with that much room far fewer queries (2 against 7 for Dynobench's 0.5 x
     // 0.25 m car), and the fine cover and the exact check after them are the slow part.
-    const int m = std::max(1, static_cast<int>(std::lround(p.length / p.width)));
-    if (m >= n) continue;
+    // A part too thin for fewer discs keeps its fine ones: the coarse cover covers every part.
+    const int m = std::min(n, std::max(1, static_cast<int>(std::lround(p.length / p.width))));
     const double half_coarse = p.length / (2.0 * m);
     for (int k = 0; k < m; ++k)
-      coarse_.push_back({i, p.offset - 0.5 * p.length + (2 * k + 1) * half_coarse, std::hypot(half_coarse, w2)});
+      coarse_.push_back({i, p.offset - 0.5 * p.length + (2 * k + 1) * (m < n ? half_coarse : half_slice),
+                         m < n ? std::hypot(half_coarse, w2) : std::hypot(half_slice, w2)});
   }
+  if (coarse_.size() == cover_.size()) coarse_.clear();  // no coarser than the fine one: skip it
   bounding_ = bounding_radius();
 }
 

@@ -57,40 +57,45 @@ TEST(Footprint, FreeExactlyWhenNoRectangleMeetsABox) {
   EXPECT_GT(hit, 500);
 }
 
+// A car with a bar 1 cm wide ahead of it: the bar is too thin for a coarser cover than its
+// fine one, and the coarse cover must still cover it.
+Footprint car_with_a_thin_bar() { return Footprint({{2, 0.0, 0.5, 0.25}, {2, 0.45, 0.4, 0.01}}); }
+
 TEST(Footprint, MotionFreeIsNeverLooserThanADenseExactCheck) {
   const World w = boxes_world();
-  const Footprint f = car_and_trailer();
-  Rng rng(8);
-  int accepted = 0, refused = 0;
-  for (int t = 0; t < 2000; ++t) {
-    const State a = random_state(rng);
-    State b = a;
-    b[0] += rng.uniform(-0.3, 0.3);
-    b[1] += rng.uniform(-0.3, 0.3);
-    b[2] += rng.uniform(-0.4, 0.4);
-    b[3] += rng.uniform(-0.4, 0.4);
-    const bool ok = f.motion_free(w, a, b);
-    bool dense = true;
-    for (int k = 0; k <= 400 && dense; ++k) {
-      const double u = k / 400.0;
-      State s = a + u * (b - a);
-      dense = f.clearance_exact(w, s) > 0.0;
-    }
-    if (ok) {
-      EXPECT_TRUE(dense) << t;
-    }
-    // Exact where the world can say: a motion clear by a margin is accepted.
-    if (dense && f.state_free(w, a) && f.state_free(w, b)) {
-      double least = 1e9;
-      for (int k = 0; k <= 400; ++k) least = std::min(least, f.clearance_exact(w, State(a + (k / 400.0) * (b - a))));
-      if (least > 1e-3) {
-        EXPECT_TRUE(ok) << t;
+  for (const Footprint& f : {car_and_trailer(), car_with_a_thin_bar()}) {
+    Rng rng(8);
+    int accepted = 0, refused = 0;
+    for (int t = 0; t < 2000; ++t) {
+      const State a = random_state(rng);
+      State b = a;
+      b[0] += rng.uniform(-0.3, 0.3);
+      b[1] += rng.uniform(-0.3, 0.3);
+      b[2] += rng.uniform(-0.4, 0.4);
+      b[3] += rng.uniform(-0.4, 0.4);
+      const bool ok = f.motion_free(w, a, b);
+      bool dense = true;
+      for (int k = 0; k <= 400 && dense; ++k) {
+        const double u = k / 400.0;
+        State s = a + u * (b - a);
+        dense = f.clearance_exact(w, s) > 0.0;
       }
+      if (ok) {
+        EXPECT_TRUE(dense) << t;
+      }
+      // Exact where the world can say: a motion clear by a margin is accepted.
+      if (dense && f.state_free(w, a) && f.state_free(w, b)) {
+        double least = 1e9;
+        for (int k = 0; k <= 400; ++k) least = std::min(least, f.clearance_exact(w, State(a + (k / 400.0) * (b - a))));
+        if (least > 1e-3) {
+          EXPECT_TRUE(ok) << t;
+        }
+      }
+      (ok ? accepted : refused)++;
     }
-    (ok ? accepted : refused)++;
+    EXPECT_GT(accepted, 300);
+    EXPECT_GT(refused, 300);
   }
-  EXPECT_GT(accepted, 300);
-  EXPECT_GT(refused, 300);
 }
 
 // World::box_clearance_exact skips sources whose boxes are too far to matter; what it
