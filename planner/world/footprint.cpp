@@ -33,13 +33,12 @@ Footprint::Footprint(std::vector<Part> parts) : parts_(std::move(parts)) {
     // 0.25 m car), and the fine cover and the exact check after them are the slow part.
     // A part too thin for fewer discs keeps its fine ones: the coarse cover covers every part.
     const int m = std::min(n, std::max(1, static_cast<int>(std::lround(p.length / p.width))));
-    const double half_coarse = p.length / (2.0 * m);
+    const double half_coarse = p.length / (2.0 * m);  // half_slice when m == n
     for (int k = 0; k < m; ++k)
-      coarse_.push_back({i, p.offset - 0.5 * p.length + (2 * k + 1) * (m < n ? half_coarse : half_slice),
-                         m < n ? std::hypot(half_coarse, w2) : std::hypot(half_slice, w2)});
+      coarse_.push_back({i, p.offset - 0.5 * p.length + (2 * k + 1) * half_coarse, std::hypot(half_coarse, w2)});
+    bounding_ = std::max(bounding_, std::abs(p.offset) + std::hypot(0.5 * p.length, 0.5 * p.width));
   }
   if (coarse_.size() == cover_.size()) coarse_.clear();  // no coarser than the fine one: skip it
-  bounding_ = bounding_radius();
 }
 
 OrientedBox Footprint::box(std::size_t part, const State& s) const { return posed_box(part, s).box; }
@@ -54,12 +53,6 @@ PosedBox Footprint::posed_box(std::size_t part, const State& s) const {
 double Footprint::inscribed_radius() const {
   const Part& p = parts_.front();
   return std::max(0.0, std::min(0.5 * p.length - std::abs(p.offset), 0.5 * p.width));
-}
-
-double Footprint::bounding_radius() const {
-  double r = 0.0;
-  for (const Part& p : parts_) r = std::max(r, std::abs(p.offset) + std::hypot(0.5 * p.length, 0.5 * p.width));
-  return r;
 }
 
 Vec3 Footprint::disc_centre(const Disc& d, const State& s, const double* cos_sin) const {

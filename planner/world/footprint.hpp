@@ -32,8 +32,8 @@ class Footprint {
   OrientedBox box(std::size_t part, const State& s) const;
   // The largest disc around (x, y) inside the first part: what a guidance field may inflate by.
   double inscribed_radius() const;
-  // A disc around (x, y) that holds every part at any angle.
-  double bounding_radius() const;
+  // A disc around (x, y) that holds every part at any angle (read per rollout: kept).
+  double bounding_radius() const { return bounding_; }
 
   // Exact signed distance from the footprint at s to the world, or NaN where it cannot say.
   double clearance_exact(const World& w, const State& s) const;
@@ -56,9 +56,9 @@ class Footprint {
   bool cover_free(const World& w, const std::vector<Disc>& cover, const State& a, const State& b, const double* ca,
                   const double* cb, const double* dth) const;
   std::vector<Part> parts_;
-  std::vector<Disc> coarse_;  // about length / width discs a part, each as wide as its diagonal slice
+  std::vector<Disc> coarse_;  // about length / width discs a part, each round its slice (none: the fine ones suffice)
   std::vector<Disc> cover_;   // enough discs a part to overshoot its sides by 5 mm at most
-  double bounding_ = 0.0;  // bounding_radius()
+  double bounding_ = 0.0;
 };
 
 }  // namespace bowc
