@@ -1,6 +1,8 @@
 #pragma once
 // The two questions every planner asks of a problem's robot, answered in one place for
 // both kinds of robot: the disc of our own problems and the rectangles of Dynobench's.
+#include <limits>
+#include <optional>
 #include <vector>
 
 #include "core/problem.hpp"
@@ -22,15 +24,37 @@ inline bool robot_path_free(const Problem& p, const std::vector<State>& states, 
   return true;
 }
 
-// Whether a bridge from a to b is worth steering: its preview (steering.hpp), when the
-// steering has one, is free. Counts the pairs it turns down.
-inline bool steering_preview_free(const Problem& p, const SteeringFunction& steering, const State& a, const State& b,
-                                  double radius, BridgeCounters& counters) {
-  const std::vector<State> preview = steering.preview(a, b);
-  counters.steps += static_cast<long>(preview.size());
-  if (preview.empty() || robot_path_free(p, preview, radius)) return true;
-  ++counters.preview_rejections;
-  return false;
+// What steering from a to b gave: the first of the steering's alternatives whose score is
+// within `budget` (fastest first) whose preview (when it has one) and bridge are free and have
+// fewer than max_controls controls; else the last bridge that steered but sweeps a wall (an
+// observer is shown it). Counts the previews turned down.
+struct SteeredBridge {
+  std::optional<Bridge> free;
+  std::optional<Bridge> blocked;
+  int tried = 0;  // alternatives steered (0: every one turned down on its preview, or none would try)
+};
+inline SteeredBridge steer_free(const Problem& p, const SteeringFunction& steering, const State& a, const State& b,
+                                double radius, BridgeCounters& counters,
+                                double budget = std::numeric_limits<double>::infinity(),
+                                std::size_t max_controls = std::numeric_limits<std::size_t>::max()) {
+  SteeredBridge out;
+  for (const SteeringFunction* option : steering.alternatives(a, b, budget)) {
+    const std::vector<State> preview = option->preview(a, b);
+    counters.steps += static_cast<long>(preview.size());
+    if (!preview.empty() && (preview.size() > max_controls || !robot_path_free(p, preview, radius))) {
+      ++counters.preview_rejections;
+      continue;
+    }
+    ++out.tried;
+    auto bridge = option->steer(a, b, counters);
+    if (!bridge || bridge->controls.size() >= max_controls) continue;
+    if (robot_path_free(p, bridge->states, radius)) {
+      out.free = std::move(bridge);
+      return out;
+    }
+    out.blocked = std::move(bridge);
+  }
+  return out;
 }
 
 // Whether state s has reached the goal: the goal state within its tolerance, else the goal

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "model/model_base.hpp"
+
 namespace bowc {
 
 std::optional<DubinsPath> DubinsSteering::path(const State& from, const State& to, double* radius) const {
@@ -20,6 +22,14 @@ std::optional<DubinsPath> DubinsSteering::path(const State& from, const State& t
   auto p = dubins_shortest(a, b, wide);
   if (!p || p->total > spec_.max_path) return std::nullopt;
   return p;
+}
+
+double DubinsSteering::least_score(const State& from, const State& to) const {
+  // A Dubins path is no shorter than the straight line, and its arcs turn at least the change
+  // of heading, at arc_speed; the rest of the way is at the faster speed at best.
+  const double d = std::hypot(to[0] - from[0], to[1] - from[1]);
+  const double arcs = std::abs(wrap_angle(to[2] - from[2])) * std::min(spec_.left_radius, spec_.right_radius);
+  return arcs / spec_.arc_speed + std::max(0.0, d - arcs) / std::max(spec_.arc_speed, spec_.straight_speed);
 }
 
 double DubinsSteering::score(const State& from, const State& to) const {

@@ -31,6 +31,8 @@ class DubinsSteering final : public SteeringFunction {
 
   // The Dubins path's duration (s) at the first guess's speeds, or -1 past max_path.
   double score(const State& from, const State& to) const override;
+  // The change of heading turned at arc_speed, the rest of the straight line at the faster speed.
+  double least_score(const State& from, const State& to) const override;
   std::optional<Bridge> steer(const State& from, const State& to, BridgeCounters& counters) const override;
   // The first guess's own steps (before Newton moves them onto the target).
   std::vector<State> preview(const State& from, const State& to) const override;

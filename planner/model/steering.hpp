@@ -43,6 +43,22 @@ class SteeringFunction {
     (void)to;
     return {};
   }
+  // A lower bound of score() that costs next to nothing, so that a caller with a budget may
+  // pass over a pair without scoring it (0: no bound).
+  virtual double least_score(const State& from, const State& to) const {
+    (void)from;
+    (void)to;
+    return 0.0;
+  }
+  // The steerings this one chooses among whose scores for the pair are below `budget`,
+  // fastest first (a single steering: itself, if its score is), so that a caller that checks
+  // each bridge for obstacles may fall back to a slower one that is free
+  // (model/fastest_steering.hpp).
+  virtual std::vector<const SteeringFunction*> alternatives(const State& from, const State& to, double budget) const {
+    const double s = score(from, to);
+    if (s >= 0.0 && s < budget) return {this};
+    return {};
+  }
 };
 
 }  // namespace bowc

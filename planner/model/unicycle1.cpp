@@ -1,6 +1,7 @@
 #include "model/unicycle1.hpp"
 
 #include "model/dubins_steering.hpp"
+#include "model/fastest_steering.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -27,10 +28,18 @@ Unicycle1::Unicycle1(std::string name, const std::array<LimitSpec, 4>& specs, co
   if (omega_min_ > omega_max_) throw std::invalid_argument("omega_min must not exceed omega_max");
   const bool turns_both_ways = omega_min_ < 0.0 && omega_max_ > 0.0;
   in_place_ = turns_both_ways && v_min_ <= 0.0 && v_max_ >= 0.0;
-  if (in_place_)
+  if (in_place_ && v_max_ > 0.0) {
+    // Turning in place is slow: a Dubins path near full speed and turn rate turns as it
+    // drives, and where it fits (parallel parking) it takes less time.
+    std::vector<std::unique_ptr<const SteeringFunction>> options;
+    options.push_back(std::make_unique<TurnDriveTurn>(*this));
+    options.push_back(std::make_unique<DubinsSteering>(*this, dubins_spec(0.9 * v_max_, 0.1 * v_max_)));
+    steering_ = std::make_unique<FastestSteering>(std::move(options));
+  } else if (in_place_) {
     steering_ = std::make_unique<TurnDriveTurn>(*this);
-  else if (turns_both_ways && v_min_ > 0.0)
-    steering_ = std::make_unique<DubinsSteering>(*this, dubins_spec());
+  } else if (turns_both_ways && v_min_ > 0.0) {
+    steering_ = std::make_unique<DubinsSteering>(*this, dubins_spec(v_min_ + 0.1 * (v_max_ - v_min_), v_min_));
+  }
 }
 
 std::span<const std::string> Unicycle1::state_names() const {
@@ -46,15 +55,16 @@ std::span<const std::string> Unicycle1::control_units() const {
   return u;
 }
 
-// Arcs a little above the least speed at 90% of each side's turn rate, straights near the
-// top speed: room for the segments' controls to move every way.
-DubinsSteeringSpec Unicycle1::dubins_spec() const {
+// Arcs at arc_speed and 90% of each side's turn rate, straights near the top speed: room for
+// the segments' controls to move every way. A forward-only unicycle's arcs are a little above
+// its least speed.
+DubinsSteeringSpec Unicycle1::dubins_spec(double arc_speed, double min_speed) const {
   DubinsSteeringSpec d;
-  d.arc_speed = v_min_ + 0.1 * (v_max_ - v_min_);
-  d.straight_speed = v_max_ - 0.1 * (v_max_ - v_min_);
+  d.arc_speed = arc_speed;
+  d.straight_speed = v_max_ - 0.1 * (v_max_ - std::max(0.0, v_min_));
   d.left_radius = d.arc_speed / (0.9 * omega_max_);
   d.right_radius = d.arc_speed / (0.9 * -omega_min_);
-  d.min_speed = v_min_;
+  d.min_speed = min_speed;
   d.max_path = 6.0 + 2.0 * std::numbers::pi * std::max(d.left_radius, d.right_radius);  // and one full turn
   d.control = [](double v, double k) { return Control(Eigen::Vector2d(v, k * v)); };
   return d;

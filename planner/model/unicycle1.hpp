@@ -71,7 +71,7 @@ class Unicycle1 final : public MotionModel {
 
  private:
   friend class TurnDriveTurn;
-  DubinsSteeringSpec dubins_spec() const;
+  DubinsSteeringSpec dubins_spec(double arc_speed, double min_speed) const;
   std::string name_;
   LimitTable<4> limits_;
   double v_min_, v_max_, omega_min_, omega_max_;

@@ -44,16 +44,16 @@ std::optional<Trajectory> shorten_by_steering(const Problem& problem, const Traj
     bool jumped = false;
     for (std::size_t j = n; i % 3 == 0 && j >= i + 3 && !jumped; j = (j == n ? (n - 1) / 3 * 3 : j - 3)) {
       const State& target = j == n ? problem.goal_state->state : t.states[j];
-      const double score = steering->score(cur, target);
-      if (score < 0.0 || score >= m.dt() * static_cast<double>(j - i) - 1e-9) continue;
+      // The budget first (scoring is cheaper than a look along the way), then in sight, then
+      // the fastest bridge that is free: a slower kind may pass where a faster one hits a wall.
+      const double budget = m.dt() * static_cast<double>(j - i) - 1e-9;
+      if (steering->alternatives(cur, target, budget).empty()) continue;
       if (!problem.world->motion_free(m.position(cur), m.position(target), problem.robot_radius)) continue;
       BridgeCounters counters;
-      if (!steering_preview_free(problem, *steering, cur, target, problem.robot_radius, counters)) continue;
-      auto bridge = steering->steer(cur, target, counters);
-      if (!bridge || bridge->controls.size() >= j - i || !robot_path_free(problem, bridge->states, problem.robot_radius))
-        continue;
-      out.insert(out.end(), bridge->controls.begin(), bridge->controls.end());
-      cur = bridge->states.back();
+      SteeredBridge bridge = steer_free(problem, *steering, cur, target, problem.robot_radius, counters, budget, j - i);
+      if (!bridge.free) continue;
+      out.insert(out.end(), bridge.free->controls.begin(), bridge.free->controls.end());
+      cur = bridge.free->states.back();
       i = j;
       jumped = changed = true;
     }

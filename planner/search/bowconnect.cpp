@@ -376,8 +376,17 @@ bool try_bridge(Search& s, Worker& w, const Worker& fw, int fi, const State& f, 
     back_controls = bw.tree.controls_along(bj);
   }
   const SteeringFunction* steering = s.policy.steering;
-  if (steering && !steering_preview_free(s.problem, *steering, f, b, s.radius, w.bridges)) return false;
-  auto bridge = steering ? steering->steer(f, b, w.bridges) : solve_bridge_auto(m, f, b, BridgeOptions{}, w.bridges);
+  std::optional<Bridge> bridge;
+  bool free = false;
+  if (steering) {
+    SteeredBridge steered = steer_free(s.problem, *steering, f, b, s.radius, w.bridges);
+    if (steered.tried == 0) return false;  // turned down on its preview
+    free = steered.free.has_value();
+    bridge = free ? std::move(steered.free) : std::move(steered.blocked);
+  } else {
+    bridge = solve_bridge_auto(m, f, b, BridgeOptions{}, w.bridges);
+    free = bridge && robot_path_free(s.problem, bridge->states, s.radius);
+  }
   ++s.bridge_attempts;
   if (bridge) ++s.bridges_joined;
   ConnectionEvent ev{w.id, fw.id, bw.id, m.position(f), m.position(b), false, -1.0, {}};
@@ -385,7 +394,7 @@ bool try_bridge(Search& s, Worker& w, const Worker& fw, int fi, const State& f, 
     ev.bridge_error = bridge->error;
     if (s.request.observer)
       for (const auto& st : bridge->states) ev.bridge.push_back(m.position(st));
-    if (robot_path_free(s.problem, bridge->states, s.radius)) {
+    if (free) {
       std::vector<Control> controls = forward_controls(fw, fi);
       controls.insert(controls.end(), bridge->controls.begin(), bridge->controls.end());
       controls.insert(controls.end(), back_controls.begin(), back_controls.end());
@@ -534,11 +543,10 @@ bool steer_to_goal_state(Search& s, Worker& w, int first_new, int last_new) {
     if (steering->score(f, p.goal_state->state) < 0.0) continue;
     --tries;
     ++w.connection_attempts;
-    if (!steering_preview_free(p, *steering, f, p.goal_state->state, s.radius, w.bridges)) continue;
-    auto bridge = steering->steer(f, p.goal_state->state, w.bridges);
-    if (!bridge || !robot_path_free(p, bridge->states, s.radius)) continue;
+    const SteeredBridge bridge = steer_free(p, *steering, f, p.goal_state->state, s.radius, w.bridges);
+    if (!bridge.free) continue;
     std::vector<Control> controls = forward_controls(w, i);
-    controls.insert(controls.end(), bridge->controls.begin(), bridge->controls.end());
+    controls.insert(controls.end(), bridge.free->controls.begin(), bridge.free->controls.end());
     std::string why;
     if (auto t = assemble_solution(p, std::move(controls), &why)) {
       s.offer(std::move(*t), "steered to the goal state");

@@ -111,8 +111,9 @@ TEST(DynobenchModels, OnlyOurOwnModelsPlanProblemsThatNameNone) {
   EXPECT_EQ(names, (std::vector<std::string>{"unicycle", "bicycle", "quadrotor"}));
 }
 
-// Rotate, drive, rotate: Euler steps land on the target pose (to rounding), forwards or
-// reversing, within the bounds; a model that cannot turn in place has no such steering.
+// Rotate, drive, rotate (or a Dubins path, where that is faster: fastest_steering_test.cpp):
+// Euler steps land on the target pose (to rounding), forwards or reversing, within the bounds;
+// a model that cannot turn in place has no such steering.
 TEST(DynobenchModels, TurnDriveTurnReachesItsTargetExactly) {
   auto m = make_model("unicycle1_v0");
   const SteeringFunction* steer = m->steering();
