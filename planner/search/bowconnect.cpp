@@ -861,6 +861,7 @@ nlohmann::json worker_stats(const Worker& w) {
           {"gate_rejections", w.gate_rejections},
           {"sight_rejections", w.sight_rejections},
           {"bridges_solved", w.bridges.solved},
+          {"bridge_steps", w.bridges.steps},
           {"bridge_previews_rejected", w.bridges.preview_rejections},
           {"rejected_solutions", w.rejected_solutions},
           {"lattice_expansions", w.lattice ? w.lattice->expansions() : 0},

@@ -114,10 +114,13 @@ TEST(BowConnect, BicycleTreesAreJoinedByBridges) {
   const Problem p = load("bugtrap", "bicycle");
   const nlohmann::json params = {{"deterministic", true}, {"workers", 2}, {"backward_connects", false}, {"stagger_windows", 0}};
   int solved = 0, by_bridge = 0;
-  long bridges = 0;
+  long bridges = 0, bridge_steps = 0;
   for (std::uint64_t seed = 1; seed <= 3; ++seed) {
     const PlanResult r = run(p, "bowconnect", seed, params, 15.0);
-    for (const auto& w : r.stats["workers"]) bridges += w["bridges_solved"].get<long>();
+    for (const auto& w : r.stats["workers"]) {
+      bridges += w["bridges_solved"].get<long>();
+      bridge_steps += w["bridge_steps"].get<long>();
+    }
     if (!r.solved) continue;
     ++solved;
     by_bridge += r.stats.value("solution", "") == "bridge";
@@ -127,6 +130,7 @@ TEST(BowConnect, BicycleTreesAreJoinedByBridges) {
   EXPECT_GE(solved, 2);
   EXPECT_GE(by_bridge, 1);
   EXPECT_GT(bridges, 0);
+  EXPECT_GT(bridge_steps, bridges);  // a bridge is steps long, and the stats count them
   const PlanResult a = run(p, "bowconnect", 2, params, 15.0), b = run(p, "bowconnect", 2, params, 15.0);
   ASSERT_EQ(a.solved, b.solved);
   ASSERT_EQ(a.trajectory.controls.size(), b.trajectory.controls.size());
