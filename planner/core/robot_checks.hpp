@@ -24,16 +24,11 @@ inline bool robot_path_free(const Problem& p, const std::vector<State>& states, 
   return true;
 }
 
-// A preview that ends farther off its target than this (m or rad, in any component) is not
-// solved: Newton would move the bridge far from the preview that was checked for walls, and
-// such bridges sweep them (car1_v0's parking with one worker: 2.0M bridge steps, nearly all
-// on bridges that hit the parked cars; docs/MEASUREMENTS.md).
-inline constexpr double kMaxPreviewError = 1.0;
-
 // What steering from a to b gave: the first of the steering's alternatives whose score is
-// within `budget` (fastest first) whose preview (when it has one) ends near b and is free, and
-// whose bridge is free and has fewer than max_controls controls; else the last bridge that
-// steered but sweeps a wall (an observer is shown it). Counts the previews turned down.
+// within `budget` (fastest first) whose preview (when it has one) is free and ends within
+// max_preview_error of b in every component, and whose bridge is free and has fewer than
+// max_controls controls; else the last bridge that steered but sweeps a wall (an observer is
+// shown it). Counts the previews turned down.
 struct SteeredBridge {
   std::optional<Bridge> free;
   std::optional<Bridge> blocked;
@@ -42,13 +37,14 @@ struct SteeredBridge {
 inline SteeredBridge steer_free(const Problem& p, const SteeringFunction& steering, const State& a, const State& b,
                                 double radius, BridgeCounters& counters,
                                 double budget = std::numeric_limits<double>::infinity(),
-                                std::size_t max_controls = std::numeric_limits<std::size_t>::max()) {
+                                std::size_t max_controls = std::numeric_limits<std::size_t>::max(),
+                                double max_preview_error = std::numeric_limits<double>::infinity()) {
   SteeredBridge out;
   for (const SteeringFunction* option : steering.alternatives(a, b, budget)) {
     const std::vector<State> preview = option->preview(a, b);
     counters.steps += static_cast<long>(preview.size());
     if (!preview.empty() && (preview.size() > max_controls ||
-                             state_distance(*p.model, preview.back(), b) > kMaxPreviewError ||
+                             state_distance(*p.model, preview.back(), b) > max_preview_error ||
                              !robot_path_free(p, preview, radius))) {
       ++counters.preview_rejections;
       continue;

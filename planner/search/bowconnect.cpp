@@ -527,6 +527,13 @@ bool add_chain(Search& s, Worker& w, int parent, const Rollout& r, int count) {
   return true;
 }
 
+// A preview to the goal state that ends farther off it than this (m or rad, in any component)
+// is not solved: Newton would move the bridge far from the preview that was checked for walls,
+// and by a goal among obstacles such bridges sweep them (car1_v0's parking with one worker:
+// 750 of 765 solved bridges did, 2.0M of its 2.1M simulated steps; docs/MEASUREMENTS.md).
+// Between trees, in the open, they often do not: there every preview is solved.
+constexpr double kMaxGoalPreviewError = 1.0;
+
 // A goal that is a whole state, with a model that steers exactly: a forward tree's new nodes
 // near the goal (every third, newest first, two tries a window, in sight of the goal) are
 // steered straight to it, as a one-node backward tree would be bridged. BOW (one tree) then
@@ -543,7 +550,9 @@ bool steer_to_goal_state(Search& s, Worker& w, int first_new, int last_new) {
     if (steering->score(f, p.goal_state->state) < 0.0) continue;
     --tries;
     ++w.connection_attempts;
-    const SteeredBridge bridge = steer_free(p, *steering, f, p.goal_state->state, s.radius, w.bridges);
+    const SteeredBridge bridge = steer_free(p, *steering, f, p.goal_state->state, s.radius, w.bridges,
+                                            std::numeric_limits<double>::infinity(),
+                                            std::numeric_limits<std::size_t>::max(), kMaxGoalPreviewError);
     if (!bridge.free) continue;
     std::vector<Control> controls = forward_controls(w, i);
     controls.insert(controls.end(), bridge.free->controls.begin(), bridge.free->controls.end());

@@ -1,6 +1,6 @@
 // steer_free (core/robot_checks.hpp): the first free bridge of a steering's alternatives, a
-// slower kind where the faster one's preview sweeps a wall, and no Newton solve where the
-// preview ends far off its target.
+// slower kind where the faster one's preview sweeps a wall, and, given a limit, no Newton
+// solve where the preview ends far off its target.
 #include <gtest/gtest.h>
 
 #include "core/robot_checks.hpp"
@@ -48,7 +48,7 @@ TEST(SteerFree, FallsBackToASlowerBridgeThatIsFree) {
   EXPECT_GT(fell_back, 0);
 }
 
-// The car with a trailer: a preview ending more than kMaxPreviewError off its target (the
+// The car with a trailer: given a limit, a preview ending farther off its target (the
 // trailer's angle, which the Dubins first guess ignores) is turned down before Newton is run.
 TEST(SteerFree, APreviewEndingFarOffIsNotSolved) {
   const auto d = parking("car1_v0");
@@ -66,8 +66,10 @@ TEST(SteerFree, APreviewEndingFarOffIsNotSolved) {
     const std::vector<State> preview = steering.preview(a, b);
     if (preview.empty()) continue;
     BridgeCounters c;
-    const SteeredBridge got = steer_free(p, steering, a, b, p.robot_radius, c);
-    if (state_distance(*p.model, preview.back(), b) > kMaxPreviewError) {
+    constexpr double kLimit = 1.0;
+    const SteeredBridge got = steer_free(p, steering, a, b, p.robot_radius, c, std::numeric_limits<double>::infinity(),
+                                         std::numeric_limits<std::size_t>::max(), kLimit);
+    if (state_distance(*p.model, preview.back(), b) > kLimit) {
       ++far;
       EXPECT_EQ(got.tried, 0) << t;
       EXPECT_EQ(c.attempts, 0) << t;
