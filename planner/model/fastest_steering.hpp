@@ -2,8 +2,8 @@
 // Several exact steerings of one model used as one: for each pair, the fastest by its score
 // that steers. A unicycle that turns in place has two kinds of bridge: turn, drive, turn (it
 // always exists, but a turn in place is slow: 0.5 rad/s) and Dubins paths driven at speed,
-// which turn while they move and, where there is room, take half the time (Dynobench's
-// parallel parking: docs/MEASUREMENTS.md).
+// which turn while they move and, where there is room, take less time (Dynobench's parallel
+// parking, 4.65 -> 4.00 s: docs/MEASUREMENTS.md).
 #include <memory>
 #include <vector>
 
