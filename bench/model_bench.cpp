@@ -1,7 +1,12 @@
-// One RK4 step per model, and one inverted step (the backward trees' inner loop).
+// One RK4 step per model, and one inverted step (the backward trees' inner loop); the
+// shortest Dubins path between random poses (every car bridge's score and first guess).
 #include <benchmark/benchmark.h>
 
+#include <vector>
+
+#include "model/dubins.hpp"
 #include "model/model_registry.hpp"
+#include "util/rng.hpp"
 
 namespace {
 
@@ -31,6 +36,20 @@ void BM_StepBack(benchmark::State& st, const char* name) {
   st.SetItemsProcessed(st.iterations());
 }
 
+void BM_DubinsShortest(benchmark::State& st) {
+  bowc::Rng rng(3);
+  std::vector<bowc::Vec3> poses;
+  for (int i = 0; i < 256; ++i) poses.emplace_back(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-4, 4));
+  std::size_t i = 0;
+  for (auto _ : st) {
+    auto p = bowc::dubins_shortest(poses[i % 256], poses[(i * 7 + 1) % 256], 0.5);
+    benchmark::DoNotOptimize(p);
+    ++i;
+  }
+  st.SetItemsProcessed(st.iterations());
+}
+
+BENCHMARK(BM_DubinsShortest);
 BENCHMARK_CAPTURE(BM_Step, unicycle, "unicycle");
 BENCHMARK_CAPTURE(BM_Step, bicycle, "bicycle");
 BENCHMARK_CAPTURE(BM_Step, quadrotor, "quadrotor");

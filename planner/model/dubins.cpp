@@ -1,5 +1,6 @@
 #include "model/dubins.hpp"
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -35,18 +36,14 @@ std::optional<DubinsPath> dubins_shortest(const Vec3& q0, const Vec3& q1, double
   const double phi = d > 1e-12 ? std::atan2(dy, dx) : 0.0;
   const double alpha = mod2pi(q0[2] - phi), beta = mod2pi(q1[2] - phi);
   const double ca = std::cos(alpha), sa = std::sin(alpha), cb = std::cos(beta), sb = std::sin(beta);
-  std::optional<DubinsPath> best;
+  // Up to six words; the shortest that ends where it should is the answer.
+  std::array<DubinsPath, 6> words;
+  int count = 0;
   auto consider = [&](const char* types, double t, double p, double q) {
-    DubinsPath w;
+    DubinsPath& w = words[static_cast<std::size_t>(count++)];
     w.types = {types[0], types[1], types[2]};
     w.lengths = {t * radius, p * radius, q * radius};
     w.total = w.lengths[0] + w.lengths[1] + w.lengths[2];
-    if (best && w.total >= best->total) return;
-    // The word formulas are checked against the geometry: only a path that ends where it
-    // should is kept.
-    const Vec3 e = dubins_end(q0, w, radius);
-    if (std::hypot(e[0] - q1[0], e[1] - q1[1]) > 1e-6 * std::max(1.0, radius) || std::abs(wrap(e[2] - q1[2])) > 1e-6) return;
-    best = w;
   };
   double tmp = 2.0 + d * d - 2.0 * (ca * cb + sa * sb - d * (sa - sb));
   if (tmp >= 0) {  // LSL
@@ -84,7 +81,26 @@ std::optional<DubinsPath> dubins_shortest(const Vec3& q0, const Vec3& q1, double
     const double t = mod2pi(-alpha + th + 0.5 * p);
     consider("LRL", t, p, mod2pi(beta - alpha - t + p));
   }
-  return best;
+  // The word formulas are checked against the geometry, shortest first (ties in the order
+  // above): the first that ends where it should is kept, and the longer ones are not
+  // integrated at all.
+  std::array<int, 6> order{};
+  for (int i = 0; i < count; ++i) {
+    int k = i;
+    while (k > 0 && words[static_cast<std::size_t>(order[static_cast<std::size_t>(k - 1)])].total >
+                        words[static_cast<std::size_t>(i)].total) {
+      order[static_cast<std::size_t>(k)] = order[static_cast<std::size_t>(k - 1)];
+      --k;
+    }
+    order[static_cast<std::size_t>(k)] = i;
+  }
+  for (int i = 0; i < count; ++i) {
+    const DubinsPath& w = words[static_cast<std::size_t>(order[static_cast<std::size_t>(i)])];
+    const Vec3 e = dubins_end(q0, w, radius);
+    if (std::hypot(e[0] - q1[0], e[1] - q1[1]) > 1e-6 * std::max(1.0, radius) || std::abs(wrap(e[2] - q1[2])) > 1e-6) continue;
+    return w;
+  }
+  return std::nullopt;
 }
 
 }  // namespace bowc
