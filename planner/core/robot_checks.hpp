@@ -24,34 +24,39 @@ inline bool robot_path_free(const Problem& p, const std::vector<State>& states, 
   return true;
 }
 
-// What steering from a to b gave: the first of the steering's alternatives whose score is
-// within `budget` (fastest first) whose preview (when it has one) is free and ends within
-// max_preview_error of b in every component, and whose bridge is free and has fewer than
-// max_controls controls; else the last bridge that steered but sweeps a wall (an observer is
-// shown it). Counts the previews turned down.
+// What a caller of steer_free() will accept of an alternative, besides being free.
+struct SteerLimits {
+  double budget = std::numeric_limits<double>::infinity();  // its score below this (s)
+  std::size_t max_controls = std::numeric_limits<std::size_t>::max();  // fewer controls than this
+  // Its preview within this of b in every component (m or rad): a bridge Newton moves far
+  // from the preview that was checked for walls may sweep them.
+  double max_preview_error = std::numeric_limits<double>::infinity();
+};
+
+// What steering from a to b gave: the first of the steering's alternatives within the limits
+// (fastest first) whose preview (when it has one) is free and whose bridge is free; else the
+// last bridge that steered but sweeps a wall (an observer is shown it). Counts the previews
+// turned down.
 struct SteeredBridge {
   std::optional<Bridge> free;
   std::optional<Bridge> blocked;
   int tried = 0;  // alternatives steered (0: every one turned down on its preview, or none would try)
 };
 inline SteeredBridge steer_free(const Problem& p, const SteeringFunction& steering, const State& a, const State& b,
-                                double radius, BridgeCounters& counters,
-                                double budget = std::numeric_limits<double>::infinity(),
-                                std::size_t max_controls = std::numeric_limits<std::size_t>::max(),
-                                double max_preview_error = std::numeric_limits<double>::infinity()) {
+                                double radius, BridgeCounters& counters, const SteerLimits& limits = {}) {
   SteeredBridge out;
-  for (const SteeringFunction* option : steering.alternatives(a, b, budget)) {
+  for (const SteeringFunction* option : steering.alternatives(a, b, limits.budget)) {
     const std::vector<State> preview = option->preview(a, b);
     counters.steps += static_cast<long>(preview.size());
-    if (!preview.empty() && (preview.size() > max_controls ||
-                             state_distance(*p.model, preview.back(), b) > max_preview_error ||
+    if (!preview.empty() && (preview.size() > limits.max_controls ||
+                             state_distance(*p.model, preview.back(), b) > limits.max_preview_error ||
                              !robot_path_free(p, preview, radius))) {
       ++counters.preview_rejections;
       continue;
     }
     ++out.tried;
     auto bridge = option->steer(a, b, counters);
-    if (!bridge || bridge->controls.size() >= max_controls) continue;
+    if (!bridge || bridge->controls.size() >= limits.max_controls) continue;
     if (robot_path_free(p, bridge->states, radius)) {
       out.free = std::move(bridge);
       return out;

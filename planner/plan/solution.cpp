@@ -50,7 +50,8 @@ std::optional<Trajectory> shorten_by_steering(const Problem& problem, const Traj
       if (steering->alternatives(cur, target, budget).empty()) continue;
       if (!problem.world->motion_free(m.position(cur), m.position(target), problem.robot_radius)) continue;
       BridgeCounters counters;
-      SteeredBridge bridge = steer_free(problem, *steering, cur, target, problem.robot_radius, counters, budget, j - i);
+      SteeredBridge bridge = steer_free(problem, *steering, cur, target, problem.robot_radius, counters,
+                                        {.budget = budget, .max_controls = j - i});
       if (!bridge.free) continue;
       out.insert(out.end(), bridge.free->controls.begin(), bridge.free->controls.end());
       cur = bridge.free->states.back();

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <future>
-#include <limits>
 #include <mutex>
 #include <numbers>
 #include <optional>
@@ -552,8 +551,7 @@ bool steer_to_goal_state(Search& s, Worker& w, int first_new, int last_new) {
     --tries;
     ++w.connection_attempts;
     const SteeredBridge bridge = steer_free(p, *steering, f, p.goal_state->state, s.radius, w.bridges,
-                                            std::numeric_limits<double>::infinity(),
-                                            std::numeric_limits<std::size_t>::max(), kMaxGoalPreviewError);
+                                            {.max_preview_error = kMaxGoalPreviewError});
     if (!bridge.free) continue;
     std::vector<Control> controls = forward_controls(w, i);
     controls.insert(controls.end(), bridge.free->controls.begin(), bridge.free->controls.end());

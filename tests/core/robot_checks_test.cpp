@@ -67,8 +67,7 @@ TEST(SteerFree, APreviewEndingFarOffIsNotSolved) {
     if (preview.empty()) continue;
     BridgeCounters c;
     constexpr double kLimit = 1.0;
-    const SteeredBridge got = steer_free(p, steering, a, b, p.robot_radius, c, std::numeric_limits<double>::infinity(),
-                                         std::numeric_limits<std::size_t>::max(), kLimit);
+    const SteeredBridge got = steer_free(p, steering, a, b, p.robot_radius, c, {.max_preview_error = kLimit});
     if (state_distance(*p.model, preview.back(), b) > kLimit) {
       ++far;
       EXPECT_EQ(got.tried, 0) << t;
