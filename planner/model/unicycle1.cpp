@@ -38,7 +38,13 @@ Unicycle1::Unicycle1(std::string name, const std::array<LimitSpec, 4>& specs, co
   } else if (in_place_) {
     steering_ = std::make_unique<TurnDriveTurn>(*this);
   } else if (turns_both_ways && v_min_ > 0.0) {
-    steering_ = std::make_unique<DubinsSteering>(*this, dubins_spec(v_min_ + 0.1 * (v_max_ - v_min_), v_min_));
+    // Arcs a little above the least speed leave Newton room every way; where they sweep a
+    // wall, arcs at the least speed and nearly full turn rate turn tighter (a U-turn in a
+    // pocket 1.5 m wide: unicycle1_v1's kink).
+    std::vector<std::unique_ptr<const SteeringFunction>> options;
+    options.push_back(std::make_unique<DubinsSteering>(*this, dubins_spec(v_min_ + 0.1 * (v_max_ - v_min_), v_min_)));
+    options.push_back(std::make_unique<DubinsSteering>(*this, dubins_spec(v_min_, v_min_, kTightTurnShare)));
+    steering_ = std::make_unique<FastestSteering>(std::move(options));
   }
 }
 
@@ -55,15 +61,15 @@ std::span<const std::string> Unicycle1::control_units() const {
   return u;
 }
 
-// Arcs at arc_speed and 90% of each side's turn rate, straights near the top speed: room for
-// the segments' controls to move every way. A forward-only unicycle's arcs are a little above
-// its least speed.
-DubinsSteeringSpec Unicycle1::dubins_spec(double arc_speed, double min_speed) const {
+// Arcs at arc_speed and turn_share (90% by default) of each side's turn rate, straights near
+// the top speed: room for the segments' controls to move every way. A forward-only unicycle's
+// arcs are a little above its least speed.
+DubinsSteeringSpec Unicycle1::dubins_spec(double arc_speed, double min_speed, double turn_share) const {
   DubinsSteeringSpec d;
   d.arc_speed = arc_speed;
   d.straight_speed = v_max_ - 0.1 * (v_max_ - std::max(0.0, v_min_));
-  d.left_radius = d.arc_speed / (0.9 * omega_max_);
-  d.right_radius = d.arc_speed / (0.9 * -omega_min_);
+  d.left_radius = d.arc_speed / (turn_share * omega_max_);
+  d.right_radius = d.arc_speed / (turn_share * -omega_min_);
   d.min_speed = min_speed;
   d.max_path = 6.0 + 2.0 * std::numbers::pi * std::max(d.left_radius, d.right_radius);  // and one full turn
   d.control = [](double v, double k) { return Control(Eigen::Vector2d(v, k * v)); };

@@ -56,8 +56,9 @@ class Unicycle1 final : public MotionModel {
   double limit(std::string_view n) const override { return limits_.get(n); }
   // No velocity in the state, so every pose is a state it can start from ("at rest").
   ModelCapabilities capabilities() const override;
-  // Rotate, drive straight, rotate, when it can turn in place; a Dubins path solved on the
-  // Euler steps when it cannot turn in place and only drives forwards.
+  // Rotate, drive straight, rotate, when it can turn in place (or a Dubins path near full
+  // speed, whichever is faster); a Dubins path solved on the Euler steps when it cannot turn
+  // in place and only drives forwards (or one with tighter arcs where that sweeps a wall).
   const SteeringFunction* steering() const override { return steering_.get(); }
 
   State step(const State& s, const Control& u) const override;
@@ -71,7 +72,9 @@ class Unicycle1 final : public MotionModel {
 
  private:
   friend class TurnDriveTurn;
-  DubinsSteeringSpec dubins_spec(double arc_speed, double min_speed) const;
+  // Arcs at arc_speed and turn_share of each side's turn rate.
+  DubinsSteeringSpec dubins_spec(double arc_speed, double min_speed, double turn_share = 0.9) const;
+  static constexpr double kTightTurnShare = 0.95;  // the tighter arcs' (unicycle1.cpp)
   std::string name_;
   LimitTable<4> limits_;
   double v_min_, v_max_, omega_min_, omega_max_;

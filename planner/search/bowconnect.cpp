@@ -17,6 +17,7 @@
 #include "search/lattice_frontier.hpp"
 #include "search/motion_tree.hpp"
 #include "search/planner_params.hpp"
+#include "search/turn_round.hpp"
 #include "search/worker_threads.hpp"
 #include "core/robot_checks.hpp"
 #include "plan/solution.hpp"
@@ -79,6 +80,8 @@ struct Worker {
   long lattice_phases = 0;      // times a stalled forward car tree turned to its lattice
   long phase_expansions = 0;    // of the lattice phase under way (0: none is)
   long first_lattice_window = -1;  // the window count when its first lattice phase began
+  bool turn_round_tried = false;   // turn_round.hpp, once a tree
+  long turned_round_at_window = -1;  // the window count when it turned round by steering
   // A forward tree's progress on the field: the least cost-to-go of its nodes, recorded in
   // steps of kProgressStep, and the window count when it last took one (car_lattice_stall).
   double best_field = CostToGo::kUnreachable;
@@ -124,6 +127,7 @@ struct Worker {
     best_field = CostToGo::kUnreachable;
     progress_window = stats.windows;
     left_root = false;
+    turn_round_tried = false;
   }
 };
 
@@ -495,10 +499,11 @@ void try_forward_connections(Search& s, Worker& w) {
   }
 }
 
-// Adds r.states[1..count] under `parent` as one chain and streams it. A forward chain that
+// Adds states[1..count] (reached by controls[0..count)) under `parent` as one chain and streams it. A forward chain that
 // enters the goal region is offered as a solution once its replay passes every check.
 // Returns false when the search is over (a solution was offered).
-bool add_chain(Search& s, Worker& w, int parent, const Rollout& r, int count) {
+bool add_chain(Search& s, Worker& w, int parent, const std::vector<State>& states, const std::vector<Control>& controls,
+               int count) {
   const MotionModel& m = *s.problem.model;
   EdgeEvent& edges = w.edges;
   if (s.request.observer) {
@@ -509,10 +514,11 @@ bool add_chain(Search& s, Worker& w, int parent, const Rollout& r, int count) {
     edges.positions.clear();
   }
   for (int k = 1; k <= count; ++k) {
-    const Vec3 p = m.position(r.states[static_cast<std::size_t>(k)]);
-    parent = w.tree.add(parent, r.states[static_cast<std::size_t>(k)], r.controls[static_cast<std::size_t>(k - 1)], p);
+    const State& state = states[static_cast<std::size_t>(k)];
+    const Vec3 p = m.position(state);
+    parent = w.tree.add(parent, state, controls[static_cast<std::size_t>(k - 1)], p);
     if (s.request.observer) edges.positions.push_back(p);
-    if (w.dir == Direction::Forward && reaches_goal(s.problem, r.states[static_cast<std::size_t>(k)])) {
+    if (w.dir == Direction::Forward && reaches_goal(s.problem, state)) {
       std::string why;
       if (auto sol = assemble_solution(s.problem, forward_controls(w, parent), &why)) {
         if (s.request.observer) s.request.observer->on_edges(edges);
@@ -627,6 +633,18 @@ bool stalled(const Search& s, const Worker& w) {
   return after > 0 && w.stats.windows - w.progress_window >= after;
 }
 
+// What every growth but a window's does with the nodes it added to forward tree w from
+// first_new on: the guide and the progress learn of them, they steer to the goal state, and
+// they look for bridges.
+void take_in(Search& s, Worker& w, int first_new) {
+  if (w.guide)
+    for (int k = first_new; k < w.tree.size(); ++k) w.guide->add(k, w.tree.node(k).state, w.tree.position(k));
+  note_progress(s, w, first_new);
+  if (!steer_to_goal_state(s, w, first_new, w.tree.size() - 1)) return;
+  if (s.stop || w.tree.size() == first_new) return;
+  connect_new_nodes(s, w, first_new, w.tree.size() - 1);
+}
+
 // Grows a forward car tree by one lattice expansion (lattice_frontier.hpp) and looks for
 // connections from what it added. False when the lattice is exhausted.
 bool grow_lattice(Search& s, Worker& w) {
@@ -635,16 +653,28 @@ bool grow_lattice(Search& s, Worker& w) {
   bool more = w.lattice->expand(w.tree, w.stats.rollout, [&](int parent, const Rollout& r, int count) {
     const int first = w.tree.size();
     w.lattice_nodes += count;
-    return add_chain(s, w, parent, r, count) ? first : -1;
+    return add_chain(s, w, parent, r.states, r.controls, count) ? first : -1;
   });
   w.times.window_s += seconds_since(t);
-  if (w.guide)
-    for (int k = first_new; k < w.tree.size(); ++k) w.guide->add(k, w.tree.node(k).state, w.tree.position(k));
-  note_progress(s, w, first_new);
-  // A lattice passing the goal state steers to it, as a window's nodes do.
-  if (!steer_to_goal_state(s, w, first_new, w.tree.size() - 1)) return true;
-  if (!more || s.stop || w.tree.size() == first_new) return more;
-  connect_new_nodes(s, w, first_new, w.tree.size() - 1);
+  take_in(s, w, first_new);
+  return more;
+}
+
+// A forward car tree that has never left its root (its start faces into a pocket) first tries
+// to turn round in one steered bridge (turn_round.hpp), once. Whether it did.
+bool try_turn_round(Search& s, Worker& w) {
+  w.turn_round_tried = true;
+  if (!s.params.car_turn_round || !s.policy.steering || !s.to_goal) return false;
+  const auto t = Clock::now();
+  auto r = turn_round(s.problem, *s.policy.steering, *s.to_goal, w.tree.node(0).state, s.radius, s.guide_ahead,
+                      w.bridges);
+  w.times.window_s += seconds_since(t);
+  if (!r) return false;
+  w.turned_round_at_window = w.stats.windows;
+  w.progress_window = w.stats.windows;  // the windows' turn again, from a node that faces the way out
+  const int first_new = w.tree.size();
+  if (add_chain(s, w, 0, r->bridge.states, r->bridge.controls, static_cast<int>(r->bridge.controls.size())))
+    take_in(s, w, first_new);
   return true;
 }
 
@@ -720,6 +750,7 @@ void iterate(Search& s, Worker& w) {
     if (s.should_stop()) return;
   }
   if (stalled(s, w)) {
+    if (!w.left_root && !w.turn_round_tried && try_turn_round(s, w)) return;
     if (w.phase_expansions++ == 0) {
       ++w.lattice_phases;
       if (w.first_lattice_window < 0) w.first_lattice_window = w.stats.windows;
@@ -804,7 +835,7 @@ void iterate(Search& s, Worker& w) {
   const Rollout& r = w.window->rollout(res.chosen);
   const int first_new = w.tree.size();
   t = Clock::now();
-  if (!add_chain(s, w, near, r, res.commit)) return;
+  if (!add_chain(s, w, near, r.states, r.controls, res.commit)) return;
   note_progress(s, w, first_new);
   if (!steer_to_goal_state(s, w, first_new, w.tree.size() - 1)) return;
   // A guided window that gains too little on the field counts against its node, or the best
@@ -876,6 +907,7 @@ nlohmann::json worker_stats(const Worker& w) {
           {"lattice_nodes", w.lattice_nodes},
           {"lattice_phases", w.lattice_phases},
           {"first_lattice_window", w.first_lattice_window},
+          {"turned_round_at_window", w.turned_round_at_window},
           {"guided_windows", w.guided_windows},
           {"turned_forward_at_window", w.turned_forward_at},
           {"prefix_steps", w.prefix.size()},
@@ -899,6 +931,7 @@ nlohmann::json unstarted_worker_stats(const nlohmann::json& made, int id, Direct
   j["direction"] = to_string(d);
   j["turned_forward_at_window"] = -1;
   j["first_lattice_window"] = -1;
+  j["turned_round_at_window"] = -1;
   return j;
 }
 

@@ -12,6 +12,7 @@
 #include "io/problem.hpp"
 #include "metrics/dynobench_rules.hpp"
 #include "metrics/feasibility.hpp"
+#include "search/planner_params.hpp"
 #include "support/plan_support.hpp"
 #include "support/test_paths.hpp"
 
@@ -46,13 +47,31 @@ TEST(DynobenchPlanning, TheSteeredSystemsSolveTheirProblemsWithAnswersBothRulesA
 }
 
 // unicycle1_v1's forward tree starts in a pocket it can leave only by a U-turn at full lock:
-// its windows stall (car_lattice_stall) and it turns to its best-first lattice, which finds
-// the way out. Deterministic, so the same search every time.
-TEST(DynobenchPlanning, AStalledForwardTreeTurnsToItsLatticeAndLeavesThePocket) {
+// its windows never get past their first reach, and after car_lattice_root_stall of them it
+// turns round by steering (turn_round.hpp) and needs no lattice. Deterministic, so the same
+// search every time.
+TEST(DynobenchPlanning, AForwardTreeStuckInAPocketTurnsRoundBySteering) {
   const auto root = test::dynobench_dir();
   if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
   const DynobenchProblem d = read_dynobench_problem(*root / "envs" / "unicycle1_v1" / "kink_0.yaml");
   const PlanResult r = test::plan_with(d.problem, "bowconnect", 1, 20.0, {{"deterministic", true}});
+  ASSERT_TRUE(r.solved);
+  EXPECT_TRUE(check_feasibility(d.problem, r.trajectory).ok);
+  const auto& forward = r.stats["workers"][0];
+  ASSERT_EQ(forward["direction"], "forward");
+  EXPECT_GE(forward["turned_round_at_window"].get<long>(), BowParams{}.car_lattice_root_stall);
+  EXPECT_LT(forward["turned_round_at_window"].get<long>(), BowParams{}.car_lattice_stall);
+  EXPECT_EQ(forward["lattice_phases"].get<long>(), 0);
+}
+
+// Without turning round (car_turn_round off) the same tree's windows stall
+// (car_lattice_stall) and it turns to its best-first lattice, which finds the way out.
+TEST(DynobenchPlanning, AStalledForwardTreeTurnsToItsLatticeAndLeavesThePocket) {
+  const auto root = test::dynobench_dir();
+  if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
+  const DynobenchProblem d = read_dynobench_problem(*root / "envs" / "unicycle1_v1" / "kink_0.yaml");
+  const PlanResult r =
+      test::plan_with(d.problem, "bowconnect", 1, 20.0, {{"deterministic", true}, {"car_turn_round", false}});
   ASSERT_TRUE(r.solved);
   EXPECT_TRUE(check_feasibility(d.problem, r.trajectory).ok);
   long phases = 0, lattice_nodes = 0;
@@ -64,16 +83,17 @@ TEST(DynobenchPlanning, AStalledForwardTreeTurnsToItsLatticeAndLeavesThePocket) 
   EXPECT_GT(lattice_nodes, 0);
 }
 
-// The same pocket: its forward tree never gets past its first window's reach, so it turns to
-// its lattice after car_lattice_root_stall windows, not after the car_lattice_stall (200) a
-// tree waits once it has progressed; with the root stall off it waits the 200.
+// The same pocket, without turning round: its forward tree never gets past its first window's
+// reach, so it turns to its lattice after car_lattice_root_stall windows, not after the
+// car_lattice_stall (200) a tree waits once it has progressed; with the root stall off it
+// waits the 200.
 TEST(DynobenchPlanning, ATreeThatNeverLeftItsRootTurnsToItsLatticeSooner) {
   const auto root = test::dynobench_dir();
   if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
   const DynobenchProblem d = read_dynobench_problem(*root / "envs" / "unicycle1_v1" / "kink_0.yaml");
   for (const int root_stall : {50, 0}) {
     const PlanResult r = test::plan_with(d.problem, "bowconnect", 1, 20.0,
-                                         {{"deterministic", true}, {"car_lattice_root_stall", root_stall}});
+                                         {{"deterministic", true}, {"car_turn_round", false}, {"car_lattice_root_stall", root_stall}});
     ASSERT_TRUE(r.solved) << root_stall;
     EXPECT_TRUE(check_feasibility(d.problem, r.trajectory).ok) << root_stall;
     const auto& forward = r.stats["workers"][0];
