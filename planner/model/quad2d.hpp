@@ -25,6 +25,7 @@ class HoverSteering final : public SteeringFunction {
   // An estimate of the flight's duration (s), or -1 for a target that is not at rest.
   double score(const State& from, const State& to) const override;
   std::optional<Bridge> steer(const State& from, const State& to, BridgeCounters& counters) const override;
+  bool reaches_moving_states() const override { return false; }
 
  private:
   const Quad2d& m_;

@@ -50,6 +50,10 @@ class SteeringFunction {
     (void)to;
     return 0.0;
   }
+  // Whether it steers to moving states too; false when it reaches only states at rest (the
+  // goals it was made for), so that a backward tree's moving states are beyond it and such a
+  // tree joins nothing.
+  virtual bool reaches_moving_states() const { return true; }
   // The steerings this one chooses among whose scores for the pair are below `budget`,
   // fastest first (a single steering: itself, if its score is), so that a caller that checks
   // each bridge for obstacles may fall back to a slower one that is free

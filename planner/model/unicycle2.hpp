@@ -24,6 +24,7 @@ class StopTurnDriveTurn final : public SteeringFunction {
   // The bridge's duration (s), or -1 for a target that is not at rest.
   double score(const State& from, const State& to) const override;
   std::optional<Bridge> steer(const State& from, const State& to, BridgeCounters& counters) const override;
+  bool reaches_moving_states() const override { return false; }
 
  private:
   const Unicycle2& m_;

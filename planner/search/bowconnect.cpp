@@ -972,10 +972,18 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   s.cell = s.policy.heading_aware ? cell : std::max(cell, 0.5 * s.connect_radius);
   const double coarse = std::max(1.0, 6.0 * cell);
 
+  // Trees: one a worker, but a lone worker facing a goal state grows a backward tree rooted
+  // there too, taking turns window by window on its one thread: only such a tree (or a jump
+  // steered to the goal state) reaches it. Not where the model's steering joins only states
+  // at rest: then nothing bridges the trees, and the forward tree's jumps to the goal state
+  // are all there is.
+  const bool lone_backward = n == 1 && !one_tree_ && p.goal_state && params.lone_worker_backward_tree && params.backward_share > 0.0 &&
+                             (!s.policy.steering || s.policy.steering->reaches_moving_states());
+  const int trees = lone_backward ? 2 : n;
   // The paper's half-and-half split of workers (backward_share 0.5): two forward trees race
   // faster on most problems but are less robust (docs/MEASUREMENTS.md, "Forward and
   // backward workers").
-  const int n_forward = std::max(1, n - static_cast<int>(std::floor(params.backward_share * n + 1e-9)));
+  const int n_forward = std::max(1, trees - static_cast<int>(std::floor(params.backward_share * trees + 1e-9)));
   Rng root_rng = Rng::for_worker(req.seed, 1000);
   const State start = p.start_state();
   // The forward trees' field first (only as far as the start needs); a backward tree's own
@@ -1013,9 +1021,9 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   // The others are made when they join, by worker 0's thread before any other runs, so that a
   // plan ended within stagger_windows (most short ones) costs what BOW's does. Their roots
   // come from root_rng in the same order whenever they are made.
-  bool others_made = n == 1;
+  bool others_made = trees == 1;
   auto make_others = [&] {
-    for (int i = 1; i < n; ++i)
+    for (int i = 1; i < trees; ++i)
       if (auto w = make_worker(i)) s.workers.push_back(std::move(w));
     others_made = true;
   };
@@ -1091,7 +1099,7 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   for (const auto& w : s.workers) out.stats["workers"].push_back(worker_stats(*w));
   // Workers never made (the plan ended before they could join) are listed as they would
   // have started: no windows, no tree.
-  for (int i = static_cast<int>(s.workers.size()); !others_made && i < n; ++i)
+  for (int i = static_cast<int>(s.workers.size()); !others_made && i < trees; ++i)
     out.stats["workers"].push_back(unstarted_worker_stats(out.stats["workers"][0], i, i < n_forward ? Direction::Forward : Direction::Backward));
   out.stats["deterministic"] = params.deterministic;
   out.stats["guidance_s"] = guidance_s;

@@ -12,6 +12,7 @@
 #include "io/problem.hpp"
 #include "metrics/dynobench_rules.hpp"
 #include "metrics/feasibility.hpp"
+#include "model/steering.hpp"
 #include "search/planner_params.hpp"
 #include "support/plan_support.hpp"
 #include "support/test_paths.hpp"
@@ -106,6 +107,31 @@ TEST(DynobenchPlanning, ATreeThatNeverLeftItsRootTurnsToItsLatticeSooner) {
       EXPECT_GE(first, 200);
     }
   }
+}
+
+// One worker facing a goal state grows a forward and a backward tree in turn on its one
+// thread (lone_worker_backward_tree), and their bridge parks the car; off, one forward tree;
+// and one forward tree where the steering reaches only states at rest.
+TEST(DynobenchPlanning, ALoneWorkerGrowsABackwardTreeFromAGoalStateToo) {
+  const auto root = test::dynobench_dir();
+  if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
+  const DynobenchProblem d = read_dynobench_problem(*root / "envs" / "car1_v0" / "parallelpark_0.yaml");
+  const PlanResult both = test::plan_with(d.problem, "bowconnect", 1, 10.0, {{"workers", 1}, {"deterministic", true}});
+  ASSERT_TRUE(both.solved);
+  EXPECT_TRUE(check_feasibility(d.problem, both.trajectory).ok);
+  ASSERT_EQ(both.stats["workers"].size(), 2u) << both.stats.dump();
+  EXPECT_EQ(both.stats["workers"][0]["direction"], "forward");
+  EXPECT_EQ(both.stats["workers"][1]["direction"], "backward");
+  EXPECT_GT(both.stats["workers"][1]["windows"].get<long>(), 0);
+  const PlanResult one =
+      test::plan_with(d.problem, "bowconnect", 1, 2.0, {{"workers", 1}, {"deterministic", true}, {"lone_worker_backward_tree", false}});
+  EXPECT_EQ(one.stats["workers"].size(), 1u);
+  // The second-order unicycle steers only to states at rest: no backward tree could be joined.
+  const DynobenchProblem rest = read_dynobench_problem(*root / "envs" / "unicycle2_v0" / "parallelpark_0.yaml");
+  EXPECT_FALSE(rest.problem.model->steering()->reaches_moving_states());
+  const PlanResult alone = test::plan_with(rest.problem, "bowconnect", 1, 10.0, {{"workers", 1}, {"deterministic", true}});
+  ASSERT_TRUE(alone.solved);
+  EXPECT_EQ(alone.stats["workers"].size(), 1u);
 }
 
 // The car parks by its backward tree; the forward tree's jumps to the goal state, forwards
