@@ -660,8 +660,24 @@ bool grow_lattice(Search& s, Worker& w) {
   return more;
 }
 
-// A forward car tree that has never left its root (its start faces into a pocket) first tries
-// to turn round in one steered bridge (turn_round.hpp), once. Whether it did.
+// A start that faces farther than this (rad) from the field's way ahead needs a U-turn before
+// anything: its tree turns round before its first window. Nearer a right angle the windows
+// turn by themselves (the paper's clutter-1 and clutter-2 with the bicycle face 1.6 and 1.9
+// rad away in the open; turning round there lengthened their answers by 4-7 s).
+constexpr double kTurnRoundAtStart = 2.0;
+
+// Whether forward tree w's root faces more than kTurnRoundAtStart from the field's way ahead.
+bool root_faces_away(const Search& s, const Worker& w) {
+  if (!s.to_goal) return false;
+  const MotionModel& m = *s.problem.model;
+  const Vec3 p = w.tree.position(0);
+  const Vec3 way = s.to_goal->ahead(p, s.guide_ahead) - p;
+  if (way.head<2>().squaredNorm() < 1e-12) return false;
+  return std::abs(wrap(std::atan2(way[1], way[0]) - m.heading(w.tree.node(0).state))) > kTurnRoundAtStart;
+}
+
+// A forward car tree whose start faces away from the way out tries, before its first window,
+// to turn round in one steered bridge from its root (turn_round.hpp). Whether it turned.
 bool try_turn_round(Search& s, Worker& w) {
   w.turn_round_tried = true;
   if (!s.params.car_turn_round || !s.policy.steering || !s.to_goal) return false;
@@ -671,7 +687,6 @@ bool try_turn_round(Search& s, Worker& w) {
   w.times.window_s += seconds_since(t);
   if (!r) return false;
   w.turned_round_at_window = w.stats.windows;
-  w.progress_window = w.stats.windows;  // the windows' turn again, from a node that faces the way out
   const int first_new = w.tree.size();
   if (add_chain(s, w, 0, r->bridge.states, r->bridge.controls, static_cast<int>(r->bridge.controls.size())))
     take_in(s, w, first_new);
@@ -749,8 +764,8 @@ void iterate(Search& s, Worker& w) {
     s.request.gate->before_window(w.id);
     if (s.should_stop()) return;
   }
+  if (!w.turn_round_tried && w.lattice && w.tree.size() == 1 && root_faces_away(s, w) && try_turn_round(s, w)) return;
   if (stalled(s, w)) {
-    if (!w.left_root && !w.turn_round_tried && try_turn_round(s, w)) return;
     if (w.phase_expansions++ == 0) {
       ++w.lattice_phases;
       if (w.first_lattice_window < 0) w.first_lattice_window = w.stats.windows;

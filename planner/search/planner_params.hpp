@@ -70,8 +70,8 @@ struct BowParams {
   int car_cell_cap = 8;             // window starts per robot-radius cell (0: all nodes)
   int car_cell_cap_per_heading = 1;  // and this many more per 45-degree heading facet
   bool car_retire_no_progress = true;  // a window that gets no nearer its target counts against its node
-  // A forward car tree that never left its root steers out of its pocket (turn_round.hpp)
-  // before its first lattice phase.
+  // A forward car tree whose start faces away from the way ahead steers round first
+  // (turn_round.hpp).
   bool car_turn_round = true;
   bool car_lattice = true;          // a stalled forward tree grows by a lattice (lattice_frontier.hpp)
   // ... also once this many windows have not brought it 0.25 m nearer on the field (0: only

@@ -47,11 +47,10 @@ TEST(DynobenchPlanning, TheSteeredSystemsSolveTheirProblemsWithAnswersBothRulesA
   }
 }
 
-// unicycle1_v1's forward tree starts in a pocket it can leave only by a U-turn at full lock:
-// its windows never get past their first reach, and after car_lattice_root_stall of them it
-// turns round by steering (turn_round.hpp) and needs no lattice. Deterministic, so the same
-// search every time.
-TEST(DynobenchPlanning, AForwardTreeStuckInAPocketTurnsRoundBySteering) {
+// unicycle1_v1's forward tree starts in a pocket it can leave only by a U-turn at full lock,
+// facing north where the way out is south: it turns round by steering (turn_round.hpp) before
+// its first window, and needs no lattice. Deterministic, so the same search every time.
+TEST(DynobenchPlanning, AForwardTreeFacingIntoAPocketTurnsRoundBySteering) {
   const auto root = test::dynobench_dir();
   if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
   const DynobenchProblem d = read_dynobench_problem(*root / "envs" / "unicycle1_v1" / "kink_0.yaml");
@@ -60,8 +59,7 @@ TEST(DynobenchPlanning, AForwardTreeStuckInAPocketTurnsRoundBySteering) {
   EXPECT_TRUE(check_feasibility(d.problem, r.trajectory).ok);
   const auto& forward = r.stats["workers"][0];
   ASSERT_EQ(forward["direction"], "forward");
-  EXPECT_GE(forward["turned_round_at_window"].get<long>(), BowParams{}.car_lattice_root_stall);
-  EXPECT_LT(forward["turned_round_at_window"].get<long>(), BowParams{}.car_lattice_stall);
+  EXPECT_EQ(forward["turned_round_at_window"].get<long>(), 0);
   EXPECT_EQ(forward["lattice_phases"].get<long>(), 0);
 }
 
