@@ -268,6 +268,9 @@ ParamValues params_from_json(const nlohmann::json& params, const std::string& fi
     const std::string f = field + "." + key;
     if (v.is_boolean()) {
       out[key] = param_flag(v.get<bool>());
+    } else if (!v.is_number()) {
+      // Which of the two the parameter takes is its planner's to say; both are named here.
+      throw InputError(f, f + " must be a number, or true or false (got " + describe(v) + ")", true);
     } else {
       const double x = require_finite(v, f);
       out[key] = ParamValue{x, false, describe(v)};

@@ -49,7 +49,9 @@ TEST(PlannerParams, RangesTypesAndUnknownKeys) {
   EXPECT_EQ(message({{"workers", 1000}}), "params.workers: params.workers must be between 0 and 64 (got 1000)");
   EXPECT_EQ(message({{"workers", 2.5}}), "params.workers: params.workers must be an integer (got 2.5)");
   EXPECT_EQ(message({{"deterministic", 1}}), "params.deterministic: params.deterministic must be true or false (got 1)");
-  EXPECT_EQ(message({{"window_s", "long"}}), "params.window_s: params.window_s must be a finite number (got \"long\")");
+  EXPECT_EQ(message({{"window_s", "long"}}), "params.window_s: params.window_s must be a number, or true or false (got \"long\")");
+  EXPECT_EQ(message({{"car_turn_round", "maybe"}}),
+            "params.car_turn_round: params.car_turn_round must be a number, or true or false (got \"maybe\")");
   EXPECT_EQ(message({{"window_s", 1.0}, {"commit_s", 2.0}}), "params.commit_s: params.commit_s must not exceed params.window_s");
   EXPECT_EQ(message(nlohmann::json::array()), "params: params must be an object (got an array of 0)");
 }
