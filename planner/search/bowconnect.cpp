@@ -499,8 +499,9 @@ void try_forward_connections(Search& s, Worker& w) {
   }
 }
 
-// Adds states[1..count] (reached by controls[0..count)) under `parent` as one chain and streams it. A forward chain that
-// enters the goal region is offered as a solution once its replay passes every check.
+// Adds states[1..count] (reached by controls[0..count)) under `parent` as one chain and
+// streams it. A forward chain that enters the goal region is offered as a solution once its
+// replay passes every check.
 // Returns false when the search is over (a solution was offered).
 bool add_chain(Search& s, Worker& w, int parent, const std::vector<State>& states, const std::vector<Control>& controls,
                int count) {
@@ -666,21 +667,12 @@ bool grow_lattice(Search& s, Worker& w) {
 // rad away in the open; turning round there lengthened their answers by 4-7 s).
 constexpr double kTurnRoundAtStart = 2.0;
 
-// Whether forward tree w's root faces more than kTurnRoundAtStart from the field's way ahead.
-bool root_faces_away(const Search& s, const Worker& w) {
-  if (!s.to_goal) return false;
-  const MotionModel& m = *s.problem.model;
-  const Vec3 p = w.tree.position(0);
-  const Vec3 way = s.to_goal->ahead(p, s.guide_ahead) - p;
-  if (way.head<2>().squaredNorm() < 1e-12) return false;
-  return std::abs(wrap(std::atan2(way[1], way[0]) - m.heading(w.tree.node(0).state))) > kTurnRoundAtStart;
-}
-
 // A forward car tree whose start faces away from the way out tries, before its first window,
 // to turn round in one steered bridge from its root (turn_round.hpp). Whether it turned.
 bool try_turn_round(Search& s, Worker& w) {
   w.turn_round_tried = true;
-  if (!s.params.car_turn_round || !s.policy.steering || !s.to_goal) return false;
+  if (!s.params.car_turn_round || !s.policy.steering || !s.to_goal || !w.guide) return false;
+  if (!(w.guide->turn_left(w.tree.node(0).state, w.tree.position(0)) > kTurnRoundAtStart)) return false;
   const auto t = Clock::now();
   auto r = turn_round(s.problem, *s.policy.steering, *s.to_goal, w.tree.node(0).state, s.radius, s.guide_ahead,
                       w.bridges);
@@ -764,7 +756,7 @@ void iterate(Search& s, Worker& w) {
     s.request.gate->before_window(w.id);
     if (s.should_stop()) return;
   }
-  if (!w.turn_round_tried && w.lattice && w.tree.size() == 1 && root_faces_away(s, w) && try_turn_round(s, w)) return;
+  if (!w.turn_round_tried && w.lattice && w.tree.size() == 1 && try_turn_round(s, w)) return;
   if (stalled(s, w)) {
     if (w.phase_expansions++ == 0) {
       ++w.lattice_phases;

@@ -44,10 +44,15 @@ class GuidedFrontier {
   double cost(const State& s, const Vec3& p) const {
     const double c = field_->at(p);
     if (!(c < CostToGo::kUnreachable) || turn_cost_ == 0.0) return c;
+    return c + turn_cost_ * turn_left(s, p);
+  }
+  // The turn (rad, 0 to pi) from state s's heading, at p, to the field's way ahead (0 where
+  // there is no way ahead: the target region).
+  double turn_left(const State& s, const Vec3& p) const {
     const Vec3 t = target(p) - p;
-    if (t.head<2>().squaredNorm() < 1e-12) return c;
+    if (t.head<2>().squaredNorm() < 1e-12) return 0.0;
     const double bearing = std::atan2(t[1], t[0]) + (backward_ ? std::numbers::pi : 0.0);
-    return c + turn_cost_ * std::abs(std::remainder(bearing - s[heading_], 2.0 * std::numbers::pi));
+    return std::abs(std::remainder(bearing - s[heading_], 2.0 * std::numbers::pi));
   }
 
   // Records a node as it joins the tree.

@@ -35,11 +35,11 @@ struct BowParams {
   bool backward_connects = true;  // backward workers do all the connecting; forward trees grow as BOW's
   bool goal_steering = true;      // forward trees steer new nodes near a goal state straight to it
   bool goal_shortcut = true;      // a solution is shortened by steered jumps before it is returned
+  // One worker facing a goal state also grows a backward tree from it, in turn (bowconnect.cpp).
+  bool lone_worker_backward_tree = true;
   // The other workers start once worker 0 has run this many windows: one tree solves most of
   // our problems in fewer, sooner than a second could start and help (docs/MEASUREMENTS.md,
   // "Where BOWConnect's milliseconds went").
-  // One worker facing a goal state also grows a backward tree from it, in turn (bowconnect.cpp).
-  bool lone_worker_backward_tree = true;
   int stagger_windows = 40;
   // And, for a goal region, until worker 0 has also gone this many windows without getting
   // nearer the goal on the field (0: not): a tree that keeps progressing rarely gains from a

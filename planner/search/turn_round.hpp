@@ -30,8 +30,8 @@ struct TurnRound {
 };
 
 // The first free bridge from `from` to a pose facing along `field`'s descent (its point
-// `ahead` m on), among poses nearer the target on the field than `from` or not, each
-// free for the robot; nullopt when none of the best max_tries is.
+// `ahead` m on), the poses free for the robot and tried best promise first; nullopt when none
+// of the best max_tries is.
 std::optional<TurnRound> turn_round(const Problem& p, const SteeringFunction& steering, const CostToGo& field,
                                     const State& from, double radius, double ahead, BridgeCounters& counters,
                                     const TurnRoundLimits& limits = {});
