@@ -984,13 +984,17 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   // steered to the goal state) reaches it. Not where the model's steering joins only states
   // at rest: then nothing bridges the trees, and the forward tree's jumps to the goal state
   // are all there is.
-  const bool lone_backward = n == 1 && !one_tree_ && p.goal_state && params.lone_worker_backward_tree && params.backward_share > 0.0 &&
-                             (!s.policy.steering || s.policy.steering->reaches_moving_states());
-  const int trees = lone_backward ? 2 : n;
   // The paper's half-and-half split of workers (backward_share 0.5): two forward trees race
   // faster on most problems but are less robust (docs/MEASUREMENTS.md, "Forward and
   // backward workers").
-  const int n_forward = std::max(1, trees - static_cast<int>(std::floor(params.backward_share * trees + 1e-9)));
+  auto forward_of = [&params](int k) {
+    return std::max(1, k - static_cast<int>(std::floor(params.backward_share * k + 1e-9)));
+  };
+  // (Two forward trees taking turns on one thread would only halve each other.)
+  const bool lone_backward = n == 1 && !one_tree_ && p.goal_state && params.lone_worker_backward_tree &&
+                             forward_of(2) == 1 && (!s.policy.steering || s.policy.steering->reaches_moving_states());
+  const int trees = lone_backward ? 2 : n;
+  const int n_forward = forward_of(trees);
   Rng root_rng = Rng::for_worker(req.seed, 1000);
   const State start = p.start_state();
   // The forward trees' field first (only as far as the start needs); a backward tree's own

@@ -124,6 +124,12 @@ TEST(DynobenchPlanning, ALoneWorkerGrowsABackwardTreeFromAGoalStateToo) {
   const PlanResult one =
       test::plan_with(d.problem, "bowconnect", 1, 2.0, {{"workers", 1}, {"deterministic", true}, {"lone_worker_backward_tree", false}});
   EXPECT_EQ(one.stats["workers"].size(), 1u);
+  // A split of two trees with no backward one (backward_share below 0.5) keeps one tree:
+  // two forward trees in turn would only halve each other.
+  const PlanResult racing =
+      test::plan_with(d.problem, "bowconnect", 1, 2.0, {{"workers", 1}, {"deterministic", true}, {"backward_share", 0.3}});
+  ASSERT_EQ(racing.stats["workers"].size(), 1u);
+  EXPECT_EQ(racing.stats["workers"][0]["direction"], "forward");
   // The second-order unicycle steers only to states at rest: no backward tree could be joined.
   const DynobenchProblem rest = read_dynobench_problem(*root / "envs" / "unicycle2_v0" / "parallelpark_0.yaml");
   EXPECT_FALSE(rest.problem.model->steering()->reaches_moving_states());
