@@ -76,6 +76,7 @@ struct Worker {
   long sight_rejections = 0;  // gated pairs with an obstacle between them: no bridge tried
   long failed_windows = 0;
   long rejected_solutions = 0;  // goal arrivals whose replay failed a check (should stay 0)
+  long goal_jumps_missed = 0;   // steer_to_goal_state's tries that found no free jump
   long lattice_nodes = 0;       // nodes added by the lattice (lattice_frontier.hpp)
   long lattice_phases = 0;      // times a stalled forward car tree turned to its lattice
   long phase_expansions = 0;    // of the lattice phase under way (0: none is)
@@ -559,7 +560,10 @@ bool steer_to_goal_state(Search& s, Worker& w, int first_new, int last_new) {
     ++w.connection_attempts;
     const SteeredBridge bridge = steer_free(p, *steering, f, p.goal_state->state, s.radius, w.bridges,
                                             {.max_preview_error = kMaxGoalPreviewError});
-    if (!bridge.free) continue;
+    if (!bridge.free) {
+      ++w.goal_jumps_missed;
+      continue;
+    }
     std::vector<Control> controls = forward_controls(w, i);
     controls.insert(controls.end(), bridge.free->controls.begin(), bridge.free->controls.end());
     std::string why;
@@ -910,6 +914,7 @@ nlohmann::json worker_stats(const Worker& w) {
           {"bridge_steps", w.bridges.steps},
           {"bridge_previews_rejected", w.bridges.preview_rejections},
           {"rejected_solutions", w.rejected_solutions},
+          {"goal_jumps_missed", w.goal_jumps_missed},
           {"lattice_expansions", w.lattice ? w.lattice->expansions() : 0},
           {"lattice_nodes", w.lattice_nodes},
           {"lattice_phases", w.lattice_phases},
@@ -1061,7 +1066,11 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   // waits for worker 0 to stall on the field; stagger_windows 0 still starts all at once.
   auto may_join = [&s, &p, &params, &others_made] {
     const Worker& w0 = *s.workers[0];
-    if (others_made || w0.iterations < params.stagger_windows) return false;
+    if (others_made) return false;
+    // A goal state that worker 0's jumps keep missing (a parking slot between obstacles) is
+    // reached through the tree rooted there: waiting out the stagger only delays it.
+    if (params.stagger_goal_misses > 0 && w0.goal_jumps_missed >= params.stagger_goal_misses) return true;
+    if (w0.iterations < params.stagger_windows) return false;
     return params.stagger_windows == 0 || params.stagger_stall == 0 || p.goal_state || !s.to_goal ||
            w0.stats.windows - w0.progress_window >= params.stagger_stall;
   };

@@ -46,6 +46,9 @@ struct BowParams {
   // second one, which would only slow it (docs/MEASUREMENTS.md, "The second worker made and
   // joined only when it can help").
   int stagger_stall = 10;
+  // But a goal state that worker 0's steered jumps have missed this often calls the others
+  // at once (0: never): only the tree rooted there gets into a tight goal.
+  int stagger_goal_misses = 4;
   double connect_radius = 0.0;    // 0: max(1 m, three robot radii)
   // Guidance by a cost-to-go field (world/cost_to_go.hpp, search/guided_frontier.hpp).
   bool guidance = true;

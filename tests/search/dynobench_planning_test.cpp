@@ -138,6 +138,29 @@ TEST(DynobenchPlanning, ALoneWorkerGrowsABackwardTreeFromAGoalStateToo) {
   EXPECT_EQ(alone.stats["workers"].size(), 1u);
 }
 
+// A goal state the first tree's jumps keep missing (the slot between the parked cars) calls
+// the tree rooted there at once rather than after stagger_windows; off, it waits.
+TEST(DynobenchPlanning, MissedJumpsToAGoalStateStartTheBackwardTreeAtOnce) {
+  const auto root = test::dynobench_dir();
+  if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
+  const DynobenchProblem d = read_dynobench_problem(*root / "envs" / "car1_v0" / "parallelpark_0.yaml");
+  const nlohmann::json waits{{"workers", 1}, {"deterministic", true}, {"stagger_windows", 100000}};
+  nlohmann::json calls = waits;
+  calls["stagger_goal_misses"] = 4;
+  const PlanResult r = test::plan_with(d.problem, "bowconnect", 1, 10.0, calls);
+  ASSERT_TRUE(r.solved);
+  EXPECT_TRUE(check_feasibility(d.problem, r.trajectory).ok);
+  ASSERT_EQ(r.stats["workers"].size(), 2u);
+  EXPECT_GE(r.stats["workers"][0]["goal_jumps_missed"].get<long>(), 4);
+  EXPECT_GT(r.stats["workers"][1]["windows"].get<long>(), 0);
+  nlohmann::json off = waits;
+  off["stagger_goal_misses"] = 0;
+  const PlanResult w = test::plan_with(d.problem, "bowconnect", 1, 0.5, off);
+  ASSERT_EQ(w.stats["workers"].size(), 2u);
+  EXPECT_GE(w.stats["workers"][0]["goal_jumps_missed"].get<long>(), 4);
+  EXPECT_EQ(w.stats["workers"][1]["windows"].get<long>(), 0);
+}
+
 // The car parks by its backward tree; the forward tree's jumps to the goal state, forwards
 // into the slot, sweep the neighbours, and their Dubins previews say so before Newton runs.
 TEST(DynobenchPlanning, BridgePreviewsTurnDownPairsThatSweepAWall) {
