@@ -1064,9 +1064,15 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   // Worker 0 grows alone until it has run stagger_windows iterations; then the others join.
   // With stagger_stall (and a goal region: a goal state needs the tree rooted there) it also
   // waits for worker 0 to stall on the field; stagger_windows 0 still starts all at once.
-  auto may_join = [&s, &p, &params, &others_made] {
+  // With workers of their own (not a lone worker's second tree, which takes half its thread),
+  // a goal state that the steering can bridge to is reached through the tree rooted there: it
+  // starts with the first rather than after stagger_windows.
+  const bool join_at_once = params.goal_state_trees_at_once && n > 1 && p.goal_state && s.policy.steering &&
+                            s.policy.steering->reaches_moving_states();
+  auto may_join = [&s, &p, &params, &others_made, join_at_once] {
     const Worker& w0 = *s.workers[0];
     if (others_made) return false;
+    if (join_at_once) return true;
     // A goal state that worker 0's jumps keep missing (a parking slot between obstacles) is
     // reached through the tree rooted there: waiting out the stagger only delays it.
     if (params.stagger_goal_misses > 0 && w0.goal_jumps_missed >= params.stagger_goal_misses) return true;

@@ -49,6 +49,8 @@ struct BowParams {
   // But a goal state that worker 0's steered jumps have missed this often calls the others
   // at once (0: never): only the tree rooted there gets into a tight goal.
   int stagger_goal_misses = 4;
+  // With two or more workers, a goal state the steering can bridge to starts every tree at once.
+  bool goal_state_trees_at_once = true;
   double connect_radius = 0.0;    // 0: max(1 m, three robot radii)
   // Guidance by a cost-to-go field (world/cost_to_go.hpp, search/guided_frontier.hpp).
   bool guidance = true;

@@ -161,6 +161,34 @@ TEST(DynobenchPlanning, MissedJumpsToAGoalStateStartTheBackwardTreeAtOnce) {
   EXPECT_EQ(w.stats["workers"][1]["windows"].get<long>(), 0);
 }
 
+// Two workers facing a goal state that the steering bridges to start together: the tree rooted
+// there is the way in. Off, the second waits out stagger_windows; and where the steering joins
+// only states at rest (the second-order unicycle), it waits too.
+TEST(DynobenchPlanning, TwoWorkersFacingAGoalStateStartTogether) {
+  const auto root = test::dynobench_dir();
+  if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
+  const DynobenchProblem d = read_dynobench_problem(*root / "envs" / "unicycle1_v0" / "kink_0.yaml");
+  const nlohmann::json two{{"workers", 2}, {"deterministic", true}};
+  const PlanResult together = test::plan_with(d.problem, "bowconnect", 1, 10.0, two);
+  ASSERT_TRUE(together.solved);
+  EXPECT_TRUE(check_feasibility(d.problem, together.trajectory).ok);
+  ASSERT_EQ(together.stats["workers"].size(), 2u);
+  const long forward = together.stats["workers"][0]["windows"].get<long>();
+  EXPECT_GE(together.stats["workers"][1]["windows"].get<long>(), forward - 1) << together.stats.dump();
+  nlohmann::json waits = two;
+  waits["goal_state_trees_at_once"] = false;
+  const PlanResult staggered = test::plan_with(d.problem, "bowconnect", 1, 10.0, waits);
+  ASSERT_TRUE(staggered.solved);
+  ASSERT_EQ(staggered.stats["workers"].size(), 2u);
+  EXPECT_LE(staggered.stats["workers"][1]["windows"].get<long>(),
+            staggered.stats["workers"][0]["windows"].get<long>() - 30);
+  const DynobenchProblem rest = read_dynobench_problem(*root / "envs" / "unicycle2_v0" / "kink_0.yaml");
+  const PlanResult at_rest = test::plan_with(rest.problem, "bowconnect", 1, 10.0, two);
+  ASSERT_TRUE(at_rest.solved);
+  ASSERT_EQ(at_rest.stats["workers"].size(), 2u);
+  EXPECT_LE(at_rest.stats["workers"][1]["windows"].get<long>(), at_rest.stats["workers"][0]["windows"].get<long>() - 30);
+}
+
 // The car parks by its backward tree; the forward tree's jumps to the goal state, forwards
 // into the slot, sweep the neighbours, and their Dubins previews say so before Newton runs.
 TEST(DynobenchPlanning, BridgePreviewsTurnDownPairsThatSweepAWall) {
