@@ -999,7 +999,11 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   const bool lone_backward = n == 1 && !one_tree_ && p.goal_state && params.lone_worker_backward_tree &&
                              forward_of(2) == 1 && (!s.policy.steering || s.policy.steering->reaches_moving_states());
   const int trees = lone_backward ? 2 : n;
-  const int n_forward = forward_of(trees);
+  // Several workers facing a goal state whose trees the steering cannot bridge (it joins only
+  // states at rest): a backward tree's one use would be its root, which the forward trees'
+  // jumps reach anyway, so every worker races forward from the start instead.
+  const bool unbridgeable = p.goal_state && s.policy.steering && !s.policy.steering->reaches_moving_states();
+  const int n_forward = params.race_when_unbridgeable && unbridgeable ? trees : forward_of(trees);
   Rng root_rng = Rng::for_worker(req.seed, 1000);
   const State start = p.start_state();
   // The forward trees' field first (only as far as the start needs); a backward tree's own

@@ -51,6 +51,8 @@ struct BowParams {
   int stagger_goal_misses = 4;
   // With two or more workers, a goal state the steering can bridge to starts every tree at once.
   bool goal_state_trees_at_once = true;
+  // And where the steering joins only states at rest, every worker grows forward (racing).
+  bool race_when_unbridgeable = true;
   double connect_radius = 0.0;    // 0: max(1 m, three robot radii)
   // Guidance by a cost-to-go field (world/cost_to_go.hpp, search/guided_frontier.hpp).
   bool guidance = true;

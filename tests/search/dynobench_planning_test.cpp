@@ -162,9 +162,10 @@ TEST(DynobenchPlanning, MissedJumpsToAGoalStateStartTheBackwardTreeAtOnce) {
 }
 
 // Two workers facing a goal state that the steering bridges to start together: the tree rooted
-// there is the way in. Off, the second waits out stagger_windows; and where the steering joins
-// only states at rest (the second-order unicycle), it waits too.
-TEST(DynobenchPlanning, TwoWorkersFacingAGoalStateStartTogether) {
+// there is the way in. Off, the second waits out stagger_windows. Where the steering joins only
+// states at rest (the second-order unicycle) nothing would bridge a backward tree: both race
+// forward (race_when_unbridgeable), the second after the stagger.
+TEST(DynobenchPlanning, TwoWorkersFacingAGoalStateStartTogetherOrRaceForward) {
   const auto root = test::dynobench_dir();
   if (!root) GTEST_SKIP() << "../shared/dynobench is absent";
   const DynobenchProblem d = read_dynobench_problem(*root / "envs" / "unicycle1_v0" / "kink_0.yaml");
@@ -183,10 +184,17 @@ TEST(DynobenchPlanning, TwoWorkersFacingAGoalStateStartTogether) {
   EXPECT_LE(staggered.stats["workers"][1]["windows"].get<long>(),
             staggered.stats["workers"][0]["windows"].get<long>() - 30);
   const DynobenchProblem rest = read_dynobench_problem(*root / "envs" / "unicycle2_v0" / "kink_0.yaml");
-  const PlanResult at_rest = test::plan_with(rest.problem, "bowconnect", 1, 10.0, two);
-  ASSERT_TRUE(at_rest.solved);
-  ASSERT_EQ(at_rest.stats["workers"].size(), 2u);
-  EXPECT_LE(at_rest.stats["workers"][1]["windows"].get<long>(), at_rest.stats["workers"][0]["windows"].get<long>() - 30);
+  const PlanResult racing = test::plan_with(rest.problem, "bowconnect", 1, 10.0, two);
+  ASSERT_TRUE(racing.solved);
+  EXPECT_TRUE(check_feasibility(rest.problem, racing.trajectory).ok);
+  ASSERT_EQ(racing.stats["workers"].size(), 2u);
+  EXPECT_EQ(racing.stats["workers"][1]["direction"], "forward");
+  nlohmann::json split = two;
+  split["race_when_unbridgeable"] = false;
+  const PlanResult both_ways = test::plan_with(rest.problem, "bowconnect", 1, 10.0, split);
+  ASSERT_TRUE(both_ways.solved);
+  ASSERT_EQ(both_ways.stats["workers"].size(), 2u);
+  EXPECT_EQ(both_ways.stats["workers"][1]["direction"], "backward");
 }
 
 // The car parks by its backward tree; the forward tree's jumps to the goal state, forwards
