@@ -995,15 +995,17 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   auto forward_of = [&params](int k) {
     return std::max(1, k - static_cast<int>(std::floor(params.backward_share * k + 1e-9)));
   };
+  // Whether the model's steering (when it has one) can bridge a backward tree's moving states.
+  const bool steers_to_moving = s.policy.steering && s.policy.steering->reaches_moving_states();
+  const bool bridgeable = !s.policy.steering || steers_to_moving;
   // (Two forward trees taking turns on one thread would only halve each other.)
   const bool lone_backward = n == 1 && !one_tree_ && p.goal_state && params.lone_worker_backward_tree &&
-                             forward_of(2) == 1 && (!s.policy.steering || s.policy.steering->reaches_moving_states());
+                             forward_of(2) == 1 && bridgeable;
   const int trees = lone_backward ? 2 : n;
   // Several workers facing a goal state whose trees the steering cannot bridge (it joins only
   // states at rest): a backward tree's one use would be its root, which the forward trees'
   // jumps reach anyway, so every worker races forward from the start instead.
-  const bool unbridgeable = p.goal_state && s.policy.steering && !s.policy.steering->reaches_moving_states();
-  const int n_forward = params.race_when_unbridgeable && unbridgeable ? trees : forward_of(trees);
+  const int n_forward = params.race_when_unbridgeable && p.goal_state && !bridgeable ? trees : forward_of(trees);
   Rng root_rng = Rng::for_worker(req.seed, 1000);
   const State start = p.start_state();
   // The forward trees' field first (only as far as the start needs); a backward tree's own
@@ -1071,8 +1073,7 @@ PlanResult BowConnectPlanner::solve(const PlanRequest& req) {
   // With workers of their own (not a lone worker's second tree, which takes half its thread),
   // a goal state that the steering can bridge to is reached through the tree rooted there: it
   // starts with the first rather than after stagger_windows.
-  const bool join_at_once = params.goal_state_trees_at_once && n > 1 && p.goal_state && s.policy.steering &&
-                            s.policy.steering->reaches_moving_states();
+  const bool join_at_once = params.goal_state_trees_at_once && n > 1 && p.goal_state && steers_to_moving;
   auto may_join = [&s, &p, &params, &others_made, join_at_once] {
     const Worker& w0 = *s.workers[0];
     if (others_made) return false;
