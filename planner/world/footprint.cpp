@@ -121,14 +121,20 @@ bool Footprint::motion_free(const World& w, const State& a, const State& b) cons
     turn = std::max(turn, (std::abs(p.offset) + std::hypot(0.5 * p.length, 0.5 * p.width)) *
                               std::abs(angle_diff(a[p.angle_index], b[p.angle_index])));
   speed += turn;
+  // From both ends in turn, as World::motion_free does.
   State s = a;
-  for (double t = 0.0;;) {
+  const auto clearance_at = [&](double t) {
     for (int i = 0; i < 2; ++i) s[i] = a[i] + t * (b[i] - a[i]);
     for (const Part& p : parts_) s[p.angle_index] = a[p.angle_index] + t * angle_diff(a[p.angle_index], b[p.angle_index]);
-    const double margin = clearance_exact(w, s);
-    if (!(margin >= World::kContactMargin)) return false;
-    if (t >= 1.0 || speed <= 0.0) return true;
-    t = std::min(1.0, t + margin / speed);
+    return clearance_exact(w, s);
+  };
+  for (double lo = 0.0, hi = 1.0;;) {
+    const double from_a = clearance_at(lo);
+    if (!(from_a >= World::kContactMargin)) return false;
+    if (speed <= 0.0 || (lo += from_a / speed) >= hi) return true;
+    const double from_b = clearance_at(hi);
+    if (!(from_b >= World::kContactMargin)) return false;
+    if ((hi -= from_b / speed) <= lo) return true;
   }
 }
 

@@ -125,6 +125,12 @@ TEST(WorldMotion, LongSegmentsDoNotTunnelThroughThinWalls) {
   EXPECT_TRUE(w.motion_free(Vec3(19.0, 2, 0), Vec3(19.59, 2, 0), 0.4));       // stops 1 cm short
   EXPECT_TRUE(w.motion_free(Vec3(0.5, 2, 0), Vec3(19.5, 2, 0), 0.3));
   EXPECT_TRUE(w.motion_free(Vec3(21, 1, 0), Vec3(39, 3, 0), 0.5));
+  // The same, each way round: the march advances from both ends, and neither may skip the wall.
+  EXPECT_FALSE(w.motion_free(Vec3(39.5, 2, 0), Vec3(0.5, 2, 0), 0.0));
+  EXPECT_FALSE(w.motion_free(Vec3(20.0005, 2.1, 0), Vec3(19.0, 2, 0), 0.0));  // starts in the wall
+  EXPECT_FALSE(w.motion_free(Vec3(19.6, 2, 0), Vec3(19.0, 2, 0), 0.4005));
+  EXPECT_TRUE(w.motion_free(Vec3(19.59, 2, 0), Vec3(19.0, 2, 0), 0.4));
+  EXPECT_FALSE(w.motion_free(Vec3(30.0, 2, 0), Vec3(10.0, 2.5, 0), 0.0));   // wall off-centre
 
   // A one-pixel wall in an occupancy map, crossed by a 20 m segment.
   const fs::path dir = test::temp_dir("thinwall");
