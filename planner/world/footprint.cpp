@@ -2,8 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
+
+#include "world/conservative_advance.hpp"
 
 namespace bowc {
 
@@ -121,21 +124,15 @@ bool Footprint::motion_free(const World& w, const State& a, const State& b) cons
     turn = std::max(turn, (std::abs(p.offset) + std::hypot(0.5 * p.length, 0.5 * p.width)) *
                               std::abs(angle_diff(a[p.angle_index], b[p.angle_index])));
   speed += turn;
-  // From both ends in turn, as World::motion_free does.
   State s = a;
   const auto clearance_at = [&](double t) {
     for (int i = 0; i < 2; ++i) s[i] = a[i] + t * (b[i] - a[i]);
     for (const Part& p : parts_) s[p.angle_index] = a[p.angle_index] + t * angle_diff(a[p.angle_index], b[p.angle_index]);
     return clearance_exact(w, s);
   };
-  for (double lo = 0.0, hi = 1.0;;) {
-    const double from_a = clearance_at(lo);
-    if (!(from_a >= World::kContactMargin)) return false;
-    if (speed <= 0.0 || (lo += from_a / speed) >= hi) return true;
-    const double from_b = clearance_at(hi);
-    if (!(from_b >= World::kContactMargin)) return false;
-    if ((hi -= from_b / speed) <= lo) return true;
-  }
+  // (A footprint that does not move is decided by its one state.)
+  const auto reach = [speed](double margin) { return speed > 0.0 ? margin / speed : std::numeric_limits<double>::infinity(); };
+  return advance_from_both_ends(1.0, World::kContactMargin, clearance_at, reach);
 }
 
 }  // namespace bowc

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "world/conservative_advance.hpp"
+
 namespace bowc {
 
 World::World(int dimension, Aabb bounds, std::vector<std::unique_ptr<ExactGeometry>> sources,
@@ -113,18 +115,10 @@ bool World::motion_free(const Vec3& a, const Vec3& b, double r) const {
   const double len = d.norm();
   // Conservative advancement: at p the ball of radius sd(p) is obstacle-free, so the disc of
   // radius r can move sd(p) - r along the segment before it could touch anything. Each step
-  // uses a lower bound of sd(p), so no obstacle, however thin, is stepped over. It advances
-  // from both ends in turn: a blocked segment is usually blocked near one end, which one
-  // march alone approaches in ever shorter steps, and the other reaches at its first probe.
-  const auto at = [&](double t) { return len > 0.0 ? Vec3(a + d * (t / len)) : a; };
-  for (double lo = 0.0, hi = len;;) {
-    const double from_a = free_margin(at(lo), r);
-    if (!(from_a >= kContactMargin)) return false;
-    if ((lo += from_a) >= hi) return true;
-    const double from_b = free_margin(at(hi), r);
-    if (!(from_b >= kContactMargin)) return false;
-    if ((hi -= from_b) <= lo) return true;
-  }
+  // uses a lower bound of sd(p), so no obstacle, however thin, is stepped over.
+  return advance_from_both_ends(
+      len, kContactMargin, [&](double t) { return free_margin(len > 0.0 ? Vec3(a + d * (t / len)) : a, r); },
+      [](double margin) { return margin; });
 }
 
 }  // namespace bowc
